@@ -1,0 +1,8 @@
+find_package(benchmark REQUIRED)
+file(GLOB LINECREW_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(source IN LISTS LINECREW_BENCH_SOURCES)
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE linecrew benchmark::benchmark)
+  linecrew_set_warnings(${name})
+endforeach()

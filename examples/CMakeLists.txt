@@ -1,0 +1,7 @@
+file(GLOB LINECREW_EXAMPLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(source IN LISTS LINECREW_EXAMPLE_SOURCES)
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE linecrew)
+  linecrew_set_warnings(${name})
+endforeach()

@@ -1,0 +1,26 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable per area folder (tests/model, tests/bt, ...): each area builds and runs alone.
+file(GLOB LINECREW_TEST_AREAS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(area IN LISTS LINECREW_TEST_AREAS)
+  if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${area} OR area STREQUAL "package" OR area STREQUAL "fuzz" OR area STREQUAL "support" OR area STREQUAL "data")
+    continue()
+  endif()
+  file(GLOB area_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
+  if(NOT area_sources)
+    continue()
+  endif()
+  set(target linecrew_tests_${area})
+  add_executable(${target} ${area_sources})
+  target_link_libraries(${target} PRIVATE linecrew GTest::gtest GTest::gtest_main)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${target} PRIVATE
+    LINECREW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LINECREW_CLI_PATH="$<$<TARGET_EXISTS:linecrew_cli>:$<TARGET_FILE:linecrew_cli>>")
+  linecrew_set_warnings(${target})
+  if(TARGET linecrew_cli)
+    add_dependencies(${target} linecrew_cli)
+  endif()
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${area}")
+endforeach()
