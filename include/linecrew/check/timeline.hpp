@@ -1,0 +1,74 @@
+#pragma once
+/// \file Derived times, places and charges of a plan: the one place that walks a UAV's steps
+/// through travel, hover, work and recharge. The validator, the objective, planners and
+/// pictures read plans through it.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "linecrew/battery/battery_model.hpp"
+#include "linecrew/model/plan.hpp"
+#include "linecrew/model/problem.hpp"
+
+namespace linecrew::check {
+
+/// What happens around one step, derived from the plan and the fleet state.
+struct StepTiming {
+  model::Vec3 from = model::Vec3::Zero();  ///< where travel starts
+  model::Vec3 at = model::Vec3::Zero();    ///< where the step happens
+  double travel_distance = 0.0;            ///< metres
+  double departure = 0.0;                  ///< travel start
+  double travel_time = 0.0;                ///< seconds
+  double arrival = 0.0;                    ///< departure + travel_time
+  double hover = 0.0;                      ///< airborne wait before the step: start - arrival (>= 0 when feasible)
+  double start = 0.0;                      ///< = step.start
+  double end = 0.0;                        ///< = step.end
+  double expected_end = 0.0;               ///< end implied by the step's kind (recharge / tool / execute length)
+  double charge_at_departure = 0.0;
+  double charge_at_arrival = 0.0;
+  double charge_at_start = 0.0;            ///< after hovering
+  double charge_at_end = 0.0;
+  std::optional<std::string> tool_before;  ///< carried during travel and the step
+  std::optional<std::string> tool_after;
+  bool landed_after = false;               ///< recharge or landed wait: leaves just in time
+  bool place_known = true;                 ///< false when the step names an unknown task/station/tool
+};
+
+/// The derived timeline of one UAV's plan.
+struct UavTimeline {
+  std::string uav;
+  std::vector<StepTiming> steps;
+  double end_time = 0.0;      ///< end of its last step (state ready time when it has none)
+  double final_charge = 0.0;
+  double distance = 0.0;      ///< metres flown
+  bool uav_known = true;
+};
+
+/// Derived timelines for every UAV plan of `plan`, in plan order. Unknown references are
+/// marked (place_known / uav_known) rather than thrown, so the validator can report them.
+std::vector<UavTimeline> derive_timeline(const model::Problem& problem, const model::Plan& plan,
+                                         const battery::BatteryModel& battery = battery::default_battery_model());
+
+/// One UAV's timeline from a given state (used by planners to evaluate candidate sequences).
+UavTimeline derive_uav_timeline(const model::Problem& problem, const model::Uav& uav,
+                                const model::UavState& state, const std::vector<model::Step>& steps,
+                                const battery::BatteryModel& battery = battery::default_battery_model());
+
+/// Where a step happens (task slot position, station, depot; `current` for an unnamed wait).
+/// nullopt when it names something unknown.
+std::optional<model::Vec3> step_place(const model::Problem& problem, const model::Step& step,
+                                      const model::Vec3& current);
+
+/// Duration a step of this kind needs once started at `charge` (execute: length; recharge:
+/// recharge_duration; pick/drop: tool_handling_time; wait: none → 0).
+double step_duration(const model::Problem& problem, const model::Uav& uav, const model::Step& step,
+                     double charge, const battery::BatteryModel& battery = battery::default_battery_model());
+
+/// Energy a step uses between its start and end (work, tool hover, airborne wait).
+double step_energy(const model::Uav& uav, const model::Step& step, const battery::BatteryModel& battery);
+
+/// Tolerance for time and charge comparisons, seconds / energy units.
+inline constexpr double kTolerance = 1e-6;
+
+}  // namespace linecrew::check

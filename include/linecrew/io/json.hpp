@@ -1,0 +1,47 @@
+#pragma once
+/// \file JSON reading and writing of scenarios, plans and fleet states, with pointer-precise
+/// errors. Schemas are shipped in schemas/ (installed to share/linecrew/schemas).
+
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "linecrew/io/input_error.hpp"
+#include "linecrew/model/fleet_state.hpp"
+#include "linecrew/model/plan.hpp"
+#include "linecrew/model/problem.hpp"
+#include "linecrew/model/scenario.hpp"
+
+namespace linecrew::io {
+
+/// Parse a scenario. Throws InputError naming the JSON pointer for wrong types, missing
+/// fields, unknown fields, unknown references, non-finite or out-of-range numbers, duplicate ids.
+model::Scenario scenario_from_json(const nlohmann::json& json);
+nlohmann::json to_json(const model::Scenario& scenario);
+
+/// Parse a plan (derived fields written by to_json, under "timeline", are accepted and ignored).
+model::Plan plan_from_json(const nlohmann::json& json);
+nlohmann::json to_json(const model::Plan& plan);
+/// A plan with its derived timeline (per step: arrival, hover, charges) for people and pictures.
+nlohmann::json to_json_with_timeline(const model::Problem& problem, const model::Plan& plan);
+
+model::FleetState fleet_state_from_json(const nlohmann::json& json);
+nlohmann::json to_json(const model::FleetState& state);
+
+model::Action action_from_json(const nlohmann::json& json, const std::string& pointer = "");
+nlohmann::json to_json(const model::Action& action);
+model::Task task_from_json(const nlohmann::json& json, const std::string& pointer = "");
+nlohmann::json to_json(const model::Task& task);
+
+/// Parse text; syntax errors become InputError with pointer "" and the parser's position.
+nlohmann::json parse_json_text(const std::string& text);
+/// Read a file; a missing file or a syntax error is an InputError mentioning the path.
+nlohmann::json read_json_file(const std::filesystem::path& path);
+/// Write with 2-space indentation and a trailing newline (stable bytes: keys sorted by nlohmann).
+void write_json_file(const std::filesystem::path& path, const nlohmann::json& json);
+
+model::Scenario load_scenario(const std::filesystem::path& path);
+model::Plan load_plan(const std::filesystem::path& path);
+
+}  // namespace linecrew::io

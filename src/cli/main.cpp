@@ -1,0 +1,18 @@
+// The `linecrew` command-line tool: a thin front end over the library.
+#include <iostream>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"linecrew: plan and execute UAV missions for power-line crews"};
+  app.require_subcommand(1);
+  int exit_code = linecrew::cli::kOk;
+  linecrew::cli::add_validate_command(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : linecrew::cli::kBadInput;
+  }
+  return exit_code;
+}
