@@ -28,6 +28,9 @@ nlohmann::json to_json_with_timeline(const model::Problem& problem, const model:
 
 model::FleetState fleet_state_from_json(const nlohmann::json& json);
 nlohmann::json to_json(const model::FleetState& state);
+/// Cross-check a fleet state against a problem (known UAVs, tasks and tools, charge within
+/// capacity, slot within crew). Throws InputError with pointers into the state's JSON.
+void check_fleet_state(const model::Problem& problem, const model::FleetState& state);
 
 model::Action action_from_json(const nlohmann::json& json, const std::string& pointer = "");
 nlohmann::json to_json(const model::Action& action);
@@ -43,5 +46,6 @@ void write_json_file(const std::filesystem::path& path, const nlohmann::json& js
 
 model::Scenario load_scenario(const std::filesystem::path& path);
 model::Plan load_plan(const std::filesystem::path& path);
+model::FleetState load_fleet_state(const std::filesystem::path& path);
 
 }  // namespace linecrew::io
