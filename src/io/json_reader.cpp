@@ -31,7 +31,10 @@ std::string append_pointer(std::string_view base, std::size_t index) {
 
 std::string format_number(double value) {
   // nlohmann's serializer prints the shortest text that reads back to the same double.
-  return json(value).dump();
+  std::string text = json(value).dump();
+  // "600.0" reads better as "600" in messages; keep exponents and other fractions as printed.
+  if (text.size() > 2 && text.compare(text.size() - 2, 2, ".0") == 0) text.resize(text.size() - 2);
+  return text;
 }
 
 JsonCursor::JsonCursor(const json& value, std::string pointer)
