@@ -261,6 +261,13 @@ json parse_json_text(const std::string& text) {
     const auto colon = detail.find(": ", detail.find("parse error"));
     if (colon != std::string::npos) detail = detail.substr(colon + 2);
     throw InputError("", "syntax error at " + line_column(text, e.byte) + ": " + detail);
+  } catch (const json::exception& e) {
+    // E.g. out_of_range.406 for a number too large for a double (found by fuzzing); the
+    // parser gives no position for these.
+    std::string detail = e.what();
+    const auto bracket = detail.find("] ");
+    if (bracket != std::string::npos) detail = detail.substr(bracket + 2);
+    throw InputError("", "invalid JSON: " + detail);
   }
 }
 

@@ -203,3 +203,13 @@ TEST(JsonReader, CursorBasics) {
 
 }  // namespace
 }  // namespace linecrew::io
+
+namespace linecrew::io {
+namespace {
+TEST(JsonErrors, NumberOverflowIsAnInputError) {
+  // Found by fuzz_scenario: nlohmann throws out_of_range (not parse_error) for this.
+  testing::expect_input_error([] { parse_json_text("{\"name\": 1e99999}"); }, "",
+                              "number overflow");
+}
+}  // namespace
+}  // namespace linecrew::io
