@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "linecrew/battery/battery_model.hpp"
+#include "linecrew/check/problem_index.hpp"
 #include "linecrew/model/plan.hpp"
 #include "linecrew/model/problem.hpp"
 
@@ -51,18 +52,18 @@ std::vector<UavTimeline> derive_timeline(const model::Problem& problem, const mo
                                          const battery::BatteryModel& battery = battery::default_battery_model());
 
 /// One UAV's timeline from a given state (used by planners to evaluate candidate sequences).
-UavTimeline derive_uav_timeline(const model::Problem& problem, const model::Uav& uav,
+UavTimeline derive_uav_timeline(const ProblemIndex& index, const model::Uav& uav,
                                 const model::UavState& state, const std::vector<model::Step>& steps,
                                 const battery::BatteryModel& battery = battery::default_battery_model());
 
 /// Where a step happens (task slot position, station, depot; `current` for an unnamed wait).
 /// nullopt when it names something unknown.
-std::optional<model::Vec3> step_place(const model::Problem& problem, const model::Step& step,
+std::optional<model::Vec3> step_place(const ProblemIndex& index, const model::Step& step,
                                       const model::Vec3& current);
 
 /// Duration a step of this kind needs once started at `charge` (execute: length; recharge:
 /// recharge_duration; pick/drop: tool_handling_time; wait: none → 0).
-double step_duration(const model::Problem& problem, const model::Uav& uav, const model::Step& step,
+double step_duration(const ProblemIndex& index, const model::Uav& uav, const model::Step& step,
                      double charge, const battery::BatteryModel& battery = battery::default_battery_model());
 
 /// Energy a step uses between its start and end (work, tool hover, airborne wait).
