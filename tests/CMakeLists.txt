@@ -24,3 +24,15 @@ foreach(area IN LISTS LINECREW_TEST_AREAS)
   endif()
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${area}")
 endforeach()
+
+# Example files against the JSON schemas, when python3-jsonschema is available.
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import jsonschema" RESULT_VARIABLE linecrew_no_jsonschema
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(linecrew_no_jsonschema EQUAL 0)
+    add_test(NAME io_schemas_validate_examples
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/io/validate_with_jsonschema.py ${PROJECT_SOURCE_DIR})
+    set_tests_properties(io_schemas_validate_examples PROPERTIES LABELS io)
+  endif()
+endif()

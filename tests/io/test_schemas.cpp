@@ -1,0 +1,105 @@
+// Cheap schema ⇄ loader consistency: the schemas parse, and every object the writer produces
+// (a scenario, plan and state with every optional field set) has exactly the properties its
+// schema definition lists. A full validator runs in io_schemas_validate_examples when
+// python3-jsonschema is installed.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "io_test_support.hpp"
+#include "linecrew/io/json.hpp"
+
+namespace linecrew::io {
+namespace {
+
+using nlohmann::json;
+using testing::data_dir;
+
+json schema(const std::string& name) {
+  return read_json_file(data_dir().parent_path().parent_path() / "schemas" /
+                        (name + ".schema.json"));
+}
+
+std::set<std::string> keys(const json& object) {
+  std::set<std::string> out;
+  for (auto it = object.begin(); it != object.end(); ++it) out.insert(it.key());
+  return out;
+}
+
+// Properties of $defs/<def> (or the root when def is empty).
+std::set<std::string> properties(const json& s, const std::string& def) {
+  const json& node = def.empty() ? s : s.at("$defs").at(def);
+  EXPECT_EQ(node.at("additionalProperties"), false) << def;
+  return keys(node.at("properties"));
+}
+
+std::set<std::string> without(std::set<std::string> s, const std::string& key) {
+  s.erase(key);
+  return s;
+}
+
+TEST(Schemas, ScenarioMatchesWriter) {
+  const json s = schema("scenario");
+  EXPECT_EQ(s.at("$schema"), "https://json-schema.org/draft/2020-12/schema");
+  model::Scenario sc = load_scenario(data_dir() / "scenarios" / "two_uavs.json");
+  sc.uavs[0].tool = "insulator_tester";
+  sc.uavs[0].initial_charge = 10;
+  model::Task t = model::lower_tasks(sc)[4];  // the monitor task: has viewpoints and a worker
+  t.id = "bare";
+  t.tool = "insulator_tester";
+  t.deadline = 9;
+  sc.tasks.push_back(t);
+  sc.actions[0].deadline = 5;
+  sc.actions[1].deadline = 5;
+  sc.actions[2].deadline = 5;
+  const json j = to_json(sc);
+  EXPECT_EQ(keys(j), properties(s, ""));
+  EXPECT_EQ(keys(j.at("world")), properties(s, "world"));
+  EXPECT_EQ(keys(j.at("world").at("stations").at(0)), properties(s, "station"));
+  EXPECT_EQ(keys(j.at("world").at("depots").at(0)), properties(s, "depot"));
+  EXPECT_EQ(keys(j.at("world").at("workers").at(0)), properties(s, "worker"));
+  EXPECT_EQ(keys(j.at("world").at("towers").at(0)), properties(s, "tower"));
+  EXPECT_EQ(keys(j.at("world").at("wires").at(0)), properties(s, "wire"));
+  EXPECT_EQ(keys(j.at("uavs").at(0)), properties(s, "uav"));
+  EXPECT_EQ(keys(j.at("uavs").at(0).at("battery")), properties(s, "battery"));
+  EXPECT_EQ(keys(j.at("actions").at(0)), properties(s, "deliver_action"));
+  EXPECT_EQ(keys(j.at("actions").at(1)), properties(s, "inspect_action"));
+  EXPECT_EQ(keys(j.at("actions").at(2)), properties(s, "monitor_action"));
+  EXPECT_EQ(keys(j.at("tasks").at(0)), properties(s, "task"));
+  EXPECT_EQ(keys(j.at("weights")), properties(s, "weights"));
+  EXPECT_EQ(keys(j.at("type_costs")), properties(s, "type_costs"));
+}
+
+TEST(Schemas, PlanMatchesWriter) {
+  const json s = schema("plan");
+  model::Plan p = load_plan(data_dir() / "plans" / "two_uavs_plan.json");
+  const json j = to_json(p);
+  EXPECT_EQ(keys(j), properties(s, ""));
+  EXPECT_EQ(keys(j.at("uavs").at(0)), properties(s, "uav_plan"));
+  const auto& u1 = j.at("uavs").at(0).at("steps");
+  const auto& u2 = j.at("uavs").at(1).at("steps");
+  // Steps may also carry the ignored "timeline".
+  EXPECT_EQ(keys(u1.at(0)), without(properties(s, "tool_step"), "timeline"));
+  EXPECT_EQ(keys(u1.at(1)), without(properties(s, "execute_step"), "timeline"));
+  EXPECT_EQ(keys(u1.at(2)), without(properties(s, "recharge_step"), "timeline"));
+  EXPECT_EQ(keys(u2.at(0)), without(properties(s, "wait_step"), "timeline"));
+  EXPECT_EQ(keys(j.at("unassignable").at(0)), properties(s, "unassignable"));
+}
+
+TEST(Schemas, FleetStateMatchesWriter) {
+  const json s = schema("fleet_state");
+  model::FleetState st;
+  model::UavState u;
+  u.uav = "U";
+  u.tool = "t";
+  u.current_task = "x";
+  st.uavs.push_back(u);
+  st.progress.push_back({"x", 1, false});
+  const json j = to_json(st);
+  EXPECT_EQ(keys(j), properties(s, ""));
+  EXPECT_EQ(keys(j.at("uavs").at(0)), properties(s, "uav_state"));
+  EXPECT_EQ(keys(j.at("progress").at(0)), properties(s, "progress"));
+}
+
+}  // namespace
+}  // namespace linecrew::io
