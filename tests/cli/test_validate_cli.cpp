@@ -52,7 +52,7 @@ std::string path(const std::string& relative) {
 
 TEST(ValidateCli, FeasiblePlanExitsZero) {
   const CliRun r = run("validate " + path("scenarios/single_inspect.json") + " " +
-                    path("plans/single_inspect_plan.json"));
+                       path("plans/single_inspect_plan.json"));
   EXPECT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("feasible"), std::string::npos);
   EXPECT_NE(r.out.find("makespan: 7"), std::string::npos) << r.out;
@@ -68,8 +68,8 @@ TEST(ValidateCli, InfeasiblePlanExitsOneAndListsViolations) {
 
 TEST(ValidateCli, StateAndJsonOutput) {
   const CliRun r = run("validate " + path("scenarios/single_inspect.json") + " " +
-                    path("plans/single_inspect_plan.json") + " --state " +
-                    path("plans/single_inspect_state.json") + " --objective makespan --json");
+                       path("plans/single_inspect_plan.json") + " --state " +
+                       path("plans/single_inspect_state.json") + " --objective makespan --json");
   EXPECT_EQ(r.code, 1) << r.out << r.err;  // the state leaves too little charge
   const auto report = nlohmann::json::parse(r.out);
   EXPECT_FALSE(report.at("feasible").get<bool>());
