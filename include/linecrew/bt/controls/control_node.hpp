@@ -1,0 +1,39 @@
+#pragma once
+/// \file Base class of control nodes (one or more children).
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "linecrew/bt/node.hpp"
+
+namespace linecrew::bt {
+
+/// A node with an ordered list of children (owned by the Tree).
+class ControlNode : public TreeNode {
+ public:
+  using TreeNode::TreeNode;
+  NodeKind kind() const override { return NodeKind::Control; }
+  std::span<TreeNode* const> children() const override { return children_; }
+  /// Appends a child (done by the factory; the Tree owns it).
+  void add_child(TreeNode* child) { children_.push_back(child); }
+  std::size_t children_count() const noexcept { return children_.size(); }
+
+ protected:
+  /// Halts (RUNNING) or resets (finished) every child, first to last.
+  void halt() override { reset_children(); }
+  /// halt_node() on every child, first to last.
+  void reset_children() noexcept {
+    for (TreeNode* child : children_) child->halt_node();
+  }
+  /// halt_node() on child i.
+  void halt_child(std::size_t i) { children_[i]->halt_node(); }
+  /// halt_node() on children first..end.
+  void halt_children_from(std::size_t first) {
+    for (std::size_t i = first; i < children_.size(); ++i) children_[i]->halt_node();
+  }
+
+  std::vector<TreeNode*> children_;
+};
+
+}  // namespace linecrew::bt

@@ -1,0 +1,183 @@
+#pragma once
+/// \file TreeNode: the base of every node, its configuration and resolved ports.
+
+#include <any>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "linecrew/bt/blackboard.hpp"
+#include "linecrew/bt/clock.hpp"
+#include "linecrew/bt/ports.hpp"
+#include "linecrew/bt/status.hpp"
+
+namespace linecrew::bt {
+
+class Observer;
+
+/// What a node is, as in BT.CPP's NodeType.
+enum class NodeKind : std::uint8_t { Action, Condition, Control, Decorator, SubTree };
+/// "Action", "Condition", "Control", "Decorator" or "SubTree".
+std::string_view to_string(NodeKind kind) noexcept;
+
+/// Which siblings a reactive control halts when a child returns RUNNING.
+/// V4 (default): every other child; V3 (seed-system compatibility): only the later ones.
+enum class ReactiveRule : std::uint8_t { V4, V3 };
+
+/// Per-tree state shared by all its nodes (owned by Tree; stable address).
+struct TreeContext {
+  Observer* observer = nullptr;
+  std::uint64_t tick = 0;
+  Clock clock;
+};
+
+/// A port resolved at load time: bound to a blackboard entry, a literal, or nothing.
+struct PortBinding {
+  enum class Kind : std::uint8_t { None, Literal, Entry };
+  std::string name;
+  PortDirection direction = PortDirection::Input;
+  Kind kind = Kind::None;
+  std::shared_ptr<Blackboard::Entry> entry;  ///< Kind::Entry
+  std::any literal;                          ///< Kind::Literal, converted to the port's type
+  std::string text;                          ///< the text as written ("{key}" or literal)
+
+  /// Reads the value as T (nullopt when unbound, empty or not convertible).
+  template <class T>
+  std::optional<T> read() const {
+    switch (kind) {
+      case Kind::Entry:
+        return detail::read_any<T>(entry->value);
+      case Kind::Literal:
+        if (const T* exact = std::any_cast<T>(&literal)) return *exact;
+        if constexpr (StringConvertible<T>) {
+          try {
+            return T(Convert<T>::from_string(text));
+          } catch (const std::exception&) {
+            return std::nullopt;
+          }
+        }
+        return std::nullopt;
+      case Kind::None:
+        break;
+    }
+    return std::nullopt;
+  }
+};
+
+/// Everything a node builder receives.
+struct NodeConfig {
+  std::string name;     ///< instance name (XML `name`, default: the type ID)
+  std::string type_id;  ///< registered type, e.g. "Sequence" or "GoTo"
+  Blackboard::Ptr blackboard;
+  std::vector<PortBinding> ports;  ///< in the order of the manifest's PortsList
+  ReactiveRule reactive_rule = ReactiveRule::V4;
+  int line = 0;  ///< XML line (0 when built in code)
+};
+
+/// Base of all nodes. Call execute_tick() / halt_node(); override tick() / halt().
+class TreeNode {
+ public:
+  explicit TreeNode(NodeConfig config);
+  virtual ~TreeNode();
+  TreeNode(const TreeNode&) = delete;
+  TreeNode& operator=(const TreeNode&) = delete;
+
+  /// Ticks the node: calls tick() and records the returned status (IDLE is a logic error).
+  Status execute_tick() {
+    const Status result = tick();
+    if (result == Status::Idle) throw_idle_returned();
+    set_status(result);
+    return result;
+  }
+  /// Halts the node: a RUNNING node gets halt() (which halts its children first-to-last);
+  /// then the status becomes IDLE (a finished node is just reset).
+  void halt_node() {
+    if (status_ == Status::Running) halt();
+    set_status(Status::Idle);
+  }
+
+  Status status() const noexcept { return status_; }
+  const std::string& name() const noexcept { return name_; }
+  const std::string& type_id() const noexcept { return type_id_; }
+  /// Path from the tree, e.g. "MainTree/Sequence/GoTo" (set when the node joins a Tree).
+  const std::string& path() const noexcept { return path_; }
+  /// Pre-order index in the tree (set when the node joins a Tree).
+  std::uint32_t uid() const noexcept { return uid_; }
+  /// XML line of the element (0 for nodes built in code).
+  int line() const noexcept { return line_; }
+  virtual NodeKind kind() const = 0;
+  /// Children in tick order (empty for leaves).
+  virtual std::span<TreeNode* const> children() const { return {}; }
+
+  const Blackboard::Ptr& blackboard() const noexcept { return blackboard_; }
+  const std::vector<PortBinding>& ports() const noexcept { return ports_; }
+  /// The binding of a port by name (null when the type declares no such port).
+  const PortBinding* port(std::string_view name) const noexcept;
+
+  /// Reads an input port by name.
+  template <class T>
+  std::optional<T> get_input(std::string_view port_name) const {
+    const PortBinding* binding = port(port_name);
+    return binding ? binding->read<T>() : std::nullopt;
+  }
+  /// Reads an input port by its index in the type's PortsList (no string compare).
+  template <class T>
+  std::optional<T> get_input(std::size_t index) const {
+    return index < ports_.size() ? ports_[index].read<T>() : std::nullopt;
+  }
+  /// Reads a required input or throws std::runtime_error naming the node and port.
+  template <class T>
+  T require_input(std::string_view port_name) const {
+    if (auto value = get_input<T>(port_name)) return *std::move(value);
+    throw_missing_input(port_name);
+  }
+  /// Writes an output port; false when the port is not bound to a blackboard entry.
+  template <class T>
+  bool set_output(std::string_view port_name, T&& value) {
+    const PortBinding* binding = port(port_name);
+    if (binding == nullptr || binding->kind != PortBinding::Kind::Entry) return false;
+    detail::write_any(binding->entry->value, std::forward<T>(value));
+    ++binding->entry->sequence;
+    return true;
+  }
+
+  /// Injected time of the tree, in seconds.
+  double now() const { return ctx_ != nullptr ? ctx_->clock.now() : 0.0; }
+  /// Number of the current root tick (1 for the first tick_once()).
+  std::uint64_t tick_number() const noexcept { return ctx_ != nullptr ? ctx_->tick : 0; }
+
+ protected:
+  /// The node's behaviour; must not return IDLE.
+  virtual Status tick() = 0;
+  /// Called by halt_node() only while RUNNING; controls and decorators halt their children.
+  virtual void halt() {}
+  /// Records a status change (notifies the observer, if any).
+  void set_status(Status next) noexcept {
+    if (next != status_) {
+      if (ctx_ != nullptr && ctx_->observer != nullptr) notify(next);
+      status_ = next;
+    }
+  }
+
+ private:
+  friend class Tree;
+  void notify(Status next) noexcept;
+  [[noreturn]] void throw_idle_returned() const;
+  [[noreturn]] void throw_missing_input(std::string_view port_name) const;
+
+  Status status_ = Status::Idle;
+  TreeContext* ctx_ = nullptr;
+  std::string name_;
+  std::string type_id_;
+  std::string path_;
+  Blackboard::Ptr blackboard_;
+  std::vector<PortBinding> ports_;
+  std::uint32_t uid_ = 0;
+  int line_ = 0;
+};
+
+}  // namespace linecrew::bt

@@ -1,0 +1,408 @@
+// Control nodes. The exact rules are documented in docs/bt.md.
+#include <algorithm>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+#include "linecrew/bt/controls/fallback.hpp"
+#include "linecrew/bt/controls/if_then_else.hpp"
+#include "linecrew/bt/controls/parallel.hpp"
+#include "linecrew/bt/controls/parallel_all.hpp"
+#include "linecrew/bt/controls/reactive_fallback.hpp"
+#include "linecrew/bt/controls/reactive_sequence.hpp"
+#include "linecrew/bt/controls/sequence.hpp"
+#include "linecrew/bt/controls/sequence_with_memory.hpp"
+#include "linecrew/bt/controls/switch_node.hpp"
+#include "linecrew/bt/controls/while_do_else.hpp"
+
+namespace linecrew::bt {
+
+// Sequence ------------------------------------------------------------------------------------
+Status Sequence::tick() {
+  const std::size_t n = children_.size();
+  if (status() == Status::Idle) all_skipped_ = true;
+  set_status(Status::Running);
+  while (index_ < n) {
+    switch (children_[index_]->execute_tick()) {
+      case Status::Running:
+        return Status::Running;
+      case Status::Failure:
+        reset_children();
+        index_ = 0;
+        return Status::Failure;
+      case Status::Success:
+        all_skipped_ = false;
+        ++index_;
+        break;
+      case Status::Skipped:
+      case Status::Idle:  // impossible: execute_tick() rejects IDLE
+        ++index_;
+        break;
+    }
+  }
+  reset_children();
+  index_ = 0;
+  return all_skipped_ ? Status::Skipped : Status::Success;
+}
+
+void Sequence::halt() {
+  index_ = 0;
+  ControlNode::halt();
+}
+
+// Fallback ------------------------------------------------------------------------------------
+Status Fallback::tick() {
+  const std::size_t n = children_.size();
+  if (status() == Status::Idle) all_skipped_ = true;
+  set_status(Status::Running);
+  while (index_ < n) {
+    switch (children_[index_]->execute_tick()) {
+      case Status::Running:
+        return Status::Running;
+      case Status::Success:
+        reset_children();
+        index_ = 0;
+        return Status::Success;
+      case Status::Failure:
+        all_skipped_ = false;
+        ++index_;
+        break;
+      case Status::Skipped:
+      case Status::Idle:
+        ++index_;
+        break;
+    }
+  }
+  reset_children();
+  index_ = 0;
+  return all_skipped_ ? Status::Skipped : Status::Failure;
+}
+
+void Fallback::halt() {
+  index_ = 0;
+  ControlNode::halt();
+}
+
+// SequenceWithMemory --------------------------------------------------------------------------
+Status SequenceWithMemory::tick() {
+  const std::size_t n = children_.size();
+  if (status() == Status::Idle) all_skipped_ = true;
+  set_status(Status::Running);
+  while (index_ < n) {
+    switch (children_[index_]->execute_tick()) {
+      case Status::Running:
+        return Status::Running;
+      case Status::Failure:
+        // Keep index_: the next tick re-ticks the failed child. Reset it and the later ones.
+        halt_children_from(index_);
+        return Status::Failure;
+      case Status::Success:
+        all_skipped_ = false;
+        ++index_;
+        break;
+      case Status::Skipped:
+      case Status::Idle:
+        ++index_;
+        break;
+    }
+  }
+  reset_children();
+  index_ = 0;
+  return all_skipped_ ? Status::Skipped : Status::Success;
+}
+
+void SequenceWithMemory::halt() {
+  // BT.CPP 4.x: the memory survives a halt (index_ is not reset).
+  ControlNode::halt();
+}
+
+// Reactive ------------------------------------------------------------------------------------
+namespace {
+template <Status Continue, Status Stop>
+Status reactive_tick(std::vector<TreeNode*>& children, ReactiveRule rule) {
+  const std::size_t n = children.size();
+  bool all_skipped = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Status s = children[i]->execute_tick();
+    if (s == Status::Running) {
+      if (rule == ReactiveRule::V4) {
+        for (std::size_t j = 0; j < n; ++j) {
+          if (j != i) children[j]->halt_node();
+        }
+      } else {
+        for (std::size_t j = i + 1; j < n; ++j) children[j]->halt_node();
+      }
+      return Status::Running;
+    }
+    if (s == Stop) {
+      for (TreeNode* c : children) c->halt_node();
+      return Stop;
+    }
+    if (s == Continue) {
+      all_skipped = false;
+    } else {  // SKIPPED
+      children[i]->halt_node();
+    }
+  }
+  for (TreeNode* c : children) c->halt_node();
+  return all_skipped ? Status::Skipped : Continue;
+}
+}  // namespace
+
+ReactiveSequence::ReactiveSequence(NodeConfig config)
+    : ControlNode(config), rule_(config.reactive_rule) {}
+
+Status ReactiveSequence::tick() {
+  set_status(Status::Running);
+  return reactive_tick<Status::Success, Status::Failure>(children_, rule_);
+}
+
+void ReactiveSequence::halt() {
+  ControlNode::halt();
+}
+
+ReactiveFallback::ReactiveFallback(NodeConfig config)
+    : ControlNode(config), rule_(config.reactive_rule) {}
+
+Status ReactiveFallback::tick() {
+  set_status(Status::Running);
+  return reactive_tick<Status::Failure, Status::Success>(children_, rule_);
+}
+
+void ReactiveFallback::halt() {
+  ControlNode::halt();
+}
+
+// Parallel ------------------------------------------------------------------------------------
+namespace {
+int resolve_threshold(int t, int n) {
+  return t < 0 ? std::max(n + t + 1, 0) : t;
+}
+}  // namespace
+
+PortsList Parallel::provided_ports() {
+  return {
+      input_port<int>("success_count", "successes needed; negative: N+t+1").with_default("-1"),
+      input_port<int>("failure_count", "failures that fail; negative: N+t+1").with_default("1")};
+}
+
+Status Parallel::tick() {
+  const int n = static_cast<int>(children_.size());
+  const int raw_success = get_input<int>(std::size_t{0}).value_or(-1);
+  const int success_threshold = resolve_threshold(raw_success, n);
+  const int failure_threshold = resolve_threshold(get_input<int>(std::size_t{1}).value_or(1), n);
+  if (n < success_threshold) {
+    throw std::logic_error("Parallel '" + path() +
+                           "': fewer children than success_count, it can never succeed");
+  }
+  if (n < failure_threshold) {
+    throw std::logic_error("Parallel '" + path() +
+                           "': fewer children than failure_count, it can never fail");
+  }
+  if (done_.size() != children_.size()) done_.assign(children_.size(), 0);
+  set_status(Status::Running);
+  int skipped = 0;
+  for (int i = 0; i < n; ++i) {
+    if (done_[static_cast<std::size_t>(i)] != 0) continue;
+    switch (children_[static_cast<std::size_t>(i)]->execute_tick()) {
+      case Status::Success:
+        done_[static_cast<std::size_t>(i)] = 1;
+        ++successes_;
+        break;
+      case Status::Failure:
+        done_[static_cast<std::size_t>(i)] = 1;
+        ++failures_;
+        break;
+      case Status::Skipped:
+      case Status::Idle:
+        ++skipped;
+        break;
+      case Status::Running:
+        break;
+    }
+    if (successes_ >= success_threshold || (raw_success < 0 && successes_ + skipped >= n)) {
+      halt();
+      return Status::Success;
+    }
+    if (n - failures_ < success_threshold || failures_ >= failure_threshold) {
+      halt();
+      return Status::Failure;
+    }
+  }
+  return skipped == n ? Status::Skipped : Status::Running;
+}
+
+void Parallel::halt() {
+  std::fill(done_.begin(), done_.end(), std::uint8_t{0});
+  successes_ = 0;
+  failures_ = 0;
+  ControlNode::halt();
+}
+
+// ParallelAll ---------------------------------------------------------------------------------
+PortsList ParallelAll::provided_ports() {
+  return {input_port<int>("max_failures", "failures that make it fail; negative: N+t+1")
+              .with_default("1")};
+}
+
+Status ParallelAll::tick() {
+  const int n = static_cast<int>(children_.size());
+  const int max_failures = resolve_threshold(get_input<int>(std::size_t{0}).value_or(1), n);
+  if (n < max_failures) {
+    throw std::logic_error("ParallelAll '" + path() +
+                           "': fewer children than max_failures, it can never fail");
+  }
+  if (done_.size() != children_.size()) done_.assign(children_.size(), 0);
+  set_status(Status::Running);
+  int skipped = 0;
+  int completed = 0;
+  for (std::size_t i = 0; i < children_.size(); ++i) {
+    if (done_[i] != 0) {
+      ++completed;
+      continue;
+    }
+    switch (children_[i]->execute_tick()) {
+      case Status::Success:
+        done_[i] = 1;
+        ++completed;
+        break;
+      case Status::Failure:
+        done_[i] = 1;
+        ++completed;
+        ++failures_;
+        break;
+      case Status::Skipped:
+      case Status::Idle:
+        ++skipped;
+        break;
+      case Status::Running:
+        break;
+    }
+  }
+  if (skipped == n) return Status::Skipped;
+  if (skipped + completed >= n) {
+    const Status result = failures_ >= max_failures ? Status::Failure : Status::Success;
+    halt();
+    return result;
+  }
+  return Status::Running;
+}
+
+void ParallelAll::halt() {
+  std::fill(done_.begin(), done_.end(), std::uint8_t{0});
+  failures_ = 0;
+  ControlNode::halt();
+}
+
+// IfThenElse ----------------------------------------------------------------------------------
+Status IfThenElse::tick() {
+  const std::size_t n = children_.size();
+  set_status(Status::Running);
+  if (branch_ == 0) {
+    const Status c = children_[0]->execute_tick();
+    if (c == Status::Running) return Status::Running;
+    if (c == Status::Success) {
+      branch_ = 1;
+    } else if (c == Status::Failure && n == 3) {
+      branch_ = 2;
+    } else {  // FAILURE without ELSE branch, or SKIPPED condition
+      reset_children();
+      return c;
+    }
+  }
+  const Status s = children_[branch_]->execute_tick();
+  if (s == Status::Running) return Status::Running;
+  reset_children();
+  branch_ = 0;
+  return s;
+}
+
+void IfThenElse::halt() {
+  branch_ = 0;
+  ControlNode::halt();
+}
+
+// WhileDoElse ---------------------------------------------------------------------------------
+Status WhileDoElse::tick() {
+  const std::size_t n = children_.size();
+  set_status(Status::Running);
+  const Status c = children_[0]->execute_tick();
+  if (c == Status::Running) return Status::Running;
+  Status s = Status::Failure;
+  if (c == Status::Success) {
+    if (n == 3) halt_child(2);
+    s = children_[1]->execute_tick();
+  } else if (c == Status::Failure) {
+    if (n == 3) {
+      halt_child(1);
+      s = children_[2]->execute_tick();
+    }
+  } else {  // SKIPPED condition
+    s = Status::Skipped;
+  }
+  if (s == Status::Running) return Status::Running;
+  reset_children();
+  return s;
+}
+
+void WhileDoElse::halt() {
+  ControlNode::halt();
+}
+
+// Switch --------------------------------------------------------------------------------------
+SwitchNode::SwitchNode(NodeConfig config, int cases)
+    : ControlNode(std::move(config)), cases_(cases) {}
+
+PortsList SwitchNode::ports_for(int cases) {
+  PortsList ports{input_port<std::string>("variable", "value compared with the cases")};
+  for (int i = 1; i <= cases; ++i) {
+    ports.push_back(input_port<std::string>("case_" + std::to_string(i)));
+  }
+  return ports;
+}
+
+namespace {
+bool switch_equal(const std::string& a, const std::string& b) {
+  if (a == b) return true;
+  if (a.empty() || b.empty()) return false;
+  char* end_a = nullptr;
+  char* end_b = nullptr;
+  const double x = std::strtod(a.c_str(), &end_a);
+  const double y = std::strtod(b.c_str(), &end_b);
+  return end_a == a.c_str() + a.size() && end_b == b.c_str() + b.size() && x == y;
+}
+}  // namespace
+
+Status SwitchNode::tick() {
+  if (static_cast<int>(children_.size()) != cases_ + 1) {
+    throw std::logic_error("Switch" + std::to_string(cases_) + " '" + path() + "' needs " +
+                           std::to_string(cases_ + 1) + " children");
+  }
+  int match = cases_;
+  if (auto variable = get_input<std::string>(std::size_t{0})) {
+    for (int i = 0; i < cases_; ++i) {
+      auto value = get_input<std::string>(static_cast<std::size_t>(i + 1));
+      if (value && switch_equal(*variable, *value)) {
+        match = i;
+        break;
+      }
+    }
+  }
+  if (running_ != -1 && running_ != match) halt_child(static_cast<std::size_t>(running_));
+  set_status(Status::Running);
+  const Status s = children_[static_cast<std::size_t>(match)]->execute_tick();
+  if (s == Status::Running) {
+    running_ = match;
+  } else {
+    reset_children();
+    running_ = -1;
+  }
+  return s;
+}
+
+void SwitchNode::halt() {
+  running_ = -1;
+  ControlNode::halt();
+}
+
+}  // namespace linecrew::bt

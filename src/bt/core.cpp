@@ -1,0 +1,294 @@
+// Statuses, conversions, blackboard, TreeNode, observers, errors.
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "linecrew/bt/blackboard.hpp"
+#include "linecrew/bt/load_error.hpp"
+#include "linecrew/bt/node.hpp"
+#include "linecrew/bt/observer.hpp"
+#include "linecrew/bt/ports.hpp"
+#include "linecrew/bt/status.hpp"
+#include "linecrew/bt/tree_spec.hpp"
+
+namespace linecrew::bt {
+
+std::string_view to_string(Status status) noexcept {
+  switch (status) {
+    case Status::Idle:
+      return "IDLE";
+    case Status::Running:
+      return "RUNNING";
+    case Status::Success:
+      return "SUCCESS";
+    case Status::Failure:
+      return "FAILURE";
+    case Status::Skipped:
+      return "SKIPPED";
+  }
+  return "?";
+}
+
+std::optional<Status> status_from_string(std::string_view text) noexcept {
+  for (Status s :
+       {Status::Idle, Status::Running, Status::Success, Status::Failure, Status::Skipped}) {
+    if (to_string(s) == text) return s;
+  }
+  return std::nullopt;
+}
+
+std::string_view to_string(NodeKind kind) noexcept {
+  switch (kind) {
+    case NodeKind::Action:
+      return "Action";
+    case NodeKind::Condition:
+      return "Condition";
+    case NodeKind::Control:
+      return "Control";
+    case NodeKind::Decorator:
+      return "Decorator";
+    case NodeKind::SubTree:
+      return "SubTree";
+  }
+  return "?";
+}
+
+// ---------------------------------------------------------------------------------------------
+namespace {
+std::string_view trim(std::string_view s) {
+  while (!s.empty() &&
+         (s.front() == ' ' || s.front() == '\t' || s.front() == '\n' || s.front() == '\r'))
+    s.remove_prefix(1);
+  while (!s.empty() &&
+         (s.back() == ' ' || s.back() == '\t' || s.back() == '\n' || s.back() == '\r'))
+    s.remove_suffix(1);
+  return s;
+}
+
+template <class T>
+T parse_integer(std::string_view text) {
+  const std::string_view t = trim(text);
+  T value{};
+  const char* begin = t.data();
+  const char* end = t.data() + t.size();
+  if (!t.empty() && t.front() == '+') ++begin;
+  auto [ptr, ec] = std::from_chars(begin, end, value);
+  if (t.empty() || ec != std::errc() || ptr != end) {
+    throw std::invalid_argument("not an integer: '" + std::string(text) + "'");
+  }
+  return value;
+}
+
+double parse_double(std::string_view text) {
+  const std::string t(trim(text));
+  if (t.empty()) throw std::invalid_argument("not a number: ''");
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(t.c_str(), &end);
+  if (end != t.c_str() + t.size() || errno == ERANGE) {
+    throw std::invalid_argument("not a number: '" + std::string(text) + "'");
+  }
+  return value;
+}
+}  // namespace
+
+int Convert<int>::from_string(std::string_view text) {
+  return parse_integer<int>(text);
+}
+long Convert<long>::from_string(std::string_view text) {
+  return parse_integer<long>(text);
+}
+long long Convert<long long>::from_string(std::string_view text) {
+  return parse_integer<long long>(text);
+}
+unsigned Convert<unsigned>::from_string(std::string_view text) {
+  return parse_integer<unsigned>(text);
+}
+unsigned long Convert<unsigned long>::from_string(std::string_view text) {
+  return parse_integer<unsigned long>(text);
+}
+double Convert<double>::from_string(std::string_view text) {
+  return parse_double(text);
+}
+float Convert<float>::from_string(std::string_view text) {
+  return static_cast<float>(parse_double(text));
+}
+bool Convert<bool>::from_string(std::string_view text) {
+  const std::string_view t = trim(text);
+  if (t == "true" || t == "True" || t == "TRUE" || t == "1") return true;
+  if (t == "false" || t == "False" || t == "FALSE" || t == "0") return false;
+  throw std::invalid_argument("not a boolean: '" + std::string(text) + "'");
+}
+
+// ---------------------------------------------------------------------------------------------
+namespace detail {
+std::optional<std::string> any_to_string(const std::any& v) {
+  if (const auto* s = std::any_cast<std::string>(&v)) return *s;
+  if (const auto* b = std::any_cast<bool>(&v)) return *b ? "true" : "false";
+  if (const auto* i = std::any_cast<int>(&v)) return std::to_string(*i);
+  if (const auto* l = std::any_cast<long>(&v)) return std::to_string(*l);
+  if (const auto* ll = std::any_cast<long long>(&v)) return std::to_string(*ll);
+  if (const auto* u = std::any_cast<unsigned>(&v)) return std::to_string(*u);
+  if (const auto* ul = std::any_cast<unsigned long>(&v)) return std::to_string(*ul);
+  if (const auto* d = std::any_cast<double>(&v)) {
+    std::ostringstream out;
+    out.precision(17);
+    out << *d;
+    return out.str();
+  }
+  if (const auto* f = std::any_cast<float>(&v)) {
+    std::ostringstream out;
+    out << *f;
+    return out.str();
+  }
+  return std::nullopt;
+}
+
+std::optional<double> any_to_double(const std::any& v) {
+  if (const auto* b = std::any_cast<bool>(&v)) return *b ? 1.0 : 0.0;
+  if (const auto* i = std::any_cast<int>(&v)) return *i;
+  if (const auto* l = std::any_cast<long>(&v)) return static_cast<double>(*l);
+  if (const auto* ll = std::any_cast<long long>(&v)) return static_cast<double>(*ll);
+  if (const auto* u = std::any_cast<unsigned>(&v)) return *u;
+  if (const auto* ul = std::any_cast<unsigned long>(&v)) return static_cast<double>(*ul);
+  if (const auto* d = std::any_cast<double>(&v)) return *d;
+  if (const auto* f = std::any_cast<float>(&v)) return *f;
+  return std::nullopt;
+}
+}  // namespace detail
+
+// ---------------------------------------------------------------------------------------------
+Blackboard::Ptr Blackboard::create(Ptr parent) {
+  return Ptr(new Blackboard(std::move(parent)));
+}
+
+Blackboard& Blackboard::root() noexcept {
+  Blackboard* b = this;
+  while (b->parent_) b = b->parent_.get();
+  return *b;
+}
+
+void Blackboard::add_remap(std::string_view key, std::string_view parent_key) {
+  if (!parent_) throw std::logic_error("Blackboard::add_remap on a root blackboard");
+  entries_.insert_or_assign(std::string(key), parent_->get_or_create_entry(parent_key));
+}
+
+std::shared_ptr<Blackboard::Entry> Blackboard::find_entry(std::string_view key) const {
+  if (!key.empty() && key.front() == '@') {
+    const Blackboard* b = this;
+    while (b->parent_) b = b->parent_.get();
+    if (b != this) return b->find_entry(key.substr(1));
+    key.remove_prefix(1);
+  }
+  if (auto it = entries_.find(key); it != entries_.end()) return it->second;
+  if (auto_remap_ && parent_) return parent_->find_entry(key);
+  return nullptr;
+}
+
+std::shared_ptr<Blackboard::Entry> Blackboard::get_or_create_entry(std::string_view key) {
+  if (!key.empty() && key.front() == '@') {
+    Blackboard& r = root();
+    if (&r != this) return r.get_or_create_entry(key.substr(1));
+    key.remove_prefix(1);
+  }
+  if (auto it = entries_.find(key); it != entries_.end()) return it->second;
+  std::shared_ptr<Entry> entry =
+      auto_remap_ && parent_ ? parent_->get_or_create_entry(key) : std::make_shared<Entry>();
+  entries_.emplace(std::string(key), entry);
+  return entry;
+}
+
+bool Blackboard::contains(std::string_view key) const {
+  auto entry = find_entry(key);
+  return entry && entry->value.has_value();
+}
+
+std::vector<std::string> Blackboard::keys() const {
+  std::vector<std::string> out;
+  out.reserve(entries_.size());
+  for (const auto& [k, v] : entries_) out.push_back(k);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+TreeNode::TreeNode(NodeConfig config)
+    : name_(std::move(config.name)),
+      type_id_(std::move(config.type_id)),
+      blackboard_(std::move(config.blackboard)),
+      ports_(std::move(config.ports)),
+      line_(config.line) {
+  if (name_.empty()) name_ = type_id_;
+}
+
+TreeNode::~TreeNode() = default;
+
+const PortBinding* TreeNode::port(std::string_view port_name) const noexcept {
+  for (const PortBinding& b : ports_) {
+    if (b.name == port_name) return &b;
+  }
+  return nullptr;
+}
+
+void TreeNode::notify(Status next) noexcept {
+  ctx_->observer->on_status_change(StatusChange{ctx_->tick, this, path_, name_, status_, next});
+}
+
+void TreeNode::throw_idle_returned() const {
+  throw std::logic_error("node '" + path_ + "' (" + type_id_ + ") returned IDLE from tick()");
+}
+
+void TreeNode::throw_missing_input(std::string_view port_name) const {
+  throw std::runtime_error("node '" + path_ + "' (" + type_id_ + "): input port '" +
+                           std::string(port_name) + "' has no usable value");
+}
+
+// ---------------------------------------------------------------------------------------------
+void RecordingObserver::on_status_change(const StatusChange& c) {
+  events_.push_back(Event{c.tick, std::string(c.path), std::string(c.name), c.from, c.to});
+}
+
+std::vector<std::string> RecordingObserver::lines() const {
+  std::vector<std::string> out;
+  out.reserve(events_.size());
+  for (const Event& e : events_) {
+    out.push_back(std::to_string(e.tick) + " " + e.path + " " + std::string(to_string(e.from)) +
+                  "->" + std::string(to_string(e.to)));
+  }
+  return out;
+}
+
+void JsonLinesObserver::on_status_change(const StatusChange& c) {
+  nlohmann::ordered_json j;
+  j["tick"] = c.tick;
+  j["uid"] = c.node != nullptr ? c.node->uid() : 0U;
+  j["path"] = std::string(c.path);
+  j["name"] = std::string(c.name);
+  j["from"] = std::string(to_string(c.from));
+  j["to"] = std::string(to_string(c.to));
+  *out_ << j.dump() << '\n';
+}
+
+// ---------------------------------------------------------------------------------------------
+LoadError::LoadError(std::string source, int line, std::string element, const std::string& message)
+    : std::runtime_error(source + ":" + std::to_string(line) + ": " +
+                         (element.empty() ? std::string() : "<" + element + ">: ") + message),
+      source_(std::move(source)),
+      line_(line),
+      element_(std::move(element)) {}
+
+std::optional<std::string_view> NodeSpec::attribute(std::string_view key) const {
+  for (const auto& [k, v] : attributes) {
+    if (k == key) return std::string_view(v);
+  }
+  return std::nullopt;
+}
+
+}  // namespace linecrew::bt

@@ -1,0 +1,100 @@
+// Tree: ownership, paths, ticking.
+#include "linecrew/bt/tree.hpp"
+
+#include <map>
+#include <stdexcept>
+
+#include "linecrew/bt/observer.hpp"
+
+namespace linecrew::bt {
+
+Tree::Tree() : ctx_(std::make_unique<TreeContext>()) {}
+
+void Tree::assign_paths(TreeNode& node) {
+  // Node paths are unique: a name shared by several siblings gets "#<index>".
+  const auto kids = node.children();
+  std::map<std::string_view, int> counts;
+  for (TreeNode* c : kids) ++counts[c->name()];
+  for (std::size_t i = 0; i < kids.size(); ++i) {
+    TreeNode& child = *kids[i];
+    // (appends instead of operator+: GCC 12 emits a false -Wrestrict for the latter)
+    child.path_.assign(node.path_);
+    child.path_.push_back('/');
+    child.path_.append(child.name());
+    if (counts[child.name()] > 1) {
+      child.path_.push_back('#');
+      child.path_.append(std::to_string(i));
+    }
+    assign_paths(child);
+  }
+}
+
+Tree::Tree(std::string id, std::vector<std::unique_ptr<TreeNode>> nodes,
+           std::vector<Blackboard::Ptr> blackboards)
+    : id_(std::move(id)),
+      ctx_(std::make_unique<TreeContext>()),
+      nodes_(std::move(nodes)),
+      blackboards_(std::move(blackboards)) {
+  std::uint32_t uid = 0;
+  for (auto& node : nodes_) {
+    node->ctx_ = ctx_.get();
+    node->uid_ = uid++;
+  }
+  if (!nodes_.empty()) {
+    TreeNode& root = *nodes_.front();
+    root.path_.assign(id_);
+    root.path_.push_back('/');
+    root.path_.append(root.name());
+    assign_paths(*nodes_.front());
+  }
+}
+
+Tree::Tree(Tree&&) noexcept = default;
+Tree& Tree::operator=(Tree&&) noexcept = default;
+Tree::~Tree() = default;
+
+Status Tree::tick_once() {
+  if (nodes_.empty()) throw std::logic_error("Tree::tick_once on an empty tree");
+  ++ctx_->tick;
+  return nodes_.front()->execute_tick();
+}
+
+Status Tree::tick_while_running(std::uint64_t max_ticks) {
+  Status s = root_status();
+  for (std::uint64_t i = 0; i < max_ticks; ++i) {
+    s = tick_once();
+    if (s != Status::Running) break;
+  }
+  return s;
+}
+
+void Tree::halt() {
+  if (!nodes_.empty()) nodes_.front()->halt_node();
+}
+
+Status Tree::root_status() const noexcept {
+  return nodes_.empty() ? Status::Idle : nodes_.front()->status();
+}
+
+Blackboard::Ptr Tree::root_blackboard() const noexcept {
+  return blackboards_.empty() ? nullptr : blackboards_.front();
+}
+
+TreeNode* Tree::find(std::string_view path) const noexcept {
+  for (const auto& n : nodes_) {
+    if (n->path() == path) return n.get();
+  }
+  return nullptr;
+}
+
+void Tree::set_observer(Observer* observer) noexcept {
+  ctx_->observer = observer;
+}
+Clock& Tree::clock() noexcept {
+  return ctx_->clock;
+}
+std::uint64_t Tree::tick_count() const noexcept {
+  return ctx_->tick;
+}
+
+}  // namespace linecrew::bt
