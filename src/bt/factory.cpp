@@ -221,7 +221,8 @@ struct Instantiator {
 
   std::vector<PortBinding> resolve_ports(const NodeSpec& spec, const PortsList& ports,
                                          const Blackboard::Ptr& bb, const std::string& src) {
-    for (const auto& [key, value] : spec.attributes) {
+    for (const auto& attribute : spec.attributes) {
+      const std::string& key = attribute.first;
       if (is_ignored_attribute(key)) continue;
       if (!key.empty() && key.front() == '_') {
         fail(spec, src,
