@@ -135,7 +135,7 @@ std::string render_gantt_svg(const GanttChart& chart, const GanttStyle& style) {
     body += "<g class=\"legend\">\n";
     for (const BarKind kind : kAllKinds) {
       const std::string name(legend_name(kind));
-      const double item = 22 + detail::text_width(name, lfs) + 14;
+      const double item = 22 + 0.9 * detail::text_width(name, lfs) + 12;
       advance(item);
       const double h = 12 * std::max(0.45, height_share(kind));
       body += "<rect class=\"legend-swatch\" x=\"" + num(lx) + "\" y=\"" + num(ly + 6 - h / 2) +
@@ -146,7 +146,7 @@ std::string render_gantt_svg(const GanttChart& chart, const GanttStyle& style) {
       lx += item;
     }
     auto extra = [&](std::string_view name, const std::string& glyph) {
-      const double item = 22 + detail::text_width(name, lfs) + 14;
+      const double item = 22 + 0.9 * detail::text_width(name, lfs) + 12;
       advance(item);
       std::string g = glyph;
       // Glyphs are written relative to (0,0); place them at the cursor.

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <stdexcept>
 
@@ -258,18 +259,26 @@ std::string render_map_svg(const model::Scenario& scenario, const MapOverlay& ov
             ")\"><title>" + escape(path.uav) + "</title></polyline>\n";
   }
 
-  // Symbols and their labels.
+  // Symbols and their labels. A label that would leave the frame on the right goes to the
+  // symbol's left instead.
   const std::string label_style = "font-size=\"" + num(kFont) + "\"";
+  auto label = [&](double x, double y, double dx_right, std::string_view content,
+                   const std::string& style) {
+    if (x + dx_right + detail::text_width(content, kFont) > fx + fw - 2) {
+      return text(x - dx_right, y, content, style + " text-anchor=\"end\"");
+    }
+    return text(x + dx_right, y, content, style);
+  };
   for (const auto& t : world.towers) {
     body += tower_glyph(v.px(t.position), v.py(t.position));
     body +=
-        text(v.px(t.position) + 6, v.py(t.position) - 6, t.id, label_style + " fill=\"#555555\"");
+        label(v.px(t.position), v.py(t.position) - 6, 6, t.id, label_style + " fill=\"#555555\"");
   }
   for (const auto& w : waypoints) {
     body += waypoint_glyph(v.px(w.p), v.py(w.p));
     if (!w.label.empty()) {
-      body += text(v.px(w.p) + 6, v.py(w.p) + 12, w.label,
-                   label_style + " fill=\"" + std::string(detail::kBlue) + "\"");
+      body += label(v.px(w.p), v.py(w.p) + 13, 6, w.label,
+                    label_style + " fill=\"" + std::string(detail::kBlue) + "\"");
     }
   }
   for (const auto& vp : viewpoints) {
@@ -282,20 +291,20 @@ std::string render_map_svg(const model::Scenario& scenario, const MapOverlay& ov
   }
   for (const auto& s : world.stations) {
     body += station_glyph(v.px(s.position), v.py(s.position));
-    body += text(v.px(s.position) + 8, v.py(s.position) - 7, s.id,
-                 label_style + " font-weight=\"bold\"");
+    body += label(v.px(s.position), v.py(s.position) - 7, 8, s.id,
+                  label_style + " font-weight=\"bold\"");
   }
   for (const auto& d : world.depots) {
     body += depot_glyph(v.px(d.position), v.py(d.position));
     std::string tools;
     for (const auto& tool : d.tools) tools += (tools.empty() ? "" : ", ") + tool;
-    body += text(v.px(d.position) + 9, v.py(d.position) - 6,
-                 d.id + (tools.empty() ? "" : ": " + tools), label_style);
+    body += label(v.px(d.position), v.py(d.position) - 6, 9,
+                  d.id + (tools.empty() ? "" : ": " + tools), label_style);
   }
   for (const auto& w : world.workers) {
     body += worker_glyph(v.px(w.position), v.py(w.position));
-    body += text(v.px(w.position) + 7, v.py(w.position) + 12, w.id,
-                 label_style + " font-weight=\"bold\"");
+    body += label(v.px(w.position), v.py(w.position) + 12, 7, w.id,
+                  label_style + " font-weight=\"bold\"");
   }
   // UAVs sharing a start spot (typically their home station) get one label.
   std::vector<std::pair<model::Vec3, std::string>> starts;
@@ -314,7 +323,7 @@ std::string render_map_svg(const model::Scenario& scenario, const MapOverlay& ov
   }
 
   // Scale bar (bottom left, about a fifth of the frame) and north arrow (top right).
-  const double bar_m = detail::nice_step(dx / 5.0, 1);
+  const double bar_m = detail::nice_step(dx / 6.0, 1);
   const double bar_px = bar_m * scale;
   const double sx = fx + 12, sy = fy + fh - 14;
   body += "<g class=\"scale\">\n<rect x=\"" + num(sx - 4) + "\" y=\"" + num(sy - 16) +
@@ -335,30 +344,35 @@ std::string render_map_svg(const model::Scenario& scenario, const MapOverlay& ov
 
   // Legend under the frame.
   double lx = kMargin, ly = fy + fh + 22;
-  auto item = [&](const std::string& glyph, std::string_view name) {
+  // Glyphs are made after wrapping so each swatch sits with its name.
+  auto item = [&](const std::function<std::string(double, double)>& glyph, std::string_view name) {
     const double w = 24 + detail::text_width(name, kFont + 1) + 14;
     if (lx + w > width - kMargin && lx > kMargin) {
       lx = kMargin;
       ly += 20;
     }
-    body += glyph;
+    body += glyph(lx + 4, ly);
     body += text(lx + 14, ly + 4, name, "font-size=\"" + num(kFont + 1) + "\"");
     lx += w;
   };
   body += "<g class=\"legend\">\n";
-  item(station_glyph(lx + 4, ly), "station");
-  item(depot_glyph(lx + 4, ly), "tool depot");
-  if (!world.towers.empty()) item(tower_glyph(lx + 4, ly), "tower / wire");
-  item(worker_glyph(lx + 4, ly), "worker");
-  item(waypoint_glyph(lx + 4, ly), "inspection waypoint");
-  item(viewpoint_glyph(lx + 4, ly), "monitor viewpoint");
-  item(uav_glyph(lx + 4, ly), "UAV start");
+  item(station_glyph, "station");
+  item(depot_glyph, "tool depot");
+  if (!world.towers.empty()) item(tower_glyph, "tower / wire");
+  item(worker_glyph, "worker");
+  item(waypoint_glyph, "inspection waypoint");
+  item(viewpoint_glyph, "monitor viewpoint");
+  item(uav_glyph, "UAV start");
   for (std::size_t i = 0; i < overlay.paths.size(); ++i) {
     const std::string colour = overlay.paths[i].colour.empty() ? std::string(detail::path_colour(i))
                                                                : overlay.paths[i].colour;
-    item("<line x1=\"" + num(lx - 4) + "\" y1=\"" + num(ly) + "\" x2=\"" + num(lx + 10) +
-             "\" y2=\"" + num(ly) + "\" stroke=\"" + escape(colour) + "\" stroke-width=\"2.5\"/>\n",
-         "path " + overlay.paths[i].uav);
+    item(
+        [&](double x, double y) {
+          return "<line x1=\"" + num(x - 8) + "\" y1=\"" + num(y) + "\" x2=\"" + num(x + 6) +
+                 "\" y2=\"" + num(y) + "\" stroke=\"" + escape(colour) +
+                 "\" stroke-width=\"2.5\"/>\n";
+        },
+        "path " + overlay.paths[i].uav);
   }
   body += "</g>\n";
   const double height = ly + 20 + kMargin / 2;

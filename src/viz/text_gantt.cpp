@@ -61,7 +61,7 @@ std::string render_gantt_text(const GanttChart& chart, int width) {
     label_width = std::max(label_width, row.uav.size() + 1 + row.type.size());
   }
   label_width = std::min<std::size_t>(label_width, 28);
-  const int cells = std::max(10, width - static_cast<int>(label_width) - 3);
+  const int cells = std::max(10, width - static_cast<int>(label_width) - 4);
   const double t0 = chart.t0;
   const double t1 = chart.t1 > chart.t0 ? chart.t1 : chart.t0 + 1.0;
   const double dt = (t1 - t0) / cells;
@@ -74,7 +74,7 @@ std::string render_gantt_text(const GanttChart& chart, int width) {
   const double step = detail::time_step(t1 - t0, std::max(2, cells / 12));
   const bool clock = t1 - t0 > 600.0;
   std::string marks(static_cast<std::size_t>(cells), ' ');
-  std::string labels(static_cast<std::size_t>(cells) + 12, ' ');
+  std::string labels(static_cast<std::size_t>(cells) + 2, ' ');
   std::size_t free_from = 0;
   for (double k = std::ceil(t0 / step - 1e-9); k * step <= t1 + 1e-9 * step; k += 1.0) {
     const double t = k * step;
