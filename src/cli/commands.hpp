@@ -10,5 +10,9 @@ namespace linecrew::cli {
 enum ExitCode : int { kOk = 0, kInfeasible = 1, kBadInput = 2 };
 
 void add_validate_command(CLI::App& app, int& exit_code);
+/// `linecrew gantt SCENARIO PLAN [-o FILE] [--text]`: SVG or text Gantt chart of a plan.
+void add_gantt_command(CLI::App& app, int& exit_code);
+/// `linecrew map SCENARIO [--plan PLAN] [-o FILE.svg]`: top-down SVG map.
+void add_map_command(CLI::App& app, int& exit_code);
 
 }  // namespace linecrew::cli

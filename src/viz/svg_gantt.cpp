@@ -288,7 +288,7 @@ std::string render_gantt_svg(const GanttChart& chart, const GanttStyle& style) {
         first = false;
         body += num(L.x(tc)) + "," + num(sy(c));
       }
-      body += "\" fill=\"none\" stroke=\"#333333\" stroke-width=\"1\"/>\n</g>\n";
+      body += "\" fill=\"none\" stroke=\"#333333\" stroke-width=\"1.2\"/>\n</g>\n";
     }
     body += "</g>\n";
   }

@@ -14,7 +14,7 @@ struct GanttStyle {
   double label_width = 150.0;  ///< left column with UAV id and type
   double row_height = 26.0;    ///< height of a row's bars
   double row_gap = 10.0;       ///< space between rows
-  double spark_height = 14.0;  ///< charge sparkline under a row (when the row has a curve)
+  double spark_height = 18.0;  ///< charge sparkline under a row (when the row has a curve)
   double font_size = 12.0;
   bool legend = true;
   bool charge = true;  ///< draw charge sparklines when rows have them

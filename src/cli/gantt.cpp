@@ -1,0 +1,94 @@
+// `linecrew gantt SCENARIO PLAN_OR_TRACE [-o FILE.svg] [--text] [--width N]`: draw a plan as
+// a Gantt chart (SVG, or ASCII for terminals). A plan needs its scenario to derive times.
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "linecrew/io/json.hpp"
+#include "linecrew/viz/gantt.hpp"
+#include "linecrew/viz/svg_gantt.hpp"
+#include "linecrew/viz/text_gantt.hpp"
+
+namespace linecrew::cli {
+namespace {
+
+struct GanttOptions {
+  std::string scenario;
+  std::string input;
+  std::string output;
+  bool text = false;
+  int width = 100;
+};
+
+/// A simulator trace is JSON lines whose first line is an object with a "type" field; a plan
+/// is one JSON document without one. Only the first line is read.
+bool looks_like_trace(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string first;
+  while (std::getline(in, first) && first.find_first_not_of(" \t\r") == std::string::npos) {
+  }
+  const auto json = nlohmann::json::parse(first, nullptr, /*allow_exceptions=*/false);
+  return json.is_object() && json.contains("type");
+}
+
+bool write_text(const std::string& path, const std::string& content) {
+  if (path.empty() || path == "-") {
+    std::cout << content;
+    return static_cast<bool>(std::cout);
+  }
+  std::ofstream out(path, std::ios::binary);
+  out << content;
+  return static_cast<bool>(out);
+}
+
+int run_gantt(const GanttOptions& o) {
+  if (looks_like_trace(o.input)) {
+    std::cerr << "error: " << o.input << ": traces not supported yet (only plans)\n";
+    return kBadInput;
+  }
+  model::Problem problem;
+  model::Plan plan;
+  try {
+    problem = model::make_problem(io::load_scenario(o.scenario));
+  } catch (const io::InputError& e) {
+    std::cerr << "error: " << o.scenario << ": " << e.what() << '\n';
+    return kBadInput;
+  }
+  try {
+    plan = io::load_plan(o.input);
+  } catch (const io::InputError& e) {
+    std::cerr << "error: " << o.input << ": " << e.what() << '\n';
+    return kBadInput;
+  }
+  const viz::GanttChart chart = viz::gantt_from_plan(problem, plan);
+  const std::string content =
+      o.text ? viz::render_gantt_text(chart, o.width) : viz::render_gantt_svg(chart);
+  if (!write_text(o.output, content)) {
+    std::cerr << "error: " << o.output << ": cannot write\n";
+    return kBadInput;
+  }
+  return kOk;
+}
+
+}  // namespace
+
+void add_gantt_command(CLI::App& app, int& exit_code) {
+  // Options live as long as the app: the callback runs after parsing, from app.parse().
+  auto options = std::make_shared<GanttOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "gantt", "draw a plan as a Gantt chart: SVG (default) or plain text (--text)");
+  cmd->add_option("scenario", options->scenario, "scenario JSON file")->required();
+  cmd->add_option("plan", options->input, "plan JSON file (simulator traces: not yet)")->required();
+  cmd->add_option("-o,--output", options->output, "output file (default: standard output)");
+  cmd->add_flag("--text", options->text, "plain-text Gantt for terminals instead of SVG");
+  cmd->add_option("--width", options->width, "columns of the text Gantt")
+      ->check(CLI::Range(40, 1000))
+      ->capture_default_str();
+  cmd->callback([options, &exit_code] { exit_code = run_gantt(*options); });
+}
+
+}  // namespace linecrew::cli

@@ -1,0 +1,69 @@
+// `linecrew map SCENARIO [--plan PLAN] [-o FILE.svg]`: a top-down SVG map of the site, with
+// each UAV's path when a plan is given.
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "commands.hpp"
+#include "linecrew/io/json.hpp"
+#include "linecrew/viz/svg_map.hpp"
+
+namespace linecrew::cli {
+namespace {
+
+struct MapOptions {
+  std::string scenario;
+  std::string plan;
+  std::string output;
+  double width = 900.0;
+};
+
+int run_map(const MapOptions& o) {
+  model::Problem problem;
+  try {
+    problem = model::make_problem(io::load_scenario(o.scenario));
+  } catch (const io::InputError& e) {
+    std::cerr << "error: " << o.scenario << ": " << e.what() << '\n';
+    return kBadInput;
+  }
+  viz::MapOverlay overlay;
+  if (!o.plan.empty()) {
+    try {
+      overlay = viz::paths_from_plan(problem, io::load_plan(o.plan));
+    } catch (const io::InputError& e) {
+      std::cerr << "error: " << o.plan << ": " << e.what() << '\n';
+      return kBadInput;
+    }
+  }
+  overlay.width = o.width;
+  const std::string svg = viz::render_map_svg(problem.scenario, overlay);
+  if (o.output.empty() || o.output == "-") {
+    std::cout << svg;
+    return std::cout ? int{kOk} : int{kBadInput};
+  }
+  std::ofstream out(o.output, std::ios::binary);
+  out << svg;
+  if (!out) {
+    std::cerr << "error: " << o.output << ": cannot write\n";
+    return kBadInput;
+  }
+  return kOk;
+}
+
+}  // namespace
+
+void add_map_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<MapOptions>();
+  CLI::App* cmd =
+      app.add_subcommand("map", "draw a top-down SVG map of a scenario (and a plan's paths)");
+  cmd->add_option("scenario", options->scenario, "scenario JSON file")->required();
+  cmd->add_option("--plan", options->plan, "plan JSON file whose UAV paths to draw");
+  cmd->add_option("-o,--output", options->output, "output SVG file (default: standard output)");
+  cmd->add_option("--width", options->width, "picture width in pixels")
+      ->check(CLI::Range(300.0, 10000.0))
+      ->capture_default_str();
+  cmd->callback([options, &exit_code] { exit_code = run_map(*options); });
+}
+
+}  // namespace linecrew::cli
