@@ -1,5 +1,5 @@
-// `linecrew gantt SCENARIO PLAN_OR_TRACE [-o FILE.svg] [--text] [--width N]`: draw a plan as
-// a Gantt chart (SVG, or ASCII for terminals). A plan needs its scenario to derive times.
+// `linecrew gantt SCENARIO PLAN_OR_TRACE [-o FILE.svg] [--text] [--width N] [--state STATE]`: draw
+// a plan as a Gantt chart (SVG, or ASCII for terminals). A plan needs its scenario to derive times.
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "linecrew/io/json.hpp"
+#include "common.hpp"
 #include "linecrew/viz/gantt.hpp"
 #include "linecrew/viz/svg_gantt.hpp"
 #include "linecrew/viz/text_gantt.hpp"
@@ -19,6 +19,7 @@ namespace {
 struct GanttOptions {
   std::string scenario;
   std::string input;
+  std::string state;
   std::string output;
   bool text = false;
   int width = 100;
@@ -50,28 +51,18 @@ int run_gantt(const GanttOptions& o) {
     std::cerr << "error: " << o.input << ": traces not supported yet (only plans)\n";
     return kBadInput;
   }
-  model::Problem problem;
-  model::Plan plan;
-  try {
-    problem = model::make_problem(io::load_scenario(o.scenario));
-  } catch (const io::InputError& e) {
-    std::cerr << "error: " << o.scenario << ": " << e.what() << '\n';
-    return kBadInput;
-  }
-  try {
-    plan = io::load_plan(o.input);
-  } catch (const io::InputError& e) {
-    std::cerr << "error: " << o.input << ": " << e.what() << '\n';
-    return kBadInput;
-  }
-  const viz::GanttChart chart = viz::gantt_from_plan(problem, plan);
-  const std::string content =
-      o.text ? viz::render_gantt_text(chart, o.width) : viz::render_gantt_svg(chart);
-  if (!write_text(o.output, content)) {
-    std::cerr << "error: " << o.output << ": cannot write\n";
-    return kBadInput;
-  }
-  return kOk;
+  return run_reporting_input_errors(std::cerr, [&] {
+    const model::Problem problem = load_problem(o.scenario, o.state);
+    const model::Plan plan = read_plan_file(o.input);
+    const viz::GanttChart chart = viz::gantt_from_plan(problem, plan);
+    const std::string content =
+        o.text ? viz::render_gantt_text(chart, o.width) : viz::render_gantt_svg(chart);
+    if (!write_text(o.output, content)) {
+      std::cerr << "error: " << o.output << ": cannot write\n";
+      return int{kBadInput};
+    }
+    return int{kOk};
+  });
 }
 
 }  // namespace
@@ -83,6 +74,8 @@ void add_gantt_command(CLI::App& app, int& exit_code) {
       "gantt", "draw a plan as a Gantt chart: SVG (default) or plain text (--text)");
   cmd->add_option("scenario", options->scenario, "scenario JSON file")->required();
   cmd->add_option("plan", options->input, "plan JSON file (simulator traces: not yet)")->required();
+  cmd->add_option("--state", options->state,
+                  "fleet state JSON file replacing the scenario's initial state");
   cmd->add_option("-o,--output", options->output, "output file (default: standard output)");
   cmd->add_flag("--text", options->text, "plain-text Gantt for terminals instead of SVG");
   cmd->add_option("--width", options->width, "columns of the text Gantt")

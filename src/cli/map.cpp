@@ -6,7 +6,7 @@
 #include <string>
 
 #include "commands.hpp"
-#include "linecrew/io/json.hpp"
+#include "common.hpp"
 #include "linecrew/viz/svg_map.hpp"
 
 namespace linecrew::cli {
@@ -20,35 +20,24 @@ struct MapOptions {
 };
 
 int run_map(const MapOptions& o) {
-  model::Problem problem;
-  try {
-    problem = model::make_problem(io::load_scenario(o.scenario));
-  } catch (const io::InputError& e) {
-    std::cerr << "error: " << o.scenario << ": " << e.what() << '\n';
-    return kBadInput;
-  }
-  viz::MapOverlay overlay;
-  if (!o.plan.empty()) {
-    try {
-      overlay = viz::paths_from_plan(problem, io::load_plan(o.plan));
-    } catch (const io::InputError& e) {
-      std::cerr << "error: " << o.plan << ": " << e.what() << '\n';
-      return kBadInput;
+  return run_reporting_input_errors(std::cerr, [&] {
+    const model::Problem problem = load_problem(o.scenario, "");
+    viz::MapOverlay overlay;
+    if (!o.plan.empty()) overlay = viz::paths_from_plan(problem, read_plan_file(o.plan));
+    overlay.width = o.width;
+    const std::string svg = viz::render_map_svg(problem.scenario, overlay);
+    if (o.output.empty() || o.output == "-") {
+      std::cout << svg;
+      return std::cout ? int{kOk} : int{kBadInput};
     }
-  }
-  overlay.width = o.width;
-  const std::string svg = viz::render_map_svg(problem.scenario, overlay);
-  if (o.output.empty() || o.output == "-") {
-    std::cout << svg;
-    return std::cout ? int{kOk} : int{kBadInput};
-  }
-  std::ofstream out(o.output, std::ios::binary);
-  out << svg;
-  if (!out) {
-    std::cerr << "error: " << o.output << ": cannot write\n";
-    return kBadInput;
-  }
-  return kOk;
+    std::ofstream out(o.output, std::ios::binary);
+    out << svg;
+    if (!out) {
+      std::cerr << "error: " << o.output << ": cannot write\n";
+      return int{kBadInput};
+    }
+    return int{kOk};
+  });
 }
 
 }  // namespace
