@@ -1,0 +1,64 @@
+// Replanning from the actual fleet state, and the incremental repair path.
+#include "linecrew/planner/replanning.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include "greedy_engine.hpp"
+#include "linecrew/check/objective.hpp"
+#include "linecrew/check/validator.hpp"
+#include "linecrew/planner/greedy_planner.hpp"
+
+namespace linecrew::planner {
+
+PlanResult replan(const model::Problem& problem_at_now, const PlannerOptions& options) {
+  GreedyPlanner planner;
+  return planner.plan(problem_at_now, options);
+}
+
+PlanResult repair(const model::Problem& new_problem, const model::Plan& previous_plan, const RepairEvent& event,
+                  const PlannerOptions& options) {
+  PlannerOptions opts = options;
+  opts.plan_version = std::max(options.plan_version, previous_plan.version + 1);
+  const double t0 = opts.clock ? opts.clock() : 0.0;
+
+  // What the event invalidates: every piece of a task the lost UAV had a share in (its
+  // partners' pieces of a crew or relay block cannot stand alone).
+  std::set<std::string> drop;
+  if (const auto* lost = std::get_if<UavLost>(&event)) {
+    if (const model::UavPlan* p = previous_plan.find(lost->uav)) {
+      for (const auto& s : p->steps) {
+        if (s.kind == model::StepKind::execute) drop.insert(s.task);
+      }
+    }
+  }
+  std::set<std::string> known_unassignable;
+  for (const auto& u : previous_plan.unassignable) known_unassignable.insert(u.task);
+
+  detail::Engine engine(new_problem, opts);
+  bool ok = engine.load(previous_plan, drop);
+  if (ok) {
+    engine.plan_queue();
+    model::Plan plan = engine.build_plan();
+    // Repair fails when it leaves out a task the previous plan had placed (a full replan
+    // might place it).
+    for (const auto& u : plan.unassignable) ok = ok && known_unassignable.count(u.task) > 0;
+    if (ok && check::is_feasible(new_problem, plan, opts.battery_model())) {
+      PlanResult result;
+      result.plan = std::move(plan);
+      result.stats.status = PlanStatus::heuristic;
+      result.stats.nodes = engine.nodes;
+      result.stats.repaired = true;
+      const auto weights = opts.weights.value_or(new_problem.scenario.weights);
+      result.stats.objective = check::evaluate(new_problem, result.plan, weights, opts.battery_model()).total;
+      result.stats.elapsed_seconds = opts.clock ? opts.clock() - t0 : 0.0;
+      return result;
+    }
+  }
+  PlanResult result = replan(new_problem, opts);
+  result.stats.repaired = false;
+  result.stats.elapsed_seconds = opts.clock ? opts.clock() - t0 : 0.0;
+  return result;
+}
+
+}  // namespace linecrew::planner
