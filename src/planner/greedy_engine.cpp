@@ -427,20 +427,32 @@ void Engine::eval_single(int t, int ui, Candidate& best, bool allow_middle) {
     const double lb = type_cost + completion_cost(info, lb_end) + weights_.makespan * std::max(0.0, lb_end - makespan_);
     if (lb >= best.cost) break;
     const double j3 = (p == 0 && n > 0 && u.current_priority > 0.0) ? weights_.interruption * u.current_priority : 0.0;
-    for (int option = 0; option < 2; ++option) {
+    // Options (bits): 1 = recharge first; 2 = (tool tasks) recharge after fetching the tool.
+    // The plain option wins when feasible; otherwise the cheapest of the others.
+    const int options = info.tool >= 0 && c.tool != info.tool ? 4 : 2;
+    bool found = false;
+    for (int option = 0; option < options && !found; ++option) {
       ++nodes;
       ins.clear();
-      if (option == 1) {
-        if (c.charge >= u.uav->battery.capacity - kEps && !c.emergency) break;
+      if (option & 1) {
+        if (c.charge >= u.uav->battery.capacity - kEps && !c.emergency) continue;
         Item rc;
         rc.kind = StepKind::recharge;
         rc.station = best_station(c.pos, task.slot_position(0));
-        if (rc.station < 0) break;
+        if (rc.station < 0) continue;
         ins.push_back(rc);
       } else if (c.emergency) {
         continue;
       }
       if (info.tool >= 0 && !tool_prefix(u, c.tool, info.tool, ins)) break;
+      if (option & 2) {
+        Item rc;
+        rc.kind = StepKind::recharge;
+        const int depot = tool_depot_[static_cast<std::size_t>(info.tool)];
+        rc.station = best_station(depot_pos_[static_cast<std::size_t>(depot)], task.slot_position(0));
+        if (rc.station < 0) break;
+        ins.push_back(rc);
+      }
       ins.push_back(ex);
       Cursor w = c;
       bool ok = true;
@@ -464,7 +476,7 @@ void Engine::eval_single(int t, int ui, Candidate& best, bool allow_middle) {
         best.pos = p;
         best.items = ins;
       }
-      break;
+      found = option == 0;
     }
   }
 }
@@ -651,9 +663,12 @@ bool Engine::plan_block(int t, int slots, bool continuation) {
   };
 
   // Builds the block with one member-selection strategy; returns its estimated cost (inf: failed).
-  auto build = [&](int strategy) -> double {
+  double lateness = kInf;  // how much later the block must start for a relay to make it
+  auto build = [&](int strategy, double delay) -> double {
+    lateness = kInf;
     std::vector<int> member(static_cast<std::size_t>(slots), -1);
-    double start = std::max(now_, task.arrival_time);
+    const bool charged = strategy != 0;
+    double start = std::max(now_, task.arrival_time) + delay;
     double extra_dist = 0.0;
     if (continuation) {
       start = now_;
@@ -674,11 +689,13 @@ bool Engine::plan_block(int t, int slots, bool continuation) {
         if (!capable(u, info)) continue;
         ++nodes;
         double dist = 0.0;
-        const double a = earliest_arrival(u, info, 0, strategy == 1, &dist);
+        const double a = earliest_arrival(u, info, 0, charged, &dist);
         if (!std::isfinite(a)) continue;
-        const double score = (weights_.makespan + weights_.weighted_completion * task.priority) * a +
-                             weights_.type_cost * check::fragment_type_cost(problem_, *u.uav, task, task.duration) +
-                             weights_.travel_distance * dist;
+        double score = (weights_.makespan + weights_.weighted_completion * task.priority) * a +
+                       weights_.type_cost * check::fragment_type_cost(problem_, *u.uav, task, task.duration) +
+                       weights_.travel_distance * dist;
+        // Strategy 2: longest endurance first, so weaker UAVs are left to relay.
+        if (strategy == 2) score = -piece_capacity(u, info, 0, u.uav->battery.capacity) * u.uav->speed;
         ranked.emplace_back(score, static_cast<int>(ui), a);
       }
       if (static_cast<int>(ranked.size()) < slots) return kInf;
@@ -686,7 +703,7 @@ bool Engine::plan_block(int t, int slots, bool continuation) {
       for (int k = 0; k < slots; ++k) {
         const int ui = std::get<1>(ranked[static_cast<std::size_t>(k)]);
         member[static_cast<std::size_t>(k)] = ui;
-        const double a = earliest_arrival(uavs_[static_cast<std::size_t>(ui)], info, k, strategy == 1, nullptr);
+        const double a = earliest_arrival(uavs_[static_cast<std::size_t>(ui)], info, k, charged, nullptr);
         if (!std::isfinite(a)) return kInf;
         start = std::max(start, a);
       }
@@ -775,7 +792,14 @@ bool Engine::plan_block(int t, int slots, bool continuation) {
           best_app = std::move(app);
         }
       }
-      if (best < 0) return kInf;
+      if (best < 0) {
+        for (std::size_t ui = 0; ui < uavs_.size(); ++ui) {
+          if (static_cast<int>(ui) == leaving || !capable(uavs_[ui], info)) continue;
+          const double a = earliest_arrival(uavs_[ui], info, k, true, nullptr);
+          if (std::isfinite(a) && a > at) lateness = std::min(lateness, a - at);
+        }
+        return kInf;
+      }
       // The relieved member leaves to recharge at the station nearest its viewpoint.
       UavSched& old = uavs_[static_cast<std::size_t>(leaving)];
       int station = -1;
@@ -805,19 +829,28 @@ bool Engine::plan_block(int t, int slots, bool continuation) {
            weights_.makespan * (makespan_ - saved_makespan) + shortfall;
   };
 
-  const int strategies = continuation ? 1 : 2;
+  // Strategies: 0 nearest members as they are; 1 nearest members recharged first; 2 longest
+  // endurance first. When only a late relay is missing, the block is delayed (members wait).
+  const int strategies = continuation ? 1 : 3;
   double best_cost = kInf;
   int best_strategy = -1;
+  double best_delay = 0.0;
   for (int s = 0; s < strategies; ++s) {
-    const double cost = build(s);
-    rollback();
-    if (cost < best_cost - 1e-12) {
-      best_cost = cost;
-      best_strategy = s;
+    double delay = 0.0;
+    for (int attempt = 0; attempt < 4; ++attempt) {
+      const double cost = build(s, delay);
+      rollback();
+      if (cost < best_cost - 1e-12) {
+        best_cost = cost;
+        best_strategy = s;
+        best_delay = delay;
+      }
+      if (std::isfinite(cost) || continuation || !std::isfinite(lateness)) break;
+      delay += lateness + 1e-3;
     }
   }
   if (best_strategy < 0) return false;
-  build(best_strategy);
+  build(best_strategy, best_delay);
   tasks_[static_cast<std::size_t>(t)].covered = true;
   return true;
 }
@@ -832,6 +865,7 @@ void Engine::fail(int t) {
   int capable_count = 0;
   bool tool_reachable = info.tool < 0 || tool_depot_[static_cast<std::size_t>(info.tool)] >= 0;
   bool in_range = false;
+  int whole = 0;  // capable UAVs that can do all the remaining work on one battery
   for (const auto& u : uavs_) {
     const model::UavState* s = problem_.state.find(u.uav->id);
     if (!s || !s->available || !u.uav->has_capability(task.capability)) continue;
@@ -840,9 +874,17 @@ void Engine::fail(int t) {
     // Full battery from the nearest station: go, work (all of it unless relays may cut), return.
     const double need_work = task.split == SplitPolicy::none ? task.duration - info.done : kEps;
     const double round_trip = 2.0 * home_energy(u, info.home_dist[0]);
-    if (u.uav->battery.capacity - u.uav->battery.reserve >= round_trip + battery_.work_energy(*u.uav, need_work)) {
-      in_range = true;
+    const double spare = u.uav->battery.capacity - u.uav->battery.reserve - round_trip;
+    // A tool is fetched on its own leg: station, depot, back to a station (recharge), then the task.
+    bool tool_leg = true;
+    if (info.tool >= 0 && u.initial.tool != info.tool && tool_depot_[static_cast<std::size_t>(info.tool)] >= 0) {
+      const auto depot = static_cast<std::size_t>(tool_depot_[static_cast<std::size_t>(info.tool)]);
+      tool_leg = u.uav->battery.capacity - u.uav->battery.reserve >=
+                 2.0 * home_energy(u, depot_home_[depot]) +
+                     battery_.hover_energy(*u.uav, problem_.scenario.tool_handling_time);
     }
+    if (tool_leg && spare >= battery_.work_energy(*u.uav, need_work)) in_range = true;
+    if (tool_leg && spare >= battery_.work_energy(*u.uav, task.duration - info.done)) ++whole;
   }
   Unplaced out{t, model::UnassignableReason::other, ""};
   if (banned.count(task.id)) {
@@ -860,6 +902,9 @@ void Engine::fail(int t) {
   } else if (!in_range) {
     out.reason = model::UnassignableReason::out_of_range;
     out.detail = "no capable UAV can reach it, work and return to a station on a full battery";
+  } else if (whole < task.crew_size && capable_count <= task.crew_size) {
+    out.reason = model::UnassignableReason::out_of_range;
+    out.detail = "longer than one battery allows and no spare capable UAV to relay";
   } else {
     out.detail = "no feasible position in any capable UAV's schedule";
   }
