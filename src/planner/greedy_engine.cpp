@@ -647,6 +647,35 @@ Engine::Approach Engine::best_approach(const UavSched& u, int task, int slot, do
       best.distance = dist;
     }
   }
+  // A UAV idle on the ground before the start gets an explicit landed wait, so its queue
+  // says "wait at the station until ..." rather than leaving it implicit. Costs nothing.
+  if (best.items.size() >= 1) {
+    const std::size_t last = best.items.size() - 1;
+    const Item* before = last > 0 ? &best.items[last - 1] : nullptr;
+    const bool landed = before ? before->landed_after : c0.landed;
+    const model::Vec3& at = before ? before->place : c0.pos;
+    const double idle_from = before ? before->end : c0.time;
+    int station = before && before->station >= 0 ? before->station : -1;
+    if (station < 0 && landed) {
+      for (std::size_t i = 0; i < stations_.size() && station < 0; ++i) {
+        if (model::distance(stations_[i], at) <= check::kTolerance) station = static_cast<int>(i);
+      }
+    }
+    const double leave = start - model::distance(at, place) / u.uav->speed;
+    if (landed && station >= 0 && (!before || before->kind != StepKind::wait) && leave - idle_from > 1.0) {
+      std::vector<Item> items(best.items.begin(), best.items.begin() + static_cast<std::ptrdiff_t>(last));
+      Item wt;
+      wt.kind = StepKind::wait;
+      wt.station = station;
+      wt.wait_end = leave;
+      items.push_back(wt);
+      items.push_back(best.items.back());
+      Cursor c = c0;
+      bool ok = true;
+      for (auto& x : items) ok = ok && advance(u, c, x);
+      if (ok) best.items = std::move(items);
+    }
+  }
   return best;
 }
 
