@@ -1,0 +1,271 @@
+// Unit tests of the greedy planner: queue, reasons, determinism, splits, replanning, repair.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "fixtures.hpp"
+#include "linecrew/check/objective.hpp"
+#include "linecrew/check/validator.hpp"
+#include "linecrew/planner/generator.hpp"
+#include "linecrew/planner/greedy_planner.hpp"
+#include "linecrew/planner/replanning.hpp"
+
+namespace linecrew::planner {
+namespace {
+
+using testing::fig3_scenario;
+using testing::make_uav;
+
+void expect_valid(const model::Problem& problem, const model::Plan& plan) {
+  for (const auto& v : check::validate(problem, plan)) ADD_FAILURE() << check::describe(v);
+}
+
+const model::Unassignable* unassignable(const model::Plan& plan, const std::string& task) {
+  for (const auto& u : plan.unassignable) {
+    if (u.task == task) return &u;
+  }
+  return nullptr;
+}
+
+model::Scenario two_uav_site() {
+  model::Scenario s;
+  s.world.stations = {{"S1", model::Vec3(0, 0, 0)}};
+  s.world.depots = {{"D1", model::Vec3(20, 0, 0), {"clamp"}}};
+  s.world.workers = {{"W1", model::Vec3(50, 0, 0)}};
+  s.uavs = {make_uav("U1", "InspectionACW", {"inspect", "monitor"}), make_uav("U2", "SafetyACW", {"monitor", "inspect"})};
+  return s;
+}
+
+TEST(GreedyPlanner, RegistryMakesGreedyOnly) {
+  ASSERT_NE(make_planner("greedy"), nullptr);
+  EXPECT_EQ(make_planner("greedy")->name(), "greedy");
+  EXPECT_EQ(make_planner("nonsense"), nullptr);
+}
+
+TEST(GreedyPlanner, HigherPriorityServedFirst) {
+  model::Scenario s = two_uav_site();
+  s.uavs.resize(1);
+  s.actions = {{"low", 1.0, 0.0, std::nullopt, model::InspectRequest{{model::Vec3(30, 0, 10)}, 5.0}},
+               {"high", 3.0, 0.0, std::nullopt, model::InspectRequest{{model::Vec3(-30, 0, 10)}, 5.0}}};
+  const model::Problem problem = model::make_problem(s);
+  PlannerOptions options;
+  options.improve = false;
+  const PlanResult r = GreedyPlanner().plan(problem, options);
+  expect_valid(problem, r.plan);
+  ASSERT_EQ(r.plan.uavs.size(), 1u);
+  const auto& steps = r.plan.uavs[0].steps;
+  ASSERT_GE(steps.size(), 2u);
+  EXPECT_EQ(steps.front().task, "high/wp0");
+}
+
+TEST(GreedyPlanner, ReasonsForUnassignableTasks) {
+  model::Scenario s = two_uav_site();
+  s.actions = {{"d", 1.0, 0.0, std::nullopt, model::DeliverRequest{"clamp", "W1", 5.0}},
+               {"far", 1.0, 0.0, std::nullopt, model::InspectRequest{{model::Vec3(5000, 0, 10)}, 5.0}},
+               {"crew", 1.0, 0.0, std::nullopt, model::MonitorRequest{"W1", 3, 5.0, 3.0, 30.0}}};
+  model::Task bare;
+  bare.id = "wrenchwork";
+  bare.action_id = "wrenchwork";
+  bare.capability = "inspect";
+  bare.duration = 5.0;
+  bare.tool = "wrench";
+  bare.position = model::Vec3(10, 10, 5);
+  s.tasks = {bare};
+  const model::Problem problem = model::make_problem(s);
+  const PlanResult r = GreedyPlanner().plan(problem, {});
+  expect_valid(problem, r.plan);
+  ASSERT_NE(unassignable(r.plan, "d/deliver"), nullptr);
+  EXPECT_EQ(unassignable(r.plan, "d/deliver")->reason, model::UnassignableReason::no_capable_uav);
+  ASSERT_NE(unassignable(r.plan, "far/wp0"), nullptr);
+  EXPECT_EQ(unassignable(r.plan, "far/wp0")->reason, model::UnassignableReason::out_of_range);
+  ASSERT_NE(unassignable(r.plan, "crew/monitor"), nullptr);
+  EXPECT_EQ(unassignable(r.plan, "crew/monitor")->reason, model::UnassignableReason::crew_unavailable);
+  ASSERT_NE(unassignable(r.plan, "wrenchwork"), nullptr);
+  EXPECT_EQ(unassignable(r.plan, "wrenchwork")->reason, model::UnassignableReason::tool_missing);
+}
+
+TEST(GreedyPlanner, DropsWrongToolAndPicksRightOne) {
+  model::Scenario s = fig3_scenario();
+  s.world.depots.push_back({"D2", model::Vec3(-20, 0, 0), {"wrench"}});
+  s.uavs[0].tool = "wrench";
+  s.actions = {s.actions[0]};
+  const model::Problem problem = model::make_problem(s);
+  const PlanResult r = GreedyPlanner().plan(problem, {});
+  expect_valid(problem, r.plan);
+  ASSERT_TRUE(r.plan.unassignable.empty());
+  const auto& steps = r.plan.find("UAV-1")->steps;
+  ASSERT_GE(steps.size(), 3u);
+  EXPECT_EQ(steps[0].kind, model::StepKind::drop_tool);
+  EXPECT_EQ(steps[0].tool, "wrench");
+  EXPECT_EQ(steps[1].kind, model::StepKind::pick_tool);
+  EXPECT_EQ(steps[1].tool, "clamp");
+}
+
+TEST(GreedyPlanner, CoalitionStartsTogether) {
+  model::Scenario s = two_uav_site();
+  s.uavs[1].start_position = model::Vec3(-40, 0, 0);  // starts airborne, farther away
+  s.actions = {{"m", 1.0, 0.0, std::nullopt, model::MonitorRequest{"W1", 2, 5.0, 3.0, 40.0}}};
+  const model::Problem problem = model::make_problem(s);
+  const PlanResult r = GreedyPlanner().plan(problem, {});
+  expect_valid(problem, r.plan);
+  ASSERT_TRUE(r.plan.unassignable.empty());
+  std::set<double> starts;
+  for (const auto& u : r.plan.uavs) {
+    for (const auto& st : u.steps) {
+      if (st.kind == model::StepKind::execute) starts.insert(st.start);
+    }
+  }
+  EXPECT_EQ(starts.size(), 1u);
+}
+
+TEST(GreedyPlanner, FragmentTaskSplitAroundRecharge) {
+  model::Scenario s = two_uav_site();
+  s.uavs.resize(1);
+  model::Task long_job;
+  long_job.id = "scan";
+  long_job.action_id = "scan";
+  long_job.capability = "inspect";
+  long_job.position = model::Vec3(30, 0, 5);
+  long_job.duration = 300.0;  // 360 energy of work: more than one battery
+  long_job.split = model::SplitPolicy::fragment;
+  long_job.fragment_overhead = 5.0;
+  s.tasks = {long_job};
+  const model::Problem problem = model::make_problem(s);
+  const PlanResult r = GreedyPlanner().plan(problem, {});
+  expect_valid(problem, r.plan);
+  ASSERT_TRUE(r.plan.unassignable.empty());
+  int pieces = 0;
+  int recharges = 0;
+  for (const auto& st : r.plan.uavs[0].steps) {
+    pieces += st.kind == model::StepKind::execute;
+    recharges += st.kind == model::StepKind::recharge;
+  }
+  EXPECT_GE(pieces, 2);
+  EXPECT_GE(recharges, 1);
+}
+
+TEST(GreedyPlanner, Deterministic) {
+  GeneratorOptions g;
+  g.uavs = 10;
+  g.tasks = 50;
+  g.seed = 7;
+  const model::Problem problem = model::make_problem(generate_scenario(g));
+  const PlanResult a = GreedyPlanner().plan(problem, {});
+  const PlanResult b = GreedyPlanner().plan(problem, {});
+  EXPECT_EQ(a.plan, b.plan);
+  EXPECT_EQ(a.stats.objective, b.stats.objective);
+}
+
+TEST(GreedyPlanner, ImprovementNeverWorse) {
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    GeneratorOptions g;
+    g.uavs = 4;
+    g.tasks = 20;
+    g.seed = seed;
+    const model::Problem problem = model::make_problem(generate_scenario(g));
+    PlannerOptions off;
+    off.improve = false;
+    const double base = GreedyPlanner().plan(problem, off).stats.objective;
+    const PlanResult on = GreedyPlanner().plan(problem, {});
+    EXPECT_LE(on.stats.objective, base + 1e-9) << "seed " << seed;
+    EXPECT_DOUBLE_EQ(on.stats.objective, check::evaluate(problem, on.plan).total);
+  }
+}
+
+TEST(GreedyPlanner, MakespanOnlyWeights) {
+  GeneratorOptions g;
+  g.uavs = 3;
+  g.tasks = 10;
+  const model::Problem problem = model::make_problem(generate_scenario(g));
+  PlannerOptions options;
+  options.weights = model::ObjectiveWeights::makespan_only();
+  const PlanResult r = GreedyPlanner().plan(problem, options);
+  expect_valid(problem, r.plan);
+  EXPECT_DOUBLE_EQ(r.stats.objective,
+                   check::evaluate(problem, r.plan, model::ObjectiveWeights::makespan_only()).total);
+}
+
+TEST(Replanning, ContinuesWorkInProgressAndSkipsFinished) {
+  model::Problem problem = model::make_problem(fig3_scenario());
+  problem.state.time = 20.0;
+  auto& u2 = problem.state.uavs[1];
+  u2.landed = false;
+  u2.position = problem.find_task("A2-inspect/wp0")->position;
+  u2.charge = 150.0;
+  u2.ready_time = 20.0;
+  u2.current_task = "A2-inspect/wp0";
+  problem.state.uavs[0].ready_time = 20.0;
+  problem.state.progress = {{"A2-inspect/wp0", 2.0, false}, {"A4-inspect/wp0", 5.0, true}};
+  PlannerOptions options;
+  options.plan_version = 7;
+  const PlanResult r = replan(problem, options);
+  expect_valid(problem, r.plan);
+  EXPECT_EQ(r.plan.version, 7u);
+  const auto& first = r.plan.find("UAV-2")->steps.front();
+  EXPECT_EQ(first.task, "A2-inspect/wp0");
+  EXPECT_DOUBLE_EQ(first.start, 20.0);
+  EXPECT_DOUBLE_EQ(first.offset, 2.0);
+  EXPECT_EQ(check::evaluate(problem, r.plan).interruption, 0.0);
+  for (const auto& u : r.plan.uavs) {
+    for (const auto& s : u.steps) EXPECT_NE(s.task, "A4-inspect/wp0");
+  }
+}
+
+TEST(Replanning, BatteryFaultRechargesFirst) {
+  model::Problem problem = model::make_problem(fig3_scenario());
+  problem.state.uavs[1].charge = 10.0;  // below reserve 20
+  problem.state.uavs[1].landed = false;
+  problem.state.uavs[1].position = model::Vec3(30, 0, 10);
+  const PlanResult r = replan(problem, {});
+  expect_valid(problem, r.plan);
+  const model::UavPlan* u2 = r.plan.find("UAV-2");
+  ASSERT_NE(u2, nullptr);
+  EXPECT_EQ(u2->steps.front().kind, model::StepKind::recharge);
+}
+
+TEST(Repair, NewActionIsInsertedIncrementally) {
+  GeneratorOptions g;
+  g.uavs = 10;
+  g.tasks = 50;
+  g.seed = 3;
+  model::Scenario s = generate_scenario(g);
+  const model::Problem before = model::make_problem(s);
+  const PlanResult first = GreedyPlanner().plan(before, {});
+  s.actions.push_back({"NEW", 2.0, 0.0, std::nullopt,
+                       model::InspectRequest{{model::Vec3(100, 100, 15), model::Vec3(110, 100, 15)}, 5.0}});
+  const model::Problem after = model::make_problem(s);
+  const PlanResult r = repair(after, first.plan, NewAction{{"NEW/wp0", "NEW/wp1"}}, {});
+  expect_valid(after, r.plan);
+  EXPECT_TRUE(r.stats.repaired);
+  EXPECT_EQ(r.plan.version, first.plan.version + 1);
+  EXPECT_EQ(unassignable(r.plan, "NEW/wp0"), nullptr);
+}
+
+TEST(Repair, UavLostReassignsItsWork) {
+  GeneratorOptions g;
+  g.uavs = 10;
+  g.tasks = 50;
+  g.seed = 4;
+  const model::Scenario s = generate_scenario(g);
+  const model::Problem before = model::make_problem(s);
+  const PlanResult first = GreedyPlanner().plan(before, {});
+  ASSERT_FALSE(first.plan.uavs.empty());
+  const std::string lost = first.plan.uavs.front().uav;
+  model::Problem after = before;
+  after.state.find(lost);
+  for (auto& u : after.state.uavs) {
+    if (u.uav == lost) u.available = false;
+  }
+  const PlanResult r = repair(after, first.plan, UavLost{lost}, {});
+  expect_valid(after, r.plan);
+  EXPECT_EQ(r.plan.find(lost), nullptr);
+  std::set<std::string> covered;
+  for (const auto& u : r.plan.uavs) {
+    for (const auto& st : u.steps) covered.insert(st.task);
+  }
+  for (const auto& u : r.plan.unassignable) covered.insert(u.task);
+  for (const auto& t : after.tasks) EXPECT_TRUE(covered.count(t.id)) << t.id;
+}
+
+}  // namespace
+}  // namespace linecrew::planner
