@@ -46,7 +46,9 @@ Engine::Engine(const model::Problem& problem, const PlannerOptions& options)
   };
   for (std::size_t d = 0; d < world.depots.size(); ++d) {
     depot_pos_.push_back(world.depots[d].position);
-    depot_home_.push_back(nearest_station_dist(world.depots[d].position));
+    int station = -1;
+    depot_home_.push_back(nearest_station_dist(world.depots[d].position, &station));
+    depot_station_.push_back(station);
     for (const auto& tool : world.depots[d].tools) {
       const int ti = tool_index(tool);
       // First depot listed keeps the tool, as World::depot_of_tool says.
@@ -62,9 +64,10 @@ Engine::Engine(const model::Problem& problem, const PlannerOptions& options)
     info.done = problem.state.done(task.id);
     if (task.tool) info.tool = tool_index(*task.tool);
     for (int k = 0; k < std::max(1, task.crew_size); ++k) {
-      info.home_dist.push_back(task.viewpoints.empty() || k < static_cast<int>(task.viewpoints.size())
-                                   ? nearest_station_dist(task.slot_position(k))
-                                   : 0.0);
+      int station = -1;
+      const bool known = task.viewpoints.empty() || k < static_cast<int>(task.viewpoints.size());
+      info.home_dist.push_back(known ? nearest_station_dist(task.slot_position(k), &station) : 0.0);
+      info.home_station.push_back(station);
     }
     if (info.open && info.done >= task.duration - kEps) info.open = false;
     tasks_.push_back(std::move(info));
@@ -99,6 +102,7 @@ Engine::Engine(const model::Problem& problem, const PlannerOptions& options)
       u.initial.tool = state->tool ? tool_index(*state->tool) : -1;
       u.initial.landed = state->landed;
       u.initial.emergency = state->charge < uav.battery.reserve - check::kTolerance;
+      nearest_station_dist(state->position, &u.initial.near_station);
     }
     u.initial.max_exec_end = now_;
     uavs_.push_back(std::move(u));
@@ -115,6 +119,17 @@ double Engine::nearest_station_dist(const model::Vec3& p, int* station) const {
     }
   }
   return best;
+}
+
+int Engine::detour_station(const Cursor& c, int target_station, const model::Vec3& target) const {
+  const int a = c.near_station;
+  const int b = target_station;
+  if (a < 0 || b < 0) return a < 0 ? b : a;
+  const auto via = [&](int s) {
+    const auto& p = stations_[static_cast<std::size_t>(s)];
+    return model::distance(c.pos, p) + model::distance(p, target);
+  };
+  return via(b) < via(a) ? b : a;
 }
 
 int Engine::best_station(const model::Vec3& a, const model::Vec3& b) const {
@@ -173,22 +188,28 @@ bool Engine::advance(const UavSched& u, Cursor& c, Item& it) const {
     case StepKind::execute:
       it.place = task->slot_position(it.slot);
       home = tasks_[static_cast<std::size_t>(it.task)].home_dist[static_cast<std::size_t>(it.slot)];
+      it.near_station = tasks_[static_cast<std::size_t>(it.task)].home_station[static_cast<std::size_t>(it.slot)];
       break;
-    case StepKind::recharge: it.place = stations_[static_cast<std::size_t>(it.station)]; break;
+    case StepKind::recharge:
+      it.place = stations_[static_cast<std::size_t>(it.station)];
+      it.near_station = it.station;
+      break;
     case StepKind::pick_tool:
     case StepKind::drop_tool: {
       const int depot = tool_depot_[static_cast<std::size_t>(it.tool)];
       if (depot < 0) return false;
       it.place = depot_pos_[static_cast<std::size_t>(depot)];
       home = depot_home_[static_cast<std::size_t>(depot)];
+      it.near_station = depot_station_[static_cast<std::size_t>(depot)];
       break;
     }
     case StepKind::wait:
       if (it.station >= 0) {
         it.place = stations_[static_cast<std::size_t>(it.station)];
+        it.near_station = it.station;
       } else {
         it.place = c.pos;
-        home = nearest_station_dist(c.pos);
+        home = nearest_station_dist(c.pos, &it.near_station);
       }
       break;
   }
@@ -262,6 +283,7 @@ bool Engine::advance(const UavSched& u, Cursor& c, Item& it) const {
   it.tool_after = c.tool;
   it.landed_after = it.kind == StepKind::recharge || (it.kind == StepKind::wait && it.station >= 0);
   c.pos = it.place;
+  c.near_station = it.near_station;
   c.time = end;
   c.charge = charge_end;
   c.landed = it.landed_after;
@@ -281,6 +303,7 @@ Cursor Engine::cursor_before(const UavSched& u, std::size_t pos) const {
   c.emergency = false;
   c.dist = it.dist_cum;
   c.max_exec_end = it.max_exec_end;
+  c.near_station = it.near_station;
   return c;
 }
 
@@ -419,6 +442,7 @@ void Engine::eval_single(int t, int ui, Candidate& best, bool allow_middle) {
   std::size_t first = 0;
   while (first < n && u.items[first].pinned) ++first;
   const double old_dist = n ? u.items.back().dist_cum : 0.0;
+  const model::Vec3& place = task.slot_position(0);
   std::vector<Item> ins;
   for (std::size_t p = allow_middle ? first : n; p <= n; ++p) {
     const Cursor c = cursor_before(u, p);
@@ -427,6 +451,13 @@ void Engine::eval_single(int t, int ui, Candidate& best, bool allow_middle) {
     const double lb = type_cost + completion_cost(info, lb_end) + weights_.makespan * std::max(0.0, lb_end - makespan_);
     if (lb >= best.cost) break;
     const double j3 = (p == 0 && n > 0 && u.current_priority > 0.0) ? weights_.interruption * u.current_priority : 0.0;
+    // Tighter bound with the direct detour (a recharge on the way only lengthens it).
+    const double d_in = model::distance(c.pos, place);
+    const double detour = d_in + (p < n ? model::distance(place, u.items[p].place) - model::distance(c.pos, u.items[p].place) : 0.0);
+    const double lb_end2 = std::max(c.time + d_in / u.uav->speed, task.arrival_time) + work;
+    const double lb2 = type_cost + j3 + completion_cost(info, lb_end2) +
+                       weights_.makespan * std::max(0.0, lb_end2 - makespan_) + weights_.travel_distance * detour;
+    if (lb2 >= best.cost) continue;
     // Options (bits): 1 = recharge first; 2 = (tool tasks) recharge after fetching the tool.
     // The plain option wins when feasible; otherwise the cheapest of the others.
     const int options = info.tool >= 0 && c.tool != info.tool ? 4 : 2;
@@ -438,7 +469,7 @@ void Engine::eval_single(int t, int ui, Candidate& best, bool allow_middle) {
         if (c.charge >= u.uav->battery.capacity - kEps && !c.emergency) continue;
         Item rc;
         rc.kind = StepKind::recharge;
-        rc.station = best_station(c.pos, task.slot_position(0));
+        rc.station = detour_station(c, info.home_station[0], place);
         if (rc.station < 0) continue;
         ins.push_back(rc);
       } else if (c.emergency) {
@@ -449,7 +480,12 @@ void Engine::eval_single(int t, int ui, Candidate& best, bool allow_middle) {
         Item rc;
         rc.kind = StepKind::recharge;
         const int depot = tool_depot_[static_cast<std::size_t>(info.tool)];
-        rc.station = best_station(depot_pos_[static_cast<std::size_t>(depot)], task.slot_position(0));
+        const int near_depot = depot_station_[static_cast<std::size_t>(depot)];
+        rc.station = near_depot >= 0 && info.home_station[0] >= 0 &&
+                             model::distance(stations_[static_cast<std::size_t>(info.home_station[0])], place) <
+                                 model::distance(stations_[static_cast<std::size_t>(near_depot)], place)
+                         ? info.home_station[0]
+                         : near_depot;
         if (rc.station < 0) break;
         ins.push_back(rc);
       }
@@ -459,12 +495,15 @@ void Engine::eval_single(int t, int ui, Candidate& best, bool allow_middle) {
       for (auto& x : ins) ok = ok && advance(u, w, x);
       if (!ok) continue;
       double cost = type_cost + j3 + completion_cost(info, ins.back().end);
+      // Later work only gets later, so the partial cost is a lower bound: stop once it loses.
+      const double floor = weights_.travel_distance * detour;
       for (std::size_t i = p; i < n && ok; ++i) {
         Item x = u.items[i];
         ok = advance(u, w, x);
         if (ok && x.kind == StepKind::execute && x.last_piece && !x.anchored) {
           const auto& other = tasks_[static_cast<std::size_t>(x.task)];
           cost += completion_cost(other, x.end) - completion_cost(other, u.items[i].end);
+          if (cost + floor >= best.cost) ok = false;
         }
       }
       if (!ok) continue;
@@ -984,9 +1023,11 @@ void Engine::improve() {
         // Gain of removing it: its own completion and type cost, the shift of later work, travel.
         const double gain = before - (uav_cost(u) + weights_.makespan * makespan_) +
                             weights_.type_cost * check::fragment_type_cost(problem_, *u.uav, *info.task, item.length);
+        // Only strict improvements count, so the bar starts at the gain: pruning does the rest.
         Candidate best;
+        best.cost = gain - 1e-6;
         for (std::size_t vi = 0; vi < uavs_.size(); ++vi) eval_single(item.task, static_cast<int>(vi), best, true);
-        if (best.uav >= 0 && best.cost < gain - 1e-6) {
+        if (best.uav >= 0) {
           commit(best);
           ++moves;
           improved = true;

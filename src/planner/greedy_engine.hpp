@@ -37,6 +37,7 @@ struct Item {
   double max_exec_end = 0.0; // latest execute end up to this item
   int tool_after = -1;
   bool landed_after = false;
+  int near_station = -1;     // station nearest to `place`
 };
 
 /// Where a UAV is between items.
@@ -49,6 +50,7 @@ struct Cursor {
   bool emergency = false;
   double dist = 0.0;
   double max_exec_end = 0.0;
+  int near_station = -1;  // station nearest to `pos`
 };
 
 /// One UAV's schedule.
@@ -91,6 +93,7 @@ class Engine {
     bool open = false;
     bool covered = false;
     std::vector<double> home_dist;  // per slot: distance to the nearest station
+    std::vector<int> home_station;  // per slot: that station
   };
   struct Unplaced {
     int task;
@@ -111,6 +114,8 @@ class Engine {
   double home_energy(const UavSched& u, double dist) const;
   double nearest_station_dist(const model::Vec3& p, int* station = nullptr) const;
   int best_station(const model::Vec3& a, const model::Vec3& b) const;
+  /// The better of the stations nearest to `c` and to the target for a recharge on the way.
+  int detour_station(const Cursor& c, int target_station, const model::Vec3& target) const;
   bool capable(const UavSched& u, const TaskInfo& t) const;
   bool tool_prefix(const UavSched& u, int carried, int needed, std::vector<Item>& out) const;
   double completion_cost(const TaskInfo& t, double end) const;
@@ -147,6 +152,7 @@ class Engine {
   std::vector<int> tool_depot_;  // per tool: depot index or -1
   std::vector<model::Vec3> depot_pos_;
   std::vector<double> depot_home_;
+  std::vector<int> depot_station_;
   std::vector<TaskInfo> tasks_;
   std::vector<int> queue_;
   std::vector<UavSched> uavs_;

@@ -23,19 +23,27 @@ PlanResult GreedyPlanner::plan(const model::Problem& problem, const PlannerOptio
     engine.plan_queue();
     model::Plan plan = engine.build_plan();
     double objective = check::evaluate(problem, plan, weights, battery).total;
+    std::vector<check::Violation> violations;
+    bool checked = false;
     if (options.improve && options.improvement_iterations > 0) {
       engine.improve();
       model::Plan improved = engine.build_plan();
       const double value = check::evaluate(problem, improved, weights, battery).total;
-      // Keep the improved plan only if the shared objective agrees it is better.
-      if (value < objective && check::is_feasible(problem, improved, battery)) {
-        plan = std::move(improved);
-        objective = value;
+      // Keep the improved plan only if the shared objective and the validator agree.
+      if (value < objective) {
+        violations = check::validate(problem, improved, battery);
+        checked = true;
+        if (violations.empty()) {
+          plan = std::move(improved);
+          objective = value;
+        } else {
+          checked = false;
+        }
       }
     }
     result.stats.nodes += engine.nodes;
     result.stats.improvement_moves += engine.moves;
-    const auto violations = check::validate(problem, plan, battery);
+    if (!checked) violations = check::validate(problem, plan, battery);
     result.plan = std::move(plan);
     result.stats.objective = objective;
     if (violations.empty()) break;
