@@ -18,7 +18,8 @@ model::Problem generated(int uavs, int tasks, std::uint64_t seed = 42) {
 }
 
 void BM_GreedyPlan(benchmark::State& state) {
-  const model::Problem problem = generated(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  const model::Problem problem =
+      generated(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   planner::PlannerOptions options;
   options.improve = state.range(2) != 0;
   planner::GreedyPlanner planner;
@@ -57,8 +58,9 @@ NewActionCase new_action_case() {
   const model::Problem before = model::make_problem(s);
   NewActionCase c;
   c.previous = planner::GreedyPlanner().plan(before, {}).plan;
-  s.actions.push_back({"NEW", 2.0, 0.0, std::nullopt,
-                       model::InspectRequest{{model::Vec3(100, 100, 15), model::Vec3(110, 100, 15)}, 5.0}});
+  s.actions.push_back(
+      {"NEW", 2.0, 0.0, std::nullopt,
+       model::InspectRequest{{model::Vec3(100, 100, 15), model::Vec3(110, 100, 15)}, 5.0}});
   c.after = model::make_problem(s);
   return c;
 }

@@ -52,7 +52,8 @@ Engine::Engine(const model::Problem& problem, const PlannerOptions& options)
     for (const auto& tool : world.depots[d].tools) {
       const int ti = tool_index(tool);
       // First depot listed keeps the tool, as World::depot_of_tool says.
-      if (tool_depot_[static_cast<std::size_t>(ti)] < 0) tool_depot_[static_cast<std::size_t>(ti)] = static_cast<int>(d);
+      if (tool_depot_[static_cast<std::size_t>(ti)] < 0)
+        tool_depot_[static_cast<std::size_t>(ti)] = static_cast<int>(d);
     }
   }
 
@@ -84,7 +85,8 @@ Engine::Engine(const model::Problem& problem, const PlannerOptions& options)
     if (!tasks_[i].open) continue;
     const auto& task = *tasks_[i].task;
     const auto it = action_rank.find(task.action_id);
-    const int rank = it == action_rank.end() ? static_cast<int>(action_rank.size() + i) : it->second;
+    const int rank =
+        it == action_rank.end() ? static_cast<int>(action_rank.size() + i) : it->second;
     keys.emplace_back(-task.priority, task.arrival_time, rank, static_cast<int>(i));
   }
   std::sort(keys.begin(), keys.end());
@@ -156,7 +158,8 @@ bool Engine::capable(const UavSched& u, const TaskInfo& t) const {
   return u.initial.tool == t.tool || tool_depot_[static_cast<std::size_t>(t.tool)] >= 0;
 }
 
-bool Engine::tool_prefix(const UavSched& /*u*/, int carried, int needed, std::vector<Item>& out) const {
+bool Engine::tool_prefix(const UavSched& /*u*/, int carried, int needed,
+                         std::vector<Item>& out) const {
   if (carried == needed) return true;
   if (tool_depot_[static_cast<std::size_t>(needed)] < 0) return false;
   if (carried >= 0) {
@@ -175,8 +178,10 @@ bool Engine::tool_prefix(const UavSched& /*u*/, int carried, int needed, std::ve
 
 double Engine::completion_cost(const TaskInfo& t, double end) const {
   const auto& task = *t.task;
-  double cost = weights_.weighted_completion * task.priority * std::max(0.0, end - task.arrival_time);
-  if (task.deadline) cost += weights_.deadline_excess * task.priority * std::max(0.0, end - *task.deadline);
+  double cost =
+      weights_.weighted_completion * task.priority * std::max(0.0, end - task.arrival_time);
+  if (task.deadline)
+    cost += weights_.deadline_excess * task.priority * std::max(0.0, end - *task.deadline);
   return cost;
 }
 
@@ -188,7 +193,8 @@ bool Engine::advance(const UavSched& u, Cursor& c, Item& it) const {
     case StepKind::execute:
       it.place = task->slot_position(it.slot);
       home = tasks_[static_cast<std::size_t>(it.task)].home_dist[static_cast<std::size_t>(it.slot)];
-      it.near_station = tasks_[static_cast<std::size_t>(it.task)].home_station[static_cast<std::size_t>(it.slot)];
+      it.near_station =
+          tasks_[static_cast<std::size_t>(it.task)].home_station[static_cast<std::size_t>(it.slot)];
       break;
     case StepKind::recharge:
       it.place = stations_[static_cast<std::size_t>(it.station)];
@@ -255,7 +261,8 @@ bool Engine::advance(const UavSched& u, Cursor& c, Item& it) const {
       break;
     case StepKind::wait:
       end = std::max(start, it.wait_end);
-      charge_end = it.station >= 0 ? charge_start : charge_start - battery_.hover_energy(v, end - start);
+      charge_end =
+          it.station >= 0 ? charge_start : charge_start - battery_.hover_energy(v, end - start);
       break;
   }
   const double reserve = v.battery.reserve;
@@ -356,7 +363,8 @@ void Engine::seed_state() {
       TaskInfo& info = tasks_[t];
       if (!info.open || info.covered || info.task->id != *state->current_task) continue;
       const auto& task = *info.task;
-      if (task.crew_size != 1 || task.split == SplitPolicy::relay || state->current_slot != 0) break;
+      if (task.crew_size != 1 || task.split == SplitPolicy::relay || state->current_slot != 0)
+        break;
       Item ex;
       ex.kind = StepKind::execute;
       ex.task = static_cast<int>(t);
@@ -381,7 +389,8 @@ void Engine::seed_state() {
     const auto& task = *info.task;
     if (task.crew_size == 1 && task.split != SplitPolicy::relay) continue;
     bool held = false;
-    for (const auto& s : problem_.state.uavs) held = held || (s.current_task && *s.current_task == task.id);
+    for (const auto& s : problem_.state.uavs)
+      held = held || (s.current_task && *s.current_task == task.id);
     if (held) plan_block(t, task.crew_size, true);
   }
 }
@@ -407,7 +416,8 @@ void Engine::plan_task(int t) {
   bool ok = false;
   if (task.split == SplitPolicy::relay || task.crew_size > 1) {
     const int lowest = task.hard_crew ? task.crew_size : 1;
-    for (int slots = task.crew_size; slots >= lowest && !ok; --slots) ok = plan_block(t, slots, false);
+    for (int slots = task.crew_size; slots >= lowest && !ok; --slots)
+      ok = plan_block(t, slots, false);
   } else if (task.split == SplitPolicy::fragment) {
     ok = plan_single(t) || plan_fragmented(t);
   } else {
@@ -419,7 +429,8 @@ void Engine::plan_task(int t) {
 bool Engine::plan_single(int t) {
   Candidate best;
   const bool middle = tasks_[static_cast<std::size_t>(t)].tool < 0;
-  for (std::size_t ui = 0; ui < uavs_.size(); ++ui) eval_single(t, static_cast<int>(ui), best, middle);
+  for (std::size_t ui = 0; ui < uavs_.size(); ++ui)
+    eval_single(t, static_cast<int>(ui), best, middle);
   if (best.uav < 0) return false;
   commit(best);
   return true;
@@ -431,7 +442,8 @@ void Engine::eval_single(int t, int ui, Candidate& best, bool allow_middle) {
   if (!capable(u, info)) return;
   const auto& task = *info.task;
   const double work = task.duration - info.done;
-  const double type_cost = weights_.type_cost * check::fragment_type_cost(problem_, *u.uav, task, work);
+  const double type_cost =
+      weights_.type_cost * check::fragment_type_cost(problem_, *u.uav, task, work);
   Item ex;
   ex.kind = StepKind::execute;
   ex.task = t;
@@ -448,15 +460,21 @@ void Engine::eval_single(int t, int ui, Candidate& best, bool allow_middle) {
     const Cursor c = cursor_before(u, p);
     // Lower bound without travel; monotone in p because item end times never decrease.
     const double lb_end = std::max(c.time, task.arrival_time) + work;
-    const double lb = type_cost + completion_cost(info, lb_end) + weights_.makespan * std::max(0.0, lb_end - makespan_);
+    const double lb = type_cost + completion_cost(info, lb_end) +
+                      weights_.makespan * std::max(0.0, lb_end - makespan_);
     if (lb >= best.cost) break;
-    const double j3 = (p == 0 && n > 0 && u.current_priority > 0.0) ? weights_.interruption * u.current_priority : 0.0;
+    const double j3 = (p == 0 && n > 0 && u.current_priority > 0.0)
+                          ? weights_.interruption * u.current_priority
+                          : 0.0;
     // Tighter bound with the direct detour (a recharge on the way only lengthens it).
     const double d_in = model::distance(c.pos, place);
-    const double detour = d_in + (p < n ? model::distance(place, u.items[p].place) - model::distance(c.pos, u.items[p].place) : 0.0);
+    const double detour = d_in + (p < n ? model::distance(place, u.items[p].place) -
+                                              model::distance(c.pos, u.items[p].place)
+                                        : 0.0);
     const double lb_end2 = std::max(c.time + d_in / u.uav->speed, task.arrival_time) + work;
     const double lb2 = type_cost + j3 + completion_cost(info, lb_end2) +
-                       weights_.makespan * std::max(0.0, lb_end2 - makespan_) + weights_.travel_distance * detour;
+                       weights_.makespan * std::max(0.0, lb_end2 - makespan_) +
+                       weights_.travel_distance * detour;
     if (lb2 >= best.cost) continue;
     // Options (bits): 1 = recharge first; 2 = (tool tasks) recharge after fetching the tool.
     // The plain option wins when feasible; otherwise the cheapest of the others.
@@ -481,11 +499,13 @@ void Engine::eval_single(int t, int ui, Candidate& best, bool allow_middle) {
         rc.kind = StepKind::recharge;
         const int depot = tool_depot_[static_cast<std::size_t>(info.tool)];
         const int near_depot = depot_station_[static_cast<std::size_t>(depot)];
-        rc.station = near_depot >= 0 && info.home_station[0] >= 0 &&
-                             model::distance(stations_[static_cast<std::size_t>(info.home_station[0])], place) <
-                                 model::distance(stations_[static_cast<std::size_t>(near_depot)], place)
-                         ? info.home_station[0]
-                         : near_depot;
+        rc.station =
+            near_depot >= 0 && info.home_station[0] >= 0 &&
+                    model::distance(stations_[static_cast<std::size_t>(info.home_station[0])],
+                                    place) <
+                        model::distance(stations_[static_cast<std::size_t>(near_depot)], place)
+                ? info.home_station[0]
+                : near_depot;
         if (rc.station < 0) break;
         ins.push_back(rc);
       }
@@ -522,7 +542,8 @@ void Engine::eval_single(int t, int ui, Candidate& best, bool allow_middle) {
 
 void Engine::commit(const Candidate& c) {
   UavSched& u = uavs_[static_cast<std::size_t>(c.uav)];
-  u.items.insert(u.items.begin() + static_cast<std::ptrdiff_t>(c.pos), c.items.begin(), c.items.end());
+  u.items.insert(u.items.begin() + static_cast<std::ptrdiff_t>(c.pos), c.items.begin(),
+                 c.items.end());
   resimulate(u, c.pos);
   if (c.pos == 0) u.current_priority = 0.0;  // the continuation is no longer first: J3 paid
   for (const auto& it : c.items) {
@@ -531,7 +552,8 @@ void Engine::commit(const Candidate& c) {
   makespan_ = std::max(makespan_, u.items.back().max_exec_end);
 }
 
-double Engine::piece_capacity(const UavSched& u, const TaskInfo& t, int slot, double charge_start) const {
+double Engine::piece_capacity(const UavSched& u, const TaskInfo& t, int slot,
+                              double charge_start) const {
   const double spare = charge_start - u.uav->battery.reserve -
                        home_energy(u, t.home_dist[static_cast<std::size_t>(slot)]) - 4.0 * kEps;
   if (!(spare > 0.0)) return 0.0;
@@ -630,12 +652,15 @@ double Engine::earliest_arrival(const UavSched& u, const TaskInfo& t, int slot, 
   const double d = model::distance(c.pos, place);
   const double tt = d / u.uav->speed;
   const double charge = c.charge - battery_.travel_energy(*u.uav, tt);
-  if (charge < u.uav->battery.reserve + home_energy(u, t.home_dist[static_cast<std::size_t>(slot)]) + kEps) return kInf;
+  if (charge <
+      u.uav->battery.reserve + home_energy(u, t.home_dist[static_cast<std::size_t>(slot)]) + kEps)
+    return kInf;
   if (dist) *dist = c.dist - d0 + d;
   return c.time + tt;
 }
 
-Engine::Approach Engine::best_approach(const UavSched& u, int task, int slot, double start, double offset) const {
+Engine::Approach Engine::best_approach(const UavSched& u, int task, int slot, double start,
+                                       double offset) const {
   const TaskInfo& info = tasks_[static_cast<std::size_t>(task)];
   const Cursor c0 = cursor_before(u, u.items.size());
   const model::Vec3& place = info.task->slot_position(slot);
@@ -701,8 +726,10 @@ Engine::Approach Engine::best_approach(const UavSched& u, int task, int slot, do
       }
     }
     const double leave = start - model::distance(at, place) / u.uav->speed;
-    if (landed && station >= 0 && (!before || before->kind != StepKind::wait) && leave - idle_from > 1.0) {
-      std::vector<Item> items(best.items.begin(), best.items.begin() + static_cast<std::ptrdiff_t>(last));
+    if (landed && station >= 0 && (!before || before->kind != StepKind::wait) &&
+        leave - idle_from > 1.0) {
+      std::vector<Item> items(best.items.begin(),
+                              best.items.begin() + static_cast<std::ptrdiff_t>(last));
       Item wt;
       wt.kind = StepKind::wait;
       wt.station = station;
@@ -743,7 +770,9 @@ bool Engine::plan_block(int t, int slots, bool continuation) {
       for (std::size_t ui = 0; ui < uavs_.size(); ++ui) {
         const auto* s = problem_.state.find(uavs_[ui].uav->id);
         if (!s || !s->current_task || *s->current_task != task.id) continue;
-        if (!uavs_[ui].usable || !uavs_[ui].items.empty() || s->current_slot < 0 || s->current_slot >= slots) return kInf;
+        if (!uavs_[ui].usable || !uavs_[ui].items.empty() || s->current_slot < 0 ||
+            s->current_slot >= slots)
+          return kInf;
         if (member[static_cast<std::size_t>(s->current_slot)] >= 0) return kInf;
         member[static_cast<std::size_t>(s->current_slot)] = static_cast<int>(ui);
       }
@@ -759,11 +788,13 @@ bool Engine::plan_block(int t, int slots, bool continuation) {
         double dist = 0.0;
         const double a = earliest_arrival(u, info, 0, charged, &dist);
         if (!std::isfinite(a)) continue;
-        double score = (weights_.makespan + weights_.weighted_completion * task.priority) * a +
-                       weights_.type_cost * check::fragment_type_cost(problem_, *u.uav, task, task.duration) +
-                       weights_.travel_distance * dist;
+        double score =
+            (weights_.makespan + weights_.weighted_completion * task.priority) * a +
+            weights_.type_cost * check::fragment_type_cost(problem_, *u.uav, task, task.duration) +
+            weights_.travel_distance * dist;
         // Strategy 2: longest endurance first, so weaker UAVs are left to relay.
-        if (strategy == 2) score = -piece_capacity(u, info, 0, u.uav->battery.capacity) * u.uav->speed;
+        if (strategy == 2)
+          score = -piece_capacity(u, info, 0, u.uav->battery.capacity) * u.uav->speed;
         ranked.emplace_back(score, static_cast<int>(ui), a);
       }
       if (static_cast<int>(ranked.size()) < slots) return kInf;
@@ -771,7 +802,8 @@ bool Engine::plan_block(int t, int slots, bool continuation) {
       for (int k = 0; k < slots; ++k) {
         const int ui = std::get<1>(ranked[static_cast<std::size_t>(k)]);
         member[static_cast<std::size_t>(k)] = ui;
-        const double a = earliest_arrival(uavs_[static_cast<std::size_t>(ui)], info, k, charged, nullptr);
+        const double a =
+            earliest_arrival(uavs_[static_cast<std::size_t>(ui)], info, k, charged, nullptr);
         if (!std::isfinite(a)) return kInf;
         start = std::max(start, a);
       }
@@ -854,7 +886,8 @@ bool Engine::plan_block(int t, int slots, bool continuation) {
         if (app.items.empty()) continue;
         const double w = std::min(rem, piece_capacity(uavs_[ui], info, k, app.charge_start));
         if (!(w > kEps) || (w < task.min_fragment && w < rem)) continue;
-        if (w > best_work + 1e-9 || (std::abs(w - best_work) <= 1e-9 && best >= 0 && app.distance < best_app.distance)) {
+        if (w > best_work + 1e-9 ||
+            (std::abs(w - best_work) <= 1e-9 && best >= 0 && app.distance < best_app.distance)) {
           best = static_cast<int>(ui);
           best_work = w;
           best_app = std::move(app);
@@ -879,7 +912,8 @@ bool Engine::plan_block(int t, int slots, bool continuation) {
         Cursor c = cursor_before(old, old.items.size());
         if (advance(old, c, rc)) {
           old.items.push_back(rc);
-          extra_dist += model::distance(task.slot_position(k), stations_[static_cast<std::size_t>(station)]);
+          extra_dist +=
+              model::distance(task.slot_position(k), stations_[static_cast<std::size_t>(station)]);
         }
       }
       // The relay may have changed because the leaving UAV's recharge does not affect it.
@@ -892,8 +926,10 @@ bool Engine::plan_block(int t, int slots, bool continuation) {
       end = std::max(end, cut[static_cast<std::size_t>(j)]);
     }
     refresh_makespan();
-    const double shortfall = weights_.crew_shortfall * task.priority * (task.crew_size - slots) * (task.duration - done);
-    return weights_.type_cost * type_cost + completion_cost(info, end) + weights_.travel_distance * extra_dist +
+    const double shortfall =
+        weights_.crew_shortfall * task.priority * (task.crew_size - slots) * (task.duration - done);
+    return weights_.type_cost * type_cost + completion_cost(info, end) +
+           weights_.travel_distance * extra_dist +
            weights_.makespan * (makespan_ - saved_makespan) + shortfall;
   };
 
@@ -943,9 +979,11 @@ void Engine::fail(int t) {
     const double need_work = task.split == SplitPolicy::none ? task.duration - info.done : kEps;
     const double round_trip = 2.0 * home_energy(u, info.home_dist[0]);
     const double spare = u.uav->battery.capacity - u.uav->battery.reserve - round_trip;
-    // A tool is fetched on its own leg: station, depot, back to a station (recharge), then the task.
+    // A tool is fetched on its own leg: station, depot, back to a station (recharge), then the
+    // task.
     bool tool_leg = true;
-    if (info.tool >= 0 && u.initial.tool != info.tool && tool_depot_[static_cast<std::size_t>(info.tool)] >= 0) {
+    if (info.tool >= 0 && u.initial.tool != info.tool &&
+        tool_depot_[static_cast<std::size_t>(info.tool)] >= 0) {
       const auto depot = static_cast<std::size_t>(tool_depot_[static_cast<std::size_t>(info.tool)]);
       tool_leg = u.uav->battery.capacity - u.uav->battery.reserve >=
                  2.0 * home_energy(u, depot_home_[depot]) +
@@ -965,8 +1003,8 @@ void Engine::fail(int t) {
     out.detail = "no depot keeps tool \"" + *task.tool + "\" and no capable UAV carries it";
   } else if (task.hard_crew && capable_count < task.crew_size) {
     out.reason = model::UnassignableReason::crew_unavailable;
-    out.detail = "crew of " + std::to_string(task.crew_size) + " but only " + std::to_string(capable_count) +
-                 " capable UAV(s)";
+    out.detail = "crew of " + std::to_string(task.crew_size) + " but only " +
+                 std::to_string(capable_count) + " capable UAV(s)";
   } else if (!in_range) {
     out.reason = model::UnassignableReason::out_of_range;
     out.detail = "no capable UAV can reach it, work and return to a station on a full battery";
@@ -1001,13 +1039,17 @@ void Engine::improve() {
   bool improved = true;
   while (improved && iterations < options_.improvement_iterations && !out_of_time()) {
     improved = false;
-    for (std::size_t ui = 0; ui < uavs_.size() && iterations < options_.improvement_iterations; ++ui) {
-      for (std::size_t i = 0; i < uavs_[ui].items.size() && iterations < options_.improvement_iterations; ++i) {
+    for (std::size_t ui = 0; ui < uavs_.size() && iterations < options_.improvement_iterations;
+         ++ui) {
+      for (std::size_t i = 0;
+           i < uavs_[ui].items.size() && iterations < options_.improvement_iterations; ++i) {
         UavSched& u = uavs_[ui];
         const Item item = u.items[i];
-        if (item.kind != StepKind::execute || item.anchored || item.pinned || !item.last_piece) continue;
+        if (item.kind != StepKind::execute || item.anchored || item.pinned || !item.last_piece)
+          continue;
         const TaskInfo& info = tasks_[static_cast<std::size_t>(item.task)];
-        if (info.tool >= 0 || info.task->split != SplitPolicy::none || info.task->crew_size != 1) continue;
+        if (info.tool >= 0 || info.task->split != SplitPolicy::none || info.task->crew_size != 1)
+          continue;
         if (i == 0 && u.current_priority > 0.0) continue;
         ++iterations;
         if ((iterations & 63) == 0 && out_of_time()) return;
@@ -1022,11 +1064,13 @@ void Engine::improve() {
         refresh_makespan();
         // Gain of removing it: its own completion and type cost, the shift of later work, travel.
         const double gain = before - (uav_cost(u) + weights_.makespan * makespan_) +
-                            weights_.type_cost * check::fragment_type_cost(problem_, *u.uav, *info.task, item.length);
+                            weights_.type_cost * check::fragment_type_cost(problem_, *u.uav,
+                                                                           *info.task, item.length);
         // Only strict improvements count, so the bar starts at the gain: pruning does the rest.
         Candidate best;
         best.cost = gain - 1e-6;
-        for (std::size_t vi = 0; vi < uavs_.size(); ++vi) eval_single(item.task, static_cast<int>(vi), best, true);
+        for (std::size_t vi = 0; vi < uavs_.size(); ++vi)
+          eval_single(item.task, static_cast<int>(vi), best, true);
         if (best.uav >= 0) {
           commit(best);
           ++moves;
@@ -1057,7 +1101,8 @@ bool Engine::load(const model::Plan& previous, const std::set<std::string>& drop
     const model::UavPlan* plan = previous.find(u.uav->id);
     if (!plan) continue;
     for (const auto& step : plan->steps) {
-      if (step.end <= now_ + kEps && !(step.kind == StepKind::execute && step.start >= now_)) continue;
+      if (step.end <= now_ + kEps && !(step.kind == StepKind::execute && step.start >= now_))
+        continue;
       Item it;
       it.kind = step.kind;
       switch (step.kind) {

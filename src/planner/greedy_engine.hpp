@@ -21,9 +21,9 @@ struct Item {
   int slot = 0;
   double offset = 0.0;
   double length = 0.0;
-  int station = -1;         // recharge; landed wait (-1: airborne wait)
-  int tool = -1;            // pick / drop
-  bool anchored = false;    // execute with a fixed start (crew / relay blocks)
+  int station = -1;       // recharge; landed wait (-1: airborne wait)
+  int tool = -1;          // pick / drop
+  bool anchored = false;  // execute with a fixed start (crew / relay blocks)
   double anchor = 0.0;
   double wait_end = 0.0;    // wait: leave no earlier than this
   bool last_piece = false;  // floating execute that completes its task
@@ -33,11 +33,11 @@ struct Item {
   double start = 0.0;
   double end = 0.0;
   double charge_end = 0.0;
-  double dist_cum = 0.0;     // metres flown up to the end of this item
-  double max_exec_end = 0.0; // latest execute end up to this item
+  double dist_cum = 0.0;      // metres flown up to the end of this item
+  double max_exec_end = 0.0;  // latest execute end up to this item
   int tool_after = -1;
   bool landed_after = false;
-  int near_station = -1;     // station nearest to `place`
+  int near_station = -1;  // station nearest to `place`
 };
 
 /// Where a UAV is between items.

@@ -6,11 +6,16 @@ namespace linecrew::planner {
 
 std::string_view to_string(PlanStatus status) {
   switch (status) {
-    case PlanStatus::heuristic: return "heuristic";
-    case PlanStatus::optimal: return "optimal";
-    case PlanStatus::feasible_time_limit: return "feasible_time_limit";
-    case PlanStatus::infeasible: return "infeasible";
-    case PlanStatus::no_solution_in_time: return "no_solution_in_time";
+    case PlanStatus::heuristic:
+      return "heuristic";
+    case PlanStatus::optimal:
+      return "optimal";
+    case PlanStatus::feasible_time_limit:
+      return "feasible_time_limit";
+    case PlanStatus::infeasible:
+      return "infeasible";
+    case PlanStatus::no_solution_in_time:
+      return "no_solution_in_time";
   }
   return "?";
 }

@@ -16,8 +16,8 @@ PlanResult replan(const model::Problem& problem_at_now, const PlannerOptions& op
   return planner.plan(problem_at_now, options);
 }
 
-PlanResult repair(const model::Problem& new_problem, const model::Plan& previous_plan, const RepairEvent& event,
-                  const PlannerOptions& options) {
+PlanResult repair(const model::Problem& new_problem, const model::Plan& previous_plan,
+                  const RepairEvent& event, const PlannerOptions& options) {
   PlannerOptions opts = options;
   opts.plan_version = std::max(options.plan_version, previous_plan.version + 1);
   const double t0 = opts.clock ? opts.clock() : 0.0;
@@ -50,7 +50,8 @@ PlanResult repair(const model::Problem& new_problem, const model::Plan& previous
       result.stats.nodes = engine.nodes;
       result.stats.repaired = true;
       const auto weights = opts.weights.value_or(new_problem.scenario.weights);
-      result.stats.objective = check::evaluate(new_problem, result.plan, weights, opts.battery_model()).total;
+      result.stats.objective =
+          check::evaluate(new_problem, result.plan, weights, opts.battery_model()).total;
       result.stats.elapsed_seconds = opts.clock ? opts.clock() - t0 : 0.0;
       return result;
     }

@@ -39,7 +39,8 @@ TEST(GreedyFig3, MidMonitorRechargeRelayAndWait) {
     }
   }
   ASSERT_GE(pieces.size(), 2u);
-  std::sort(pieces.begin(), pieces.end(), [](const Piece& a, const Piece& b) { return a.step.offset < b.step.offset; });
+  std::sort(pieces.begin(), pieces.end(),
+            [](const Piece& a, const Piece& b) { return a.step.offset < b.step.offset; });
   EXPECT_NE(pieces[0].uav, pieces[1].uav);
   EXPECT_NEAR(pieces[0].step.end, pieces[1].step.start, 1e-6);
 
@@ -56,7 +57,8 @@ TEST(GreedyFig3, MidMonitorRechargeRelayAndWait) {
   const auto timeline = check::derive_uav_timeline(index, *problem.scenario.find_uav(relay->uav),
                                                    *problem.state.find(relay->uav), relay->steps);
   EXPECT_TRUE(wait_step || timeline.steps[pieces[1].index].hover > 1.0)
-      << "relay arrives at " << timeline.steps[pieces[1].index].arrival << " for a cut at " << pieces[1].step.start;
+      << "relay arrives at " << timeline.steps[pieces[1].index].arrival << " for a cut at "
+      << pieces[1].step.start;
 }
 
 }  // namespace

@@ -7,8 +7,8 @@
 namespace linecrew::planner::testing {
 
 /// A UAV with the generator's tight battery shape, landed at S1.
-inline model::Uav make_uav(const std::string& id, const std::string& type, std::vector<std::string> caps,
-                           double capacity = 200.0) {
+inline model::Uav make_uav(const std::string& id, const std::string& type,
+                           std::vector<std::string> caps, double capacity = 200.0) {
   model::Uav u;
   u.id = id;
   u.type = type;
@@ -36,12 +36,16 @@ inline model::Scenario fig3_scenario() {
   s.world.workers = {{"W1", model::Vec3(100, 0, 0)}};
   s.uavs = {make_uav("UAV-1", "PhysicalACW", {"deliver", "inspect", "monitor"}),
             make_uav("UAV-2", "SafetyACW", {"monitor", "inspect"})};
-  model::Action deliver{"A1-deliver", 1.0, 0.0, std::nullopt, model::DeliverRequest{"clamp", "W1", 5.0}};
-  model::Action inspect1{"A2-inspect", 1.0, 0.0, std::nullopt,
-                         model::InspectRequest{{model::Vec3(60, 30, 10), model::Vec3(70, 30, 10)}, 5.0}};
-  model::Action monitor{"A3-monitor", 1.0, 0.0, std::nullopt, model::MonitorRequest{"W1", 1, 5.0, 3.0, 250.0}};
-  model::Action inspect2{"A4-inspect", 1.0, 0.0, std::nullopt,
-                         model::InspectRequest{{model::Vec3(40, -30, 10), model::Vec3(50, -30, 10)}, 5.0}};
+  model::Action deliver{"A1-deliver", 1.0, 0.0, std::nullopt,
+                        model::DeliverRequest{"clamp", "W1", 5.0}};
+  model::Action inspect1{
+      "A2-inspect", 1.0, 0.0, std::nullopt,
+      model::InspectRequest{{model::Vec3(60, 30, 10), model::Vec3(70, 30, 10)}, 5.0}};
+  model::Action monitor{"A3-monitor", 1.0, 0.0, std::nullopt,
+                        model::MonitorRequest{"W1", 1, 5.0, 3.0, 250.0}};
+  model::Action inspect2{
+      "A4-inspect", 1.0, 0.0, std::nullopt,
+      model::InspectRequest{{model::Vec3(40, -30, 10), model::Vec3(50, -30, 10)}, 5.0}};
   s.actions = {deliver, inspect1, monitor, inspect2};
   return s;
 }

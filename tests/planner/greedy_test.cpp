@@ -32,7 +32,8 @@ model::Scenario two_uav_site() {
   s.world.stations = {{"S1", model::Vec3(0, 0, 0)}};
   s.world.depots = {{"D1", model::Vec3(20, 0, 0), {"clamp"}}};
   s.world.workers = {{"W1", model::Vec3(50, 0, 0)}};
-  s.uavs = {make_uav("U1", "InspectionACW", {"inspect", "monitor"}), make_uav("U2", "SafetyACW", {"monitor", "inspect"})};
+  s.uavs = {make_uav("U1", "InspectionACW", {"inspect", "monitor"}),
+            make_uav("U2", "SafetyACW", {"monitor", "inspect"})};
   return s;
 }
 
@@ -45,8 +46,9 @@ TEST(GreedyPlanner, RegistryMakesGreedyOnly) {
 TEST(GreedyPlanner, HigherPriorityServedFirst) {
   model::Scenario s = two_uav_site();
   s.uavs.resize(1);
-  s.actions = {{"low", 1.0, 0.0, std::nullopt, model::InspectRequest{{model::Vec3(30, 0, 10)}, 5.0}},
-               {"high", 3.0, 0.0, std::nullopt, model::InspectRequest{{model::Vec3(-30, 0, 10)}, 5.0}}};
+  s.actions = {
+      {"low", 1.0, 0.0, std::nullopt, model::InspectRequest{{model::Vec3(30, 0, 10)}, 5.0}},
+      {"high", 3.0, 0.0, std::nullopt, model::InspectRequest{{model::Vec3(-30, 0, 10)}, 5.0}}};
   const model::Problem problem = model::make_problem(s);
   PlannerOptions options;
   options.improve = false;
@@ -60,9 +62,10 @@ TEST(GreedyPlanner, HigherPriorityServedFirst) {
 
 TEST(GreedyPlanner, ReasonsForUnassignableTasks) {
   model::Scenario s = two_uav_site();
-  s.actions = {{"d", 1.0, 0.0, std::nullopt, model::DeliverRequest{"clamp", "W1", 5.0}},
-               {"far", 1.0, 0.0, std::nullopt, model::InspectRequest{{model::Vec3(5000, 0, 10)}, 5.0}},
-               {"crew", 1.0, 0.0, std::nullopt, model::MonitorRequest{"W1", 3, 5.0, 3.0, 30.0}}};
+  s.actions = {
+      {"d", 1.0, 0.0, std::nullopt, model::DeliverRequest{"clamp", "W1", 5.0}},
+      {"far", 1.0, 0.0, std::nullopt, model::InspectRequest{{model::Vec3(5000, 0, 10)}, 5.0}},
+      {"crew", 1.0, 0.0, std::nullopt, model::MonitorRequest{"W1", 3, 5.0, 3.0, 30.0}}};
   model::Task bare;
   bare.id = "wrenchwork";
   bare.action_id = "wrenchwork";
@@ -79,7 +82,8 @@ TEST(GreedyPlanner, ReasonsForUnassignableTasks) {
   ASSERT_NE(unassignable(r.plan, "far/wp0"), nullptr);
   EXPECT_EQ(unassignable(r.plan, "far/wp0")->reason, model::UnassignableReason::out_of_range);
   ASSERT_NE(unassignable(r.plan, "crew/monitor"), nullptr);
-  EXPECT_EQ(unassignable(r.plan, "crew/monitor")->reason, model::UnassignableReason::crew_unavailable);
+  EXPECT_EQ(unassignable(r.plan, "crew/monitor")->reason,
+            model::UnassignableReason::crew_unavailable);
   ASSERT_NE(unassignable(r.plan, "wrenchwork"), nullptr);
   EXPECT_EQ(unassignable(r.plan, "wrenchwork")->reason, model::UnassignableReason::tool_missing);
 }
@@ -181,8 +185,9 @@ TEST(GreedyPlanner, MakespanOnlyWeights) {
   options.weights = model::ObjectiveWeights::makespan_only();
   const PlanResult r = GreedyPlanner().plan(problem, options);
   expect_valid(problem, r.plan);
-  EXPECT_DOUBLE_EQ(r.stats.objective,
-                   check::evaluate(problem, r.plan, model::ObjectiveWeights::makespan_only()).total);
+  EXPECT_DOUBLE_EQ(
+      r.stats.objective,
+      check::evaluate(problem, r.plan, model::ObjectiveWeights::makespan_only()).total);
 }
 
 TEST(Replanning, ContinuesWorkInProgressAndSkipsFinished) {
@@ -231,8 +236,9 @@ TEST(Repair, NewActionIsInsertedIncrementally) {
   model::Scenario s = generate_scenario(g);
   const model::Problem before = model::make_problem(s);
   const PlanResult first = GreedyPlanner().plan(before, {});
-  s.actions.push_back({"NEW", 2.0, 0.0, std::nullopt,
-                       model::InspectRequest{{model::Vec3(100, 100, 15), model::Vec3(110, 100, 15)}, 5.0}});
+  s.actions.push_back(
+      {"NEW", 2.0, 0.0, std::nullopt,
+       model::InspectRequest{{model::Vec3(100, 100, 15), model::Vec3(110, 100, 15)}, 5.0}});
   const model::Problem after = model::make_problem(s);
   const PlanResult r = repair(after, first.plan, NewAction{{"NEW/wp0", "NEW/wp1"}}, {});
   expect_valid(after, r.plan);

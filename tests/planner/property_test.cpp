@@ -48,7 +48,8 @@ model::Scenario scenario_for(std::uint64_t i) {
     t.split = model::SplitPolicy::fragment;
     t.fragment_overhead = 5.0;
     t.crew_size = (i % 8 == 1) ? 2 : 1;
-    if (t.crew_size == 2) t.viewpoints = {t.position + model::Vec3(5, 0, 0), t.position - model::Vec3(5, 0, 0)};
+    if (t.crew_size == 2)
+      t.viewpoints = {t.position + model::Vec3(5, 0, 0), t.position - model::Vec3(5, 0, 0)};
     s.tasks.push_back(t);
   }
   return s;
@@ -76,7 +77,8 @@ model::Problem mid_mission(const model::Problem& problem, const model::Plan& pla
         if (st.end > t) unfinished[st.task] = true;
         if (st.start < t && st.end > t) {
           s.position = tm.at;
-          s.charge = tm.charge_at_start - (tm.charge_at_start - tm.charge_at_end) * (t - st.start) / st.length;
+          s.charge = tm.charge_at_start -
+                     (tm.charge_at_start - tm.charge_at_end) * (t - st.start) / st.length;
           s.tool = tm.tool_before;
           s.landed = false;
           s.current_task = st.task;
@@ -97,9 +99,11 @@ model::Problem mid_mission(const model::Problem& problem, const model::Plan& pla
     }
   }
   for (const auto& task : problem.tasks) {
-    const bool planned_somewhere = std::any_of(plan.uavs.begin(), plan.uavs.end(), [&](const model::UavPlan& up) {
-      return std::any_of(up.steps.begin(), up.steps.end(), [&](const model::Step& st) { return st.task == task.id; });
-    });
+    const bool planned_somewhere =
+        std::any_of(plan.uavs.begin(), plan.uavs.end(), [&](const model::UavPlan& up) {
+          return std::any_of(up.steps.begin(), up.steps.end(),
+                             [&](const model::Step& st) { return st.task == task.id; });
+        });
     if (planned_somewhere && !unfinished.count(task.id)) {
       out.state.progress.push_back({task.id, task.duration, true});
     } else if (done.count(task.id) && task.split != model::SplitPolicy::fragment) {
@@ -113,7 +117,8 @@ model::Problem mid_mission(const model::Problem& problem, const model::Plan& pla
   return out;
 }
 
-void expect_feasible(const std::string& name, const model::Problem& problem, const model::Plan& plan) {
+void expect_feasible(const std::string& name, const model::Problem& problem,
+                     const model::Plan& plan) {
   const auto violations = check::validate(problem, plan);
   for (const auto& v : violations) ADD_FAILURE() << name << ": " << check::describe(v);
 }
@@ -128,7 +133,8 @@ void check_scenario(std::uint64_t i) {
   if (i % 3 == 2) {
     // Replan from the middle of the mission.
     const double makespan = check::evaluate(problem, result.plan).makespan;
-    const model::Problem now = mid_mission(problem, result.plan, problem.state.time + makespan / 2.0);
+    const model::Problem now =
+        mid_mission(problem, result.plan, problem.state.time + makespan / 2.0);
     const PlanResult again = replan(now, options);
     expect_feasible(scenario.name + " (replan at half time)", now, again.plan);
   }
@@ -144,7 +150,8 @@ void check_scenario(std::uint64_t i) {
     EXPECT_FALSE(u.detail.empty()) << scenario.name << ": " << u.task;
     planned.insert(u.task);
   }
-  for (const auto& t : problem.tasks) EXPECT_TRUE(planned.count(t.id)) << scenario.name << ": " << t.id;
+  for (const auto& t : problem.tasks)
+    EXPECT_TRUE(planned.count(t.id)) << scenario.name << ": " << t.id;
 }
 
 TEST(PlannerProperty, GeneratedScenariosAreFeasible) {
