@@ -10,5 +10,9 @@ namespace linecrew::cli {
 enum ExitCode : int { kOk = 0, kInfeasible = 1, kBadInput = 2 };
 
 void add_validate_command(CLI::App& app, int& exit_code);
+/// `linecrew plan SCENARIO [--planner greedy] [--objective makespan|default] [--time-limit S] [-o PLAN]`
+void add_plan_command(CLI::App& app, int& exit_code);
+/// `linecrew generate --uavs N --tasks M --seed S [-o FILE]`
+void add_generate_command(CLI::App& app, int& exit_code);
 
 }  // namespace linecrew::cli

@@ -8,6 +8,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = linecrew::cli::kOk;
   linecrew::cli::add_validate_command(app, exit_code);
+  linecrew::cli::add_plan_command(app, exit_code);
+  linecrew::cli::add_generate_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
