@@ -273,5 +273,45 @@ TEST(Repair, UavLostReassignsItsWork) {
   for (const auto& t : after.tasks) EXPECT_TRUE(covered.count(t.id)) << t.id;
 }
 
+TEST(Replanning, RelayTaskInProgressContinuesFromNow) {
+  model::Problem problem = model::make_problem(fig3_scenario());
+  const model::Task* monitor = problem.find_task("A3-monitor/monitor");
+  problem.state.time = 50.0;
+  for (auto& u : problem.state.uavs) u.ready_time = 50.0;
+  auto& u2 = problem.state.uavs[1];
+  u2.landed = false;
+  u2.position = monitor->slot_position(0);
+  u2.charge = 150.0;
+  u2.current_task = monitor->id;
+  problem.state.progress = {{monitor->id, 20.0, false}};
+  const PlanResult r = replan(problem, {});
+  expect_valid(problem, r.plan);
+  const auto& first = r.plan.find("UAV-2")->steps.front();
+  EXPECT_EQ(first.task, monitor->id);
+  EXPECT_DOUBLE_EQ(first.start, 50.0);
+  EXPECT_DOUBLE_EQ(first.offset, 20.0);
+  EXPECT_EQ(check::evaluate(problem, r.plan).interruption, 0.0);
+}
+
+TEST(Repair, FallsBackWhenTheOldPlanNoLongerFits) {
+  GeneratorOptions g;
+  g.uavs = 4;
+  g.tasks = 12;
+  g.seed = 5;
+  const model::Problem before = model::make_problem(generate_scenario(g));
+  const PlanResult first = GreedyPlanner().plan(before, {});
+  ASSERT_FALSE(first.plan.uavs.empty());
+  model::Problem after = before;
+  // The UAV with the first plan entry has lost most of its charge: its old steps cannot stand.
+  for (auto& u : after.state.uavs) {
+    if (u.uav == first.plan.uavs.front().uav)
+      u.charge = before.scenario.find_uav(u.uav)->battery.reserve + 1.0;
+  }
+  const PlanResult r = repair(after, first.plan, NewAction{}, {});
+  expect_valid(after, r.plan);
+  EXPECT_FALSE(r.stats.repaired);
+  EXPECT_EQ(r.plan.version, first.plan.version + 1);
+}
+
 }  // namespace
 }  // namespace linecrew::planner
