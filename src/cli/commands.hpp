@@ -17,5 +17,9 @@ void add_bt_command(CLI::App& app, int& exit_code);
 void add_gantt_command(CLI::App& app, int& exit_code);
 /// `linecrew map SCENARIO [--plan PLAN] [-o FILE.svg]`: top-down SVG map.
 void add_map_command(CLI::App& app, int& exit_code);
+/// `linecrew plan SCENARIO [--planner greedy] [--objective makespan|default] [--time-limit S] [-o PLAN]`
+void add_plan_command(CLI::App& app, int& exit_code);
+/// `linecrew generate --uavs N --tasks M --seed S [-o FILE]`
+void add_generate_command(CLI::App& app, int& exit_code);
 
 }  // namespace linecrew::cli

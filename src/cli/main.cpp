@@ -11,6 +11,8 @@ int main(int argc, char** argv) {
   linecrew::cli::add_bt_command(app, exit_code);
   linecrew::cli::add_gantt_command(app, exit_code);
   linecrew::cli::add_map_command(app, exit_code);
+  linecrew::cli::add_plan_command(app, exit_code);
+  linecrew::cli::add_generate_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
