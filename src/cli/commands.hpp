@@ -10,5 +10,7 @@ namespace linecrew::cli {
 enum ExitCode : int { kOk = 0, kInfeasible = 1, kBadInput = 2 };
 
 void add_validate_command(CLI::App& app, int& exit_code);
+/// `linecrew bt run TREE.xml --script SCRIPT.json [--ticks N]` (src/cli/bt_run.cpp).
+void add_bt_command(CLI::App& app, int& exit_code);
 
 }  // namespace linecrew::cli
