@@ -1,0 +1,33 @@
+#pragma once
+/// \file Configuration of one Agent Behavior Manager (one per UAV).
+
+#include <map>
+#include <string>
+
+#include "linecrew/model/geometry.hpp"
+
+namespace linecrew::agent {
+
+/// Everything an agent needs to know that is not in its task queue. Charges are in the
+/// battery's energy units, times in seconds, distances in metres.
+struct AgentConfig {
+  std::string uav_id;
+  double capacity = 100.0;        ///< full charge
+  double critical_charge = 10.0;  ///< below it (airborne): the emergency protocol starts
+  /// Below it the tree recharges on its own before doing more work ("battery enough"); once
+  /// triggered it holds until the battery is full, so charging never stops at the threshold.
+  double enough_charge = 20.0;
+  /// A gap in planner beacons longer than this starts the emergency protocol; <= 0 disables.
+  double watchdog_timeout = 10.0;
+  double beacon_period = 1.0;      ///< poll_beacon() yields one beacon per period
+  double arrival_tolerance = 1.0;  ///< "near" a place means within this distance
+  std::string home_station;        ///< station id the agent returns to on its own
+  model::Vec3 home_position = model::Vec3::Zero();
+  /// Where each tool is dropped / picked when the agent decides on its own (the queue's
+  /// pick/drop steps carry their own places). The simulator fills it from the scenario.
+  std::map<std::string, model::Vec3> tool_depots;
+  /// BT.CPP v4 XML replacing the default mission tree (same leaves); empty: the default.
+  std::string tree_xml;
+};
+
+}  // namespace linecrew::agent

@@ -1,0 +1,215 @@
+// The Agent Behavior Manager: message handling, emergency protocol and feedback around the
+// mission tree. Everything happens inside tick(); receive() only stores messages.
+#include "linecrew/agent/agent.hpp"
+
+#include <utility>
+
+#include "linecrew/agent/mission_tree.hpp"
+#include "linecrew/bt/factory.hpp"
+#include "linecrew/bt/tree.hpp"
+#include "mission_context.hpp"
+
+namespace linecrew::agent {
+
+namespace detail {
+extern const std::string_view kDefaultMissionTreeXml;
+}  // namespace detail
+
+std::string_view default_mission_tree_xml() {
+  return detail::kDefaultMissionTreeXml;
+}
+
+struct AgentBehaviorManager::Impl {
+  Impl(AgentConfig cfg, Controller& controller) : config(std::move(cfg)), ctx(config, controller) {
+    detail::register_mission_leaves(factory, ctx);
+    // Every key exists in the root scope before loading, so auto-remapped subtrees share it.
+    ctx.publish();
+    const std::string_view xml =
+        config.tree_xml.empty() ? default_mission_tree_xml() : std::string_view(config.tree_xml);
+    tree = factory.create_tree_from_text(xml, ctx.blackboard,
+                                         config.tree_xml.empty() ? "mission.xml" : "<custom tree>");
+  }
+
+  void apply(const TaskQueue& next);
+  void trigger_emergency(const std::string& reason);
+
+  AgentConfig config;
+  detail::MissionContext ctx;
+  bt::Factory factory;
+  bt::Tree tree;
+  std::optional<TaskQueue> pending;
+  bool heard = false;  ///< planner contact since the last tick
+  std::optional<double> last_heard;
+  std::optional<double> last_beacon;
+  bool force_beacon = false;
+  bool was_awaiting = false;
+};
+
+void AgentBehaviorManager::Impl::apply(const TaskQueue& next) {
+  if (next.plan_version <= ctx.queue.plan_version) return;
+  const QueuedStep* cur = ctx.current();
+  // The same work under a new plan continues untouched; anything else (another kind, but also
+  // another worker, waypoint or viewpoint of the same kind) halts the running action.
+  const bool keep = cur != nullptr && !ctx.emergency && !next.steps.empty() &&
+                    detail::same_work(*cur, next.steps.front(), config.arrival_tolerance);
+  if (keep) {
+    ctx.rebase_work(cur->step.offset, next.steps.front().step.offset);
+  } else {
+    if (cur != nullptr) {
+      ctx.outcomes.push_back(
+          ctx.outcome_for(ctx.index, OutcomeKind::halted, ctx.progress(),
+                          "replaced by plan version " + std::to_string(next.plan_version)));
+    }
+    tree.halt();
+    ctx.cancel_any();
+    ctx.reset_work();
+  }
+  ctx.queue = next;
+  ctx.index = 0;
+  ctx.emergency = false;
+  ctx.emergency_reason.clear();
+  ctx.publish();
+}
+
+void AgentBehaviorManager::Impl::trigger_emergency(const std::string& reason) {
+  tree.halt();  // the running action cancels its command
+  ctx.cancel_any();
+  if (const QueuedStep* cur = ctx.current()) {
+    ctx.outcomes.push_back(
+        ctx.outcome_for(ctx.index, OutcomeKind::failure, ctx.progress(), reason));
+    for (std::size_t i = ctx.index + 1; i < ctx.queue.steps.size(); ++i) {
+      if (ctx.queue.steps[i].step.kind == model::StepKind::execute) {
+        ctx.outcomes.push_back(ctx.outcome_for(i, OutcomeKind::failure, 0.0, reason));
+      }
+    }
+    (void)cur;
+  }
+  ctx.queue.steps.clear();  // the version stays: only a newer plan is accepted
+  ctx.index = 0;
+  ctx.reset_work();
+  ctx.emergency = true;
+  ctx.emergency_reason = reason;
+  force_beacon = true;
+  ctx.publish();
+}
+
+AgentBehaviorManager::AgentBehaviorManager(AgentConfig config, Controller& controller)
+    : impl_(std::make_unique<Impl>(std::move(config), controller)) {}
+AgentBehaviorManager::~AgentBehaviorManager() = default;
+AgentBehaviorManager::AgentBehaviorManager(AgentBehaviorManager&&) noexcept = default;
+AgentBehaviorManager& AgentBehaviorManager::operator=(AgentBehaviorManager&&) noexcept = default;
+
+void AgentBehaviorManager::receive(const TaskQueue& queue) {
+  Impl& m = *impl_;
+  if (!queue.uav.empty() && queue.uav != m.config.uav_id) return;
+  m.heard = true;
+  const std::uint64_t held = m.pending ? m.pending->plan_version : m.ctx.queue.plan_version;
+  if (queue.plan_version <= held) return;  // stale or duplicate
+  m.pending = queue;
+}
+
+void AgentBehaviorManager::receive(const PlannerBeacon& /*beacon*/) {
+  impl_->heard = true;
+}
+
+bt::Status AgentBehaviorManager::tick(double now) {
+  Impl& m = *impl_;
+  auto& ctx = m.ctx;
+  ctx.now = now;
+  m.tree.clock().set_time(now);
+
+  // Watchdog: contact is stamped with the tick that sees it; the first tick starts the clock.
+  if (m.heard || !m.last_heard) m.last_heard = now;
+  m.heard = false;
+  ctx.link_ok =
+      m.config.watchdog_timeout <= 0.0 || now - *m.last_heard <= m.config.watchdog_timeout;
+
+  if (m.pending) {
+    const TaskQueue next = std::move(*m.pending);
+    m.pending.reset();
+    m.apply(next);
+  }
+
+  ctx.update_battery();
+  if (!ctx.emergency) {
+    const Sensors s = ctx.sensors();
+    // Landed, or already on the way to a planned recharge, the UAV is doing the right thing.
+    if (s.charge < m.config.critical_charge && !s.landed &&
+        !ctx.is_current(model::StepKind::recharge)) {
+      m.trigger_emergency("battery critical");
+    } else if (!ctx.link_ok) {
+      m.trigger_emergency("planner link lost");
+    }
+  }
+  const bool awaiting = ctx.emergency && ctx.link_ok;
+  if (awaiting && !m.was_awaiting) m.force_beacon = true;  // report state when the link is back
+  m.was_awaiting = awaiting;
+
+  ctx.publish();
+  return m.tree.tick_once();
+}
+
+Beacon AgentBehaviorManager::beacon(double now) const {
+  const Impl& m = *impl_;
+  const auto& ctx = m.ctx;
+  const Sensors s = ctx.sensors();
+  Beacon b;
+  b.uav = m.config.uav_id;
+  b.time = now;
+  b.plan_version = ctx.queue.plan_version;
+  if (const QueuedStep* cur = ctx.current()) {
+    b.current_step = static_cast<int>(ctx.index);
+    b.current_task = cur->step.task;
+    b.current_kind = std::string(model::to_string(cur->step.kind));
+    b.progress = ctx.progress();
+  } else {
+    b.current_kind = "idle";
+  }
+  b.bt_status = std::string(bt::to_string(m.tree.root_status()));
+  b.charge = s.charge;
+  b.position = s.position;
+  b.tool = s.has_tool ? s.tool : std::string();
+  b.landed = s.landed;
+  b.emergency = ctx.emergency;
+  b.awaiting_plan = awaiting_plan();
+  return b;
+}
+
+std::optional<Beacon> AgentBehaviorManager::poll_beacon(double now) {
+  Impl& m = *impl_;
+  if (m.last_beacon && !m.force_beacon && now - *m.last_beacon < m.config.beacon_period - 1e-9) {
+    return std::nullopt;
+  }
+  m.last_beacon = now;
+  m.force_beacon = false;
+  return beacon(now);
+}
+
+std::vector<TaskOutcome> AgentBehaviorManager::take_outcomes() {
+  return std::exchange(impl_->ctx.outcomes, {});
+}
+
+bool AgentBehaviorManager::emergency() const {
+  return impl_->ctx.emergency;
+}
+bool AgentBehaviorManager::awaiting_plan() const {
+  return impl_->ctx.emergency && impl_->ctx.link_ok;
+}
+std::uint64_t AgentBehaviorManager::plan_version() const {
+  return impl_->ctx.queue.plan_version;
+}
+const TaskQueue& AgentBehaviorManager::queue() const {
+  return impl_->ctx.queue;
+}
+std::optional<std::size_t> AgentBehaviorManager::current_step() const {
+  if (impl_->ctx.idle()) return std::nullopt;
+  return impl_->ctx.index;
+}
+bt::Tree& AgentBehaviorManager::tree() {
+  return impl_->tree;
+}
+const AgentConfig& AgentBehaviorManager::config() const {
+  return impl_->config;
+}
+
+}  // namespace linecrew::agent

@@ -1,0 +1,373 @@
+// The mission tree's leaf nodes: conditions read the mission state; stateful actions drive
+// the low-level controller one command at a time and never block.
+#include <memory>
+#include <string>
+#include <utility>
+
+#include "linecrew/agent/mission_tree.hpp"
+#include "linecrew/agent/vec3_port.hpp"
+#include "linecrew/bt/actions/stateful_action_node.hpp"
+#include "linecrew/bt/factory.hpp"
+#include "mission_context.hpp"
+
+namespace linecrew::agent::detail {
+namespace {
+
+using bt::Status;
+using model::Vec3;
+
+/// Base of the controller-driven actions: start a command in on_start(), follow it with
+/// poll() in on_running(), cancel it when halted (a new queue, an emergency, a preemption).
+class ControllerAction : public bt::StatefulActionNode {
+ public:
+  ControllerAction(const bt::NodeConfig& config, MissionContext& ctx)
+      : bt::StatefulActionNode(config), ctx_(ctx) {}
+
+ protected:
+  Status begin(const Command& command) {
+    ctx_.start(this, command);
+    return Status::Running;
+  }
+  /// Maps the controller's state to a status (recording failure reasons).
+  Status follow() {
+    if (ctx_.command_owner() != this) return fail("command lost");
+    const CommandState state = ctx_.poll();
+    switch (state.status) {
+      case CommandStatus::running:
+        return Status::Running;
+      case CommandStatus::succeeded:
+        ctx_.release(this);  // a finished command has nothing to cancel
+        return Status::Success;
+      case CommandStatus::failed:
+        ctx_.release(this);
+        return fail(state.failure_reason.empty()
+                        ? std::string(to_string(command_kind())) + " failed"
+                        : state.failure_reason);
+      case CommandStatus::idle:
+        break;
+    }
+    return fail("controller went idle");
+  }
+  Status on_running() override { return follow(); }
+  void on_halted() override { ctx_.cancel(this); }
+  Status fail(std::string reason) {
+    ctx_.last_failure = std::move(reason);
+    return Status::Failure;
+  }
+  virtual CommandKind command_kind() const = 0;
+  template <class T>
+  std::optional<T> in(const char* port) const {
+    return get_input<T>(port);
+  }
+
+  MissionContext& ctx_;
+};
+
+/// GoTo(target): fly to a place.
+class GoTo final : public ControllerAction {
+ public:
+  using ControllerAction::ControllerAction;
+  static bt::PortsList ports() { return {bt::input_port<Vec3>("target", "where to fly")}; }
+
+ protected:
+  CommandKind command_kind() const override { return CommandKind::go_to; }
+  Status on_start() override {
+    const auto target = in<Vec3>("target");
+    if (!target) return fail("go to: no target");
+    if (ctx_.near(*target)) return Status::Success;
+    Command c;
+    c.kind = CommandKind::go_to;
+    c.target = *target;
+    return begin(c);
+  }
+};
+
+/// TakeImage(target, duration): one image of the waypoint.
+class TakeImage final : public ControllerAction {
+ public:
+  using ControllerAction::ControllerAction;
+  static bt::PortsList ports() {
+    return {bt::input_port<Vec3>("target", "the waypoint").optional(),
+            bt::input_port<double>("duration", "seconds of work").with_default("0")};
+  }
+
+ protected:
+  CommandKind command_kind() const override { return CommandKind::take_image; }
+  Status on_start() override {
+    Command c;
+    c.kind = CommandKind::take_image;
+    c.target = in<Vec3>("target").value_or(ctx_.sensors().position);
+    c.duration = in<double>("duration").value_or(0.0);
+    ctx_.begin_work();
+    return begin(c);
+  }
+};
+
+/// MonitorWorker(worker, target, until): hold the viewpoint watching the worker until the
+/// fragment's time is up (or the tree is halted because the planner took it away).
+class MonitorWorker final : public ControllerAction {
+ public:
+  using ControllerAction::ControllerAction;
+  static bt::PortsList ports() {
+    return {bt::input_port<std::string>("worker", "worker id").with_default(""),
+            bt::input_port<Vec3>("target", "the viewpoint").optional(),
+            bt::input_port<double>("until", "end time of the fragment")};
+  }
+
+ protected:
+  CommandKind command_kind() const override { return CommandKind::monitor; }
+  Status on_start() override {
+    const auto until = in<double>("until");
+    if (!until) return fail("monitor: no end time");
+    if (ctx_.now >= *until) return Status::Success;
+    Command c;
+    c.kind = CommandKind::monitor;
+    c.worker = in<std::string>("worker").value_or("");
+    c.target = in<Vec3>("target").value_or(ctx_.sensors().position);
+    ctx_.begin_work();
+    return begin(c);
+  }
+  Status on_running() override {
+    // Read every tick: a new queue keeping this step may move its end.
+    const auto until = in<double>("until");
+    if (until && ctx_.now >= *until) {
+      ctx_.cancel(this);
+      return Status::Success;
+    }
+    return follow();
+  }
+};
+
+/// PickTool(tool): pick the tool at the depot where the UAV is.
+class PickTool final : public ControllerAction {
+ public:
+  using ControllerAction::ControllerAction;
+  static bt::PortsList ports() { return {bt::input_port<std::string>("tool", "tool id")}; }
+
+ protected:
+  CommandKind command_kind() const override { return CommandKind::pick_tool; }
+  Status on_start() override {
+    const std::string tool = in<std::string>("tool").value_or("");
+    if (tool.empty()) return fail("pick tool: no tool named");
+    const Sensors s = ctx_.sensors();
+    if (s.has_tool && s.tool == tool) return Status::Success;
+    if (s.has_tool) return fail("pick tool: already carrying " + s.tool);
+    Command c;
+    c.kind = CommandKind::pick_tool;
+    c.tool = tool;
+    c.target = s.position;
+    return begin(c);
+  }
+};
+
+/// DropTool(tool): drop the carried tool (if it is `tool`, or any when empty) where it is.
+class DropTool final : public ControllerAction {
+ public:
+  using ControllerAction::ControllerAction;
+  static bt::PortsList ports() {
+    return {
+        bt::input_port<std::string>("tool", "tool id; empty: the carried one").with_default("")};
+  }
+
+ protected:
+  CommandKind command_kind() const override { return CommandKind::drop_tool; }
+  Status on_start() override {
+    const std::string tool = in<std::string>("tool").value_or("");
+    const Sensors s = ctx_.sensors();
+    if (!s.has_tool || (!tool.empty() && s.tool != tool))
+      return Status::Success;  // nothing to drop
+    Command c;
+    c.kind = CommandKind::drop_tool;
+    c.tool = s.tool;
+    c.target = s.position;
+    return begin(c);
+  }
+};
+
+/// DeliverTool(tool, worker, duration, target): hand the carried tool over to the worker.
+class DeliverTool final : public ControllerAction {
+ public:
+  using ControllerAction::ControllerAction;
+  static bt::PortsList ports() {
+    return {bt::input_port<std::string>("tool", "tool id").with_default(""),
+            bt::input_port<std::string>("worker", "worker id").with_default(""),
+            bt::input_port<double>("duration", "seconds of work").with_default("0"),
+            bt::input_port<Vec3>("target", "where the worker is").optional()};
+  }
+
+ protected:
+  CommandKind command_kind() const override { return CommandKind::hand_over_tool; }
+  Status on_start() override {
+    const std::string tool = in<std::string>("tool").value_or("");
+    const Sensors s = ctx_.sensors();
+    if (!s.has_tool || (!tool.empty() && s.tool != tool)) {
+      return fail("deliver: tool " + (tool.empty() ? std::string("(any)") : tool) + " not carried");
+    }
+    Command c;
+    c.kind = CommandKind::hand_over_tool;
+    c.tool = s.tool;
+    c.worker = in<std::string>("worker").value_or("");
+    c.duration = in<double>("duration").value_or(0.0);
+    c.target = in<Vec3>("target").value_or(s.position);
+    ctx_.begin_work();
+    return begin(c);
+  }
+};
+
+/// LandAndRecharge(station): land at the station where the UAV is and charge to full.
+class LandAndRecharge final : public ControllerAction {
+ public:
+  using ControllerAction::ControllerAction;
+  static bt::PortsList ports() {
+    return {bt::input_port<std::string>("station", "station id").with_default("")};
+  }
+
+ protected:
+  CommandKind command_kind() const override { return CommandKind::land_and_charge; }
+  Status on_start() override {
+    Command c;
+    c.kind = CommandKind::land_and_charge;
+    c.station = in<std::string>("station").value_or("");
+    c.target = ctx_.sensors().position;
+    return begin(c);
+  }
+};
+
+/// WaitUntil(time): hover (or stay landed) until an absolute time; at once when it is past.
+class WaitUntil final : public ControllerAction {
+ public:
+  using ControllerAction::ControllerAction;
+  static bt::PortsList ports() {
+    return {bt::input_port<double>("time", "absolute time to wait for")};
+  }
+
+ protected:
+  CommandKind command_kind() const override { return CommandKind::hold; }
+  Status on_start() override {
+    const auto time = in<double>("time");
+    if (!time) return fail("wait: no time");
+    if (ctx_.now >= *time) return Status::Success;
+    Command c;
+    c.kind = CommandKind::hold;
+    c.target = ctx_.sensors().position;
+    return begin(c);
+  }
+  Status on_running() override {
+    const auto time = in<double>("time");
+    if (!time || ctx_.now >= *time) {
+      ctx_.cancel(this);
+      return Status::Success;
+    }
+    return follow();
+  }
+};
+
+bt::PortsList target_port() {
+  return {bt::input_port<Vec3>("target", "the place")};
+}
+
+}  // namespace
+
+void register_mission_leaves(bt::Factory& f, MissionContext& ctx) {
+  MissionContext* c = &ctx;
+  auto cond = [&f](const char* id, auto fn, bt::PortsList ports = {}) {
+    f.register_condition(
+        id, [fn](bt::TreeNode& node) { return fn(node) ? Status::Success : Status::Failure; },
+        std::move(ports));
+  };
+  // --- conditions ----------------------------------------------------------------------
+  cond("IsEmergency", [c](bt::TreeNode&) { return c->emergency; });
+  cond("IsMissionOver", [c](bt::TreeNode&) { return c->mission_over(); });
+  cond("IsBatteryEnough", [c](bt::TreeNode&) { return !c->low_battery; });
+  cond("IsBatteryFull", [c](bt::TreeNode&) { return c->battery_full(); });
+  cond("IsIdle", [c](bt::TreeNode&) { return c->idle(); });
+  cond("IsTaskInspect",
+       [c](bt::TreeNode&) { return c->is_current_task(model::TaskKind::inspect); });
+  cond("IsTaskMonitor",
+       [c](bt::TreeNode&) { return c->is_current_task(model::TaskKind::monitor); });
+  cond("IsTaskDeliver",
+       [c](bt::TreeNode&) { return c->is_current_task(model::TaskKind::deliver); });
+  cond("IsTaskRecharge", [c](bt::TreeNode&) { return c->is_current(model::StepKind::recharge); });
+  cond("IsTaskWait", [c](bt::TreeNode&) { return c->is_current(model::StepKind::wait); });
+  cond("IsTaskPickTool", [c](bt::TreeNode&) { return c->is_current(model::StepKind::pick_tool); });
+  cond("IsTaskDropTool", [c](bt::TreeNode&) { return c->is_current(model::StepKind::drop_tool); });
+  // One behaviour, several names: the figures distinguish what the place is.
+  for (const char* id : {"IsNearStation", "IsNearWaypoint", "IsNearWorker", "IsNearChargingSpot",
+                         "IsNearDepot", "IsNearPlace"}) {
+    cond(
+        id,
+        [c](bt::TreeNode& node) {
+          const auto target = node.get_input<Vec3>("target");
+          return target && c->near(*target);
+        },
+        target_port());
+  }
+  cond("HasTool",
+       [c](bt::TreeNode& node) {
+         const Sensors s = c->sensors();
+         const std::string tool = node.get_input<std::string>("tool").value_or("");
+         return s.has_tool && (tool.empty() || s.tool == tool);
+       },
+       {bt::input_port<std::string>("tool", "tool id; empty: any").with_default("")});
+  cond("NeedToDropTool",
+       [c](bt::TreeNode& node) {
+         const auto tool = c->tool_to_drop();
+         if (!tool) return false;
+         node.set_output("tool", *tool);
+         node.set_output("depot", c->depot_of(*tool).value_or(c->sensors().position));
+         return true;
+       },
+       {bt::output_port<std::string>("tool", "the tool to drop"),
+        bt::output_port<Vec3>("depot", "where to drop it")});
+  cond("IsLanded", [c](bt::TreeNode&) { return c->sensors().landed; });
+  cond("IsLandedWait", [c](bt::TreeNode&) {
+    const QueuedStep* step = c->current();
+    return step != nullptr && step->step.kind == model::StepKind::wait &&
+           !step->step.station.empty();
+  });
+
+  // --- step bookkeeping ----------------------------------------------------------------
+  f.register_sync_action("CompleteStep", [c](bt::TreeNode&) {
+    c->complete_step();
+    return Status::Success;
+  });
+  f.register_sync_action("ReportStepFailure", [c](bt::TreeNode&) {
+    c->fail_step(c->last_failure.empty() ? std::string("step could not be executed")
+                                         : c->last_failure);
+    return Status::Success;
+  });
+
+  // --- controller actions ------------------------------------------------------------------
+  auto action = [&f, c]<class T>(const char* id, bt::PortsList ports) {
+    f.register_builder(
+        id, [c](const bt::NodeConfig& config) { return std::make_unique<T>(config, *c); },
+        std::move(ports), bt::NodeKind::Action);
+  };
+  action.operator()<GoTo>("GoTo", GoTo::ports());
+  action.operator()<TakeImage>("TakeImage", TakeImage::ports());
+  action.operator()<MonitorWorker>("MonitorWorker", MonitorWorker::ports());
+  action.operator()<PickTool>("PickTool", PickTool::ports());
+  action.operator()<DropTool>("DropTool", DropTool::ports());
+  action.operator()<DeliverTool>("DeliverTool", DeliverTool::ports());
+  action.operator()<LandAndRecharge>("LandAndRecharge", LandAndRecharge::ports());
+  action.operator()<WaitUntil>("WaitUntil", WaitUntil::ports());
+}
+
+}  // namespace linecrew::agent::detail
+
+namespace linecrew::agent {
+
+const std::vector<std::string_view>& mission_leaf_types() {
+  static const std::vector<std::string_view> names = {
+      "IsEmergency",    "IsMissionOver",  "IsBatteryEnough", "IsBatteryFull",
+      "IsIdle",         "IsTaskInspect",  "IsTaskMonitor",   "IsTaskDeliver",
+      "IsTaskRecharge", "IsTaskWait",     "IsTaskPickTool",  "IsTaskDropTool",
+      "IsNearStation",  "IsNearWaypoint", "IsNearWorker",    "IsNearChargingSpot",
+      "IsNearDepot",    "IsNearPlace",    "HasTool",         "NeedToDropTool",
+      "IsLanded",       "IsLandedWait",   "CompleteStep",    "ReportStepFailure",
+      "GoTo",           "TakeImage",      "MonitorWorker",   "PickTool",
+      "DropTool",       "DeliverTool",    "LandAndRecharge", "WaitUntil"};
+  return names;
+}
+
+}  // namespace linecrew::agent

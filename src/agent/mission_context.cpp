@@ -1,0 +1,206 @@
+// Mission bookkeeping shared by the agent and its leaves.
+#include "mission_context.hpp"
+
+#include <algorithm>
+
+namespace linecrew::agent::detail {
+
+MissionContext::MissionContext(const AgentConfig& cfg, Controller& ctrl)
+    : config(cfg), controller(ctrl) {}
+
+const QueuedStep* MissionContext::current() const {
+  return index < queue.steps.size() ? &queue.steps[index] : nullptr;
+}
+
+bool MissionContext::is_current(model::StepKind kind) const {
+  const QueuedStep* step = current();
+  return step != nullptr && step->step.kind == kind;
+}
+
+bool MissionContext::is_current_task(model::TaskKind kind) const {
+  const QueuedStep* step = current();
+  return step != nullptr && step->step.kind == model::StepKind::execute && step->task &&
+         step->task->kind == kind;
+}
+
+bool MissionContext::near(const model::Vec3& target) const {
+  return model::distance(sensors().position, target) <= config.arrival_tolerance;
+}
+
+bool MissionContext::battery_full() const {
+  // A relative tolerance: simulated charging may stop a rounding error short of capacity.
+  return sensors().charge >= config.capacity * (1.0 - 1e-9) - 1e-9;
+}
+
+double MissionContext::progress() const {
+  const double running = work_started_ ? std::max(0.0, now - *work_started_) : 0.0;
+  return std::max(0.0, work_base_ + running);
+}
+
+std::string MissionContext::current_tool() const {
+  const QueuedStep* step = current();
+  if (step == nullptr) return {};
+  switch (step->step.kind) {
+    case model::StepKind::execute:
+      return step->task && step->task->tool ? *step->task->tool : std::string();
+    case model::StepKind::pick_tool:
+    case model::StepKind::drop_tool:
+      return step->step.tool;
+    default:
+      return {};
+  }
+}
+
+std::optional<model::Vec3> MissionContext::depot_of(const std::string& tool) const {
+  if (tool.empty()) return std::nullopt;
+  for (std::size_t i = index; i < queue.steps.size(); ++i) {
+    const auto& s = queue.steps[i];
+    if ((s.step.kind == model::StepKind::pick_tool || s.step.kind == model::StepKind::drop_tool) &&
+        s.step.tool == tool) {
+      return s.place;
+    }
+  }
+  if (auto it = config.tool_depots.find(tool); it != config.tool_depots.end()) return it->second;
+  return std::nullopt;
+}
+
+std::optional<std::string> MissionContext::tool_to_drop() const {
+  if (emergency) return std::nullopt;  // the protocol goes straight home
+  const Sensors s = sensors();
+  if (!s.has_tool || s.tool.empty()) return std::nullopt;
+  for (std::size_t i = index; i < queue.steps.size(); ++i) {
+    const auto& q = queue.steps[i];
+    switch (q.step.kind) {
+      case model::StepKind::drop_tool:
+        if (q.step.tool == s.tool) return std::nullopt;  // the plan drops it itself
+        break;
+      case model::StepKind::pick_tool:
+        return q.step.tool == s.tool ? std::nullopt : std::optional<std::string>(s.tool);
+      case model::StepKind::execute:
+        if (q.task && q.task->tool) {
+          return *q.task->tool == s.tool ? std::nullopt : std::optional<std::string>(s.tool);
+        }
+        break;
+      default:
+        break;
+    }
+  }
+  return s.tool;  // no queued step needs it
+}
+
+void MissionContext::begin_work() {
+  work_started_ = now;
+}
+
+void MissionContext::reset_work() {
+  work_started_.reset();
+  work_base_ = 0.0;
+  last_failure.clear();
+}
+
+void MissionContext::rebase_work(double old_offset, double new_offset) {
+  // Progress is reported relative to the step's offset; keep the absolute point of the work.
+  if (work_started_ || work_base_ != 0.0) work_base_ += old_offset - new_offset;
+}
+
+TaskOutcome MissionContext::outcome_for(std::size_t i, OutcomeKind kind, double work_done,
+                                        const std::string& reason) const {
+  const QueuedStep& q = queue.steps[i];
+  TaskOutcome out;
+  out.uav = config.uav_id;
+  out.time = now;
+  out.plan_version = queue.plan_version;
+  out.step_index = static_cast<int>(i);
+  out.step_kind = q.step.kind;
+  out.task = q.step.task;
+  out.slot = q.step.slot;
+  out.offset = q.step.offset;
+  out.work_done = work_done;
+  out.outcome = kind;
+  out.reason = reason;
+  return out;
+}
+
+void MissionContext::complete_step() {
+  if (idle()) return;
+  outcomes.push_back(outcome_for(index, OutcomeKind::success, progress(), {}));
+  ++index;
+  reset_work();
+  publish();
+}
+
+void MissionContext::fail_step(const std::string& reason) {
+  if (idle()) return;
+  outcomes.push_back(outcome_for(index, OutcomeKind::failure, progress(), reason));
+  ++index;
+  reset_work();
+  publish();
+}
+
+void MissionContext::update_battery() {
+  const double charge = sensors().charge;
+  if (charge < config.enough_charge) low_battery = true;
+  if (battery_full()) low_battery = false;
+}
+
+void MissionContext::publish() {
+  // Every key is written every time so that no leaf ever reads a previous step's value.
+  const Sensors s = sensors();
+  const QueuedStep* step = current();
+  auto& bb = *blackboard;
+  bb.set(keys::home, config.home_position);
+  bb.set(keys::home_station, config.home_station);
+  bb.set(keys::place, step ? step->place : s.position);
+  bb.set(keys::step_start, step ? step->step.start : now);
+  bb.set(keys::step_end, step ? step->step.end : now);
+  bb.set(keys::step_length, step ? step->step.length : 0.0);
+  const std::string tool = current_tool();
+  bb.set(keys::task_tool, tool);
+  bb.set(keys::worker, step && step->task ? step->task->worker : std::string());
+  bb.set(keys::station, step ? step->step.station : std::string());
+  // Unknown depot: act where the UAV is (the controller reports a failure if it cannot).
+  bb.set(keys::tool_depot, depot_of(tool).value_or(s.position));
+  const bool recharge = step && step->step.kind == model::StepKind::recharge;
+  bb.set(keys::charging_spot, recharge ? step->place : config.home_position);
+  bb.set(keys::charging_station, recharge ? step->step.station : config.home_station);
+  if (!bb.contains(keys::drop_tool)) bb.set(keys::drop_tool, std::string());
+  if (!bb.contains(keys::drop_depot)) bb.set(keys::drop_depot, s.position);
+}
+
+void MissionContext::start(const bt::TreeNode* owner, const Command& command) {
+  owner_ = owner;
+  controller.start(command);
+}
+
+void MissionContext::cancel(const bt::TreeNode* owner) {
+  if (owner_ != nullptr && owner_ == owner) cancel_any();
+}
+
+void MissionContext::cancel_any() {
+  if (owner_ != nullptr) controller.cancel();
+  owner_ = nullptr;
+}
+
+bool same_work(const QueuedStep& a, const QueuedStep& b, double tolerance) {
+  if (a.step.kind != b.step.kind || a.step.task != b.step.task || a.step.slot != b.step.slot ||
+      a.step.tool != b.step.tool || a.step.station != b.step.station) {
+    return false;
+  }
+  if (model::distance(a.place, b.place) > tolerance) return false;
+  if (a.task.has_value() != b.task.has_value()) return false;
+  if (a.task) {
+    const model::Task& x = *a.task;
+    const model::Task& y = *b.task;
+    if (x.kind != y.kind || x.worker != y.worker || x.tool != y.tool ||
+        model::distance(x.position, y.position) > tolerance ||
+        x.viewpoints.size() != y.viewpoints.size()) {
+      return false;
+    }
+    for (std::size_t i = 0; i < x.viewpoints.size(); ++i) {
+      if (model::distance(x.viewpoints[i], y.viewpoints[i]) > tolerance) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace linecrew::agent::detail

@@ -1,0 +1,55 @@
+// Names of the agent's enumerations (for beacons, logs and traces).
+#include "linecrew/agent/controller.hpp"
+#include "linecrew/agent/messages.hpp"
+
+namespace linecrew::agent {
+
+std::string_view to_string(CommandKind kind) {
+  switch (kind) {
+    case CommandKind::go_to:
+      return "go_to";
+    case CommandKind::take_image:
+      return "take_image";
+    case CommandKind::monitor:
+      return "monitor";
+    case CommandKind::pick_tool:
+      return "pick_tool";
+    case CommandKind::drop_tool:
+      return "drop_tool";
+    case CommandKind::hand_over_tool:
+      return "hand_over_tool";
+    case CommandKind::land_and_charge:
+      return "land_and_charge";
+    case CommandKind::hold:
+      return "hold";
+  }
+  return "unknown";
+}
+
+std::string_view to_string(CommandStatus status) {
+  switch (status) {
+    case CommandStatus::idle:
+      return "idle";
+    case CommandStatus::running:
+      return "running";
+    case CommandStatus::succeeded:
+      return "succeeded";
+    case CommandStatus::failed:
+      return "failed";
+  }
+  return "unknown";
+}
+
+std::string_view to_string(OutcomeKind kind) {
+  switch (kind) {
+    case OutcomeKind::success:
+      return "success";
+    case OutcomeKind::failure:
+      return "failure";
+    case OutcomeKind::halted:
+      return "halted";
+  }
+  return "unknown";
+}
+
+}  // namespace linecrew::agent

@@ -1,0 +1,530 @@
+// Agent Behavior Manager end to end with a scripted controller: each subtree, queue handling,
+// the emergency protocol and feedback.
+#include "linecrew/agent/agent.hpp"
+
+#include <gtest/gtest.h>
+
+#include "agent/fake_controller.hpp"
+#include "linecrew/bt/tree.hpp"
+
+namespace linecrew::agent {
+namespace {
+
+using model::StepKind;
+using model::TaskKind;
+using model::Vec3;
+using testing::FakeController;
+using K = CommandKind;
+
+AgentConfig config() {
+  AgentConfig c;
+  c.uav_id = "U1";
+  c.capacity = 100;
+  c.critical_charge = 10;
+  c.enough_charge = 20;
+  c.watchdog_timeout = 5;
+  c.beacon_period = 1;
+  c.home_station = "S1";
+  c.home_position = Vec3(0, 0, 0);
+  c.tool_depots = {{"wrench", Vec3(100, 0, 0)}, {"hammer", Vec3(0, 100, 0)}};
+  return c;
+}
+
+model::Task task(const std::string& id, TaskKind kind, Vec3 pos) {
+  model::Task t;
+  t.id = id;
+  t.kind = kind;
+  t.position = pos;
+  t.duration = 10;
+  return t;
+}
+
+QueuedStep execute(const model::Task& t, double start, double end, Vec3 place) {
+  QueuedStep q;
+  q.step.kind = StepKind::execute;
+  q.step.task = t.id;
+  q.step.length = end - start;
+  q.step.start = start;
+  q.step.end = end;
+  q.place = place;
+  q.task = t;
+  return q;
+}
+
+QueuedStep inspect(const std::string& id, Vec3 wp, double start = 0, double length = 10) {
+  return execute(task(id, TaskKind::inspect, wp), start, start + length, wp);
+}
+
+QueuedStep simple(StepKind kind, const std::string& what, Vec3 place, double start = 0,
+                  double end = 0) {
+  QueuedStep q;
+  q.step.kind = kind;
+  if (kind == StepKind::recharge || kind == StepKind::wait)
+    q.step.station = what;
+  else
+    q.step.tool = what;
+  q.step.start = start;
+  q.step.end = end;
+  q.place = place;
+  return q;
+}
+
+TaskQueue make_queue(std::uint64_t version, std::vector<QueuedStep> steps) {
+  TaskQueue q;
+  q.uav = "U1";
+  q.plan_version = version;
+  q.steps = std::move(steps);
+  return q;
+}
+
+/// Ticks from `t` in steps of dt until `until`, feeding planner beacons each tick.
+struct Runner {
+  explicit Runner(AgentBehaviorManager& a) : agent(a) {}
+  AgentBehaviorManager& agent;
+  double t = 0.0;
+  double dt = 1.0;
+  bool beacons = true;
+  std::vector<TaskOutcome> outcomes;
+  void run_until(double until) {
+    while (t <= until + 1e-9) {
+      if (beacons) agent.receive(PlannerBeacon{t, agent.plan_version()});
+      agent.tick(t);
+      for (auto& o : agent.take_outcomes()) outcomes.push_back(o);
+      t += dt;
+    }
+  }
+};
+
+class AgentTest : public ::testing::Test {
+ protected:
+  AgentTest() {
+    ctrl.state.charge = 100;
+    ctrl.state.landed = true;
+  }
+  FakeController ctrl;
+};
+
+TEST_F(AgentTest, DefaultTreeLoadsAndIdleFullUavDoesNothing) {
+  AgentBehaviorManager agent(config(), ctrl);
+  Runner r(agent);
+  r.run_until(10);
+  EXPECT_TRUE(ctrl.started.empty());
+  EXPECT_FALSE(agent.emergency());
+  EXPECT_EQ(agent.beacon(10).current_kind, "idle");
+}
+
+TEST_F(AgentTest, InspectOfFiveWaypointsTakesFiveImages) {
+  AgentBehaviorManager agent(config(), ctrl);
+  std::vector<QueuedStep> steps;
+  for (int i = 0; i < 5; ++i)
+    steps.push_back(inspect("T" + std::to_string(i), Vec3(10.0 * (i + 1), 0, 0)));
+  agent.receive(make_queue(1, steps));
+  Runner r(agent);
+  r.run_until(60);
+  ASSERT_EQ(ctrl.count(K::take_image), 5);
+  int image = 0;
+  for (const auto& c : ctrl.started) {
+    if (c.kind != K::take_image) continue;
+    EXPECT_EQ(c.target, Vec3(10.0 * (image + 1), 0, 0));
+    EXPECT_DOUBLE_EQ(c.duration, 10.0);
+    ++image;
+  }
+  std::vector<TaskOutcome> inspected;
+  for (const auto& o : r.outcomes) {
+    if (o.step_kind == StepKind::execute) inspected.push_back(o);
+  }
+  ASSERT_EQ(inspected.size(), 5U);
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_EQ(inspected[i].task, "T" + std::to_string(i));
+    EXPECT_EQ(inspected[i].outcome, OutcomeKind::success);
+    EXPECT_GT(inspected[i].work_done, 0.0);
+  }
+  // Mission over: back home and landed.
+  EXPECT_EQ(ctrl.state.position, Vec3(0, 0, 0));
+  EXPECT_TRUE(ctrl.state.landed);
+  EXPECT_EQ(ctrl.started.back().kind, K::land_and_charge);
+  EXPECT_EQ(ctrl.started.back().station, "S1");
+}
+
+TEST_F(AgentTest, DeliverPicksThenHandsOver) {
+  AgentBehaviorManager agent(config(), ctrl);
+  model::Task t = task("D1", TaskKind::deliver, Vec3(0, 50, 0));
+  t.tool = "wrench";
+  t.worker = "W1";
+  agent.receive(make_queue(1, {simple(StepKind::pick_tool, "wrench", Vec3(100, 0, 0)),
+                               execute(t, 0, 5, Vec3(0, 50, 0))}));
+  Runner r(agent);
+  r.run_until(30);
+  const std::vector<K> expected = {K::go_to, K::pick_tool, K::go_to, K::hand_over_tool};
+  ASSERT_GE(ctrl.started.size(), expected.size());
+  EXPECT_EQ(ctrl.first_kinds(4), expected);
+  EXPECT_EQ(ctrl.started[0].target, Vec3(100, 0, 0));
+  EXPECT_EQ(ctrl.started[1].tool, "wrench");
+  EXPECT_EQ(ctrl.started[3].worker, "W1");
+  EXPECT_FALSE(ctrl.state.has_tool);
+  ASSERT_EQ(r.outcomes.size(), 2U);
+  EXPECT_EQ(r.outcomes[0].step_kind, StepKind::pick_tool);
+  EXPECT_EQ(r.outcomes[1].task, "D1");
+  EXPECT_EQ(r.outcomes[1].outcome, OutcomeKind::success);
+}
+
+TEST_F(AgentTest, DeliverWithoutPickStepFetchesTheToolAtItsDepot) {
+  AgentBehaviorManager agent(config(), ctrl);
+  model::Task t = task("D1", TaskKind::deliver, Vec3(0, 50, 0));
+  t.tool = "wrench";
+  t.worker = "W1";
+  agent.receive(make_queue(1, {execute(t, 0, 5, Vec3(0, 50, 0))}));
+  Runner r(agent);
+  r.run_until(30);
+  const std::vector<K> expected = {K::go_to, K::pick_tool, K::go_to, K::hand_over_tool};
+  EXPECT_EQ(ctrl.first_kinds(4), expected);
+  EXPECT_EQ(ctrl.started[0].target, Vec3(100, 0, 0));
+}
+
+TEST_F(AgentTest, WrongToolDroppedFirst) {
+  ctrl.state.has_tool = true;
+  ctrl.state.tool = "hammer";
+  AgentBehaviorManager agent(config(), ctrl);
+  model::Task t = task("D1", TaskKind::deliver, Vec3(0, 50, 0));
+  t.tool = "wrench";
+  agent.receive(make_queue(1, {simple(StepKind::pick_tool, "wrench", Vec3(100, 0, 0)),
+                               execute(t, 0, 5, Vec3(0, 50, 0))}));
+  Runner r(agent);
+  r.run_until(40);
+  const std::vector<K> expected = {K::go_to,     K::drop_tool, K::go_to,
+                                   K::pick_tool, K::go_to,     K::hand_over_tool};
+  ASSERT_GE(ctrl.started.size(), expected.size());
+  EXPECT_EQ(ctrl.first_kinds(6), expected);
+  EXPECT_EQ(ctrl.started[0].target, Vec3(0, 100, 0));  // the hammer's depot
+  EXPECT_EQ(ctrl.started[1].tool, "hammer");
+}
+
+TEST_F(AgentTest, NeededToolIsKept) {
+  ctrl.state.has_tool = true;
+  ctrl.state.tool = "wrench";
+  AgentBehaviorManager agent(config(), ctrl);
+  model::Task t = task("D1", TaskKind::deliver, Vec3(0, 50, 0));
+  t.tool = "wrench";
+  agent.receive(make_queue(1, {inspect("I1", Vec3(10, 0, 0)), execute(t, 0, 5, Vec3(0, 50, 0))}));
+  Runner r(agent);
+  r.run_until(30);
+  EXPECT_EQ(ctrl.count(K::drop_tool), 0);
+  EXPECT_EQ(ctrl.count(K::hand_over_tool), 1);
+}
+
+TEST_F(AgentTest, MonitorWaitsForItsStartAndEndsAtItsTime) {
+  AgentBehaviorManager agent(config(), ctrl);
+  model::Task t = task("M1", TaskKind::monitor, Vec3(0, 100, 0));
+  t.worker = "W1";
+  agent.receive(make_queue(1, {execute(t, 10, 50, Vec3(0, 95, 0))}));
+  Runner r(agent);
+  r.run_until(49);
+  ASSERT_EQ(ctrl.kinds(), (std::vector<K>{K::go_to, K::hold, K::monitor}));
+  EXPECT_EQ(ctrl.started[2].worker, "W1");
+  EXPECT_EQ(ctrl.started[2].target, Vec3(0, 95, 0));
+  EXPECT_TRUE(r.outcomes.empty());
+  EXPECT_EQ(agent.beacon(49).current_kind, "execute");
+  EXPECT_NEAR(agent.beacon(49).progress, 39.0, 1e-9);  // started at 10
+  r.run_until(51);
+  ASSERT_EQ(r.outcomes.size(), 1U);
+  EXPECT_EQ(r.outcomes[0].outcome, OutcomeKind::success);
+  EXPECT_DOUBLE_EQ(r.outcomes[0].time, 50.0);
+  EXPECT_NEAR(r.outcomes[0].work_done, 40.0, 1e-9);
+  EXPECT_EQ(ctrl.cancels, 2);  // the hover, then the monitor when its time was up
+}
+
+TEST_F(AgentTest, RechargeStepLandsAndCharges) {
+  ctrl.state.charge = 50;
+  ctrl.state.landed = false;
+  AgentBehaviorManager agent(config(), ctrl);
+  agent.receive(make_queue(1, {simple(StepKind::recharge, "S2", Vec3(30, 0, 0))}));
+  Runner r(agent);
+  r.run_until(10);
+  ASSERT_GE(ctrl.started.size(), 2U);
+  EXPECT_EQ(ctrl.started[0].kind, K::go_to);
+  EXPECT_EQ(ctrl.started[0].target, Vec3(30, 0, 0));
+  EXPECT_EQ(ctrl.started[1].kind, K::land_and_charge);
+  EXPECT_EQ(ctrl.started[1].station, "S2");
+  EXPECT_DOUBLE_EQ(ctrl.state.charge, 100.0);
+  ASSERT_FALSE(r.outcomes.empty());
+  EXPECT_EQ(r.outcomes[0].step_kind, StepKind::recharge);
+  EXPECT_EQ(r.outcomes[0].outcome, OutcomeKind::success);
+}
+
+TEST_F(AgentTest, LowBatteryRechargesToFullThenResumes) {
+  ctrl.state.charge = 15;  // below "enough", above critical
+  ctrl.state.landed = false;
+  ctrl.state.position = Vec3(5, 0, 0);
+  AgentBehaviorManager agent(config(), ctrl);
+  agent.receive(make_queue(1, {inspect("I1", Vec3(10, 0, 0))}));
+  Runner r(agent);
+  r.run_until(20);
+  ASSERT_GE(ctrl.started.size(), 4U);
+  EXPECT_EQ(ctrl.started[0].kind, K::go_to);
+  EXPECT_EQ(ctrl.started[0].target, Vec3(0, 0, 0));
+  EXPECT_EQ(ctrl.started[1].kind, K::land_and_charge);
+  EXPECT_EQ(ctrl.started[2].kind, K::go_to);
+  EXPECT_EQ(ctrl.started[3].kind, K::take_image);
+  EXPECT_FALSE(agent.emergency());
+}
+
+TEST_F(AgentTest, WaitAtStationLandsAndWaitsUntilItsEnd) {
+  AgentBehaviorManager agent(config(), ctrl);
+  ctrl.state.landed = false;
+  ctrl.state.position = Vec3(20, 0, 0);
+  agent.receive(make_queue(
+      1, {simple(StepKind::wait, "S2", Vec3(30, 0, 0), 0, 20), inspect("I1", Vec3(40, 0, 0), 20)}));
+  Runner r(agent);
+  r.run_until(19);
+  EXPECT_EQ(ctrl.kinds(), (std::vector<K>{K::go_to, K::land_and_charge, K::hold}));
+  EXPECT_TRUE(r.outcomes.empty());
+  r.run_until(40);
+  ASSERT_GE(r.outcomes.size(), 2U);
+  EXPECT_EQ(r.outcomes[0].step_kind, StepKind::wait);
+  EXPECT_DOUBLE_EQ(r.outcomes[0].time, 20.0);
+  EXPECT_EQ(r.outcomes[1].task, "I1");
+}
+
+TEST_F(AgentTest, HoverWaitWithoutStationDoesNotLand) {
+  AgentBehaviorManager agent(config(), ctrl);
+  ctrl.state.landed = false;
+  agent.receive(make_queue(1, {simple(StepKind::wait, "", Vec3(0, 0, 0), 0, 5)}));
+  Runner r(agent);
+  r.run_until(4);
+  EXPECT_EQ(ctrl.kinds(), (std::vector<K>{K::hold}));
+}
+
+TEST_F(AgentTest, ControllerFailureIsReportedAndTheQueueMovesOn) {
+  ctrl.fail[K::take_image] = "image capture failed";
+  AgentBehaviorManager agent(config(), ctrl);
+  agent.receive(make_queue(1, {inspect("I1", Vec3(10, 0, 0)), inspect("I2", Vec3(20, 0, 0))}));
+  Runner r(agent);
+  r.run_until(20);
+  ASSERT_GE(r.outcomes.size(), 2U);
+  EXPECT_EQ(r.outcomes[0].task, "I1");
+  EXPECT_EQ(r.outcomes[0].outcome, OutcomeKind::failure);
+  EXPECT_EQ(r.outcomes[0].reason, "image capture failed");
+  EXPECT_EQ(r.outcomes[1].task, "I2");
+  EXPECT_EQ(r.outcomes[1].outcome, OutcomeKind::failure);
+  EXPECT_EQ(ctrl.count(K::take_image), 2);
+}
+
+TEST_F(AgentTest, BatteryDropMidTaskTriggersEmergency) {
+  ctrl.polls_to_finish = 5;
+  AgentBehaviorManager agent(config(), ctrl);
+  agent.receive(
+      make_queue(1, {inspect("I1", Vec3(10, 0, 0)), simple(StepKind::recharge, "S1", Vec3(0, 0, 0)),
+                     inspect("I2", Vec3(20, 0, 0)), inspect("I3", Vec3(30, 0, 0))}));
+  Runner r(agent);
+  r.run_until(7);  // go_to done at t=4 (5 polls), take_image running
+  ASSERT_EQ(ctrl.kinds().back(), K::take_image);
+  ASSERT_TRUE(ctrl.current.has_value());
+  const int cancels = ctrl.cancels;
+  ctrl.state.charge = 5;
+  r.run_until(8);
+  EXPECT_TRUE(agent.emergency());
+  EXPECT_EQ(ctrl.cancels, cancels + 1);
+  ASSERT_EQ(r.outcomes.size(), 3U);  // the current step and the remaining execute steps
+  EXPECT_EQ(r.outcomes[0].task, "I1");
+  EXPECT_EQ(r.outcomes[1].task, "I2");
+  EXPECT_EQ(r.outcomes[2].task, "I3");
+  for (const auto& o : r.outcomes) {
+    EXPECT_EQ(o.outcome, OutcomeKind::failure);
+    EXPECT_EQ(o.reason, "battery critical");
+  }
+  EXPECT_GT(r.outcomes[0].work_done, 0.0);
+  EXPECT_TRUE(agent.queue().steps.empty());
+  EXPECT_EQ(ctrl.kinds().back(), K::go_to);
+  EXPECT_EQ(ctrl.started.back().target, Vec3(0, 0, 0));
+  r.run_until(30);
+  EXPECT_EQ(ctrl.kinds().back(), K::land_and_charge);
+  EXPECT_TRUE(ctrl.state.landed);
+  // The link is up: the agent waits for a new plan and does nothing else.
+  EXPECT_TRUE(agent.awaiting_plan());
+  const auto b = agent.beacon(30);
+  EXPECT_TRUE(b.emergency);
+  EXPECT_TRUE(b.awaiting_plan);
+  const auto before = ctrl.started.size();
+  agent.receive(make_queue(1, {inspect("I9", Vec3(10, 0, 0))}));  // not newer: ignored
+  r.run_until(40);
+  EXPECT_EQ(ctrl.started.size(), before);
+  agent.receive(make_queue(2, {inspect("I2", Vec3(20, 0, 0))}));
+  r.run_until(60);
+  EXPECT_FALSE(agent.emergency());
+  EXPECT_EQ(ctrl.count(K::take_image), 2);
+}
+
+TEST_F(AgentTest, BeaconGapShorterThanWatchdogDoesNothing) {
+  AgentBehaviorManager agent(config(), ctrl);  // timeout 5
+  agent.receive(make_queue(1, {simple(StepKind::wait, "", Vec3(0, 0, 0), 0, 100)}));
+  Runner r(agent);
+  r.run_until(10);
+  r.beacons = false;
+  r.run_until(14);  // last beacon at 10; gap 4 s
+  r.beacons = true;
+  r.run_until(20);
+  EXPECT_FALSE(agent.emergency());
+  EXPECT_TRUE(r.outcomes.empty());
+  EXPECT_EQ(ctrl.cancels, 0);
+}
+
+TEST_F(AgentTest, BeaconGapLongerThanWatchdogTriggersEmergency) {
+  ctrl.state.landed = false;
+  ctrl.state.position = Vec3(50, 0, 0);
+  ctrl.polls_to_finish = 100;  // the flight home stays running
+  AgentBehaviorManager agent(config(), ctrl);
+  model::Task t = task("M1", TaskKind::monitor, Vec3(50, 5, 0));
+  agent.receive(make_queue(1, {execute(t, 0, 100, Vec3(50, 0, 0)), inspect("I1", Vec3(60, 0, 0))}));
+  Runner r(agent);
+  r.run_until(10);
+  ASSERT_EQ(ctrl.kinds().back(), K::monitor);
+  r.beacons = false;
+  r.run_until(15);  // gap 5: not longer than the timeout
+  EXPECT_FALSE(agent.emergency());
+  r.run_until(16);
+  EXPECT_TRUE(agent.emergency());
+  EXPECT_FALSE(agent.awaiting_plan());
+  ASSERT_EQ(r.outcomes.size(), 2U);
+  EXPECT_EQ(r.outcomes[0].task, "M1");
+  EXPECT_EQ(r.outcomes[0].reason, "planner link lost");
+  EXPECT_NEAR(r.outcomes[0].work_done, 16.0, 1e-9);
+  EXPECT_EQ(r.outcomes[1].task, "I1");
+  EXPECT_EQ(ctrl.kinds().back(), K::go_to);
+  EXPECT_EQ(ctrl.started.back().target, Vec3(0, 0, 0));
+  // The beacon right after the trigger reports the emergency.
+  auto b = agent.poll_beacon(16);
+  ASSERT_TRUE(b.has_value());
+  EXPECT_TRUE(b->emergency);
+  // Link back: a beacon at once, awaiting a plan.
+  EXPECT_FALSE(agent.poll_beacon(16.5).has_value());
+  agent.receive(PlannerBeacon{17, 1});
+  agent.tick(17);
+  EXPECT_TRUE(agent.awaiting_plan());
+  b = agent.poll_beacon(17.1);
+  ASSERT_TRUE(b.has_value());
+  EXPECT_TRUE(b->awaiting_plan);
+  EXPECT_EQ(b->current_kind, "idle");
+}
+
+TEST_F(AgentTest, NewQueueMidTaskHaltsTheRunningActionCleanly) {
+  AgentBehaviorManager agent(config(), ctrl);
+  model::Task t = task("M1", TaskKind::monitor, Vec3(0, 100, 0));
+  t.worker = "W1";
+  agent.receive(make_queue(1, {execute(t, 0, 100, Vec3(0, 0, 0))}));
+  Runner r(agent);
+  r.run_until(10);
+  ASSERT_EQ(ctrl.kinds(), (std::vector<K>{K::monitor}));
+  // Same kind, same task id, another worker: noticed.
+  model::Task t2 = t;
+  t2.worker = "W2";
+  agent.receive(make_queue(2, {execute(t2, 11, 100, Vec3(0, 0, 0))}));
+  r.run_until(12);
+  EXPECT_EQ(ctrl.cancels, 1);
+  ASSERT_EQ(r.outcomes.size(), 1U);
+  EXPECT_EQ(r.outcomes[0].outcome, OutcomeKind::halted);
+  EXPECT_EQ(r.outcomes[0].plan_version, 1U);
+  EXPECT_NEAR(r.outcomes[0].work_done, 11.0, 1e-9);
+  ASSERT_EQ(ctrl.kinds(), (std::vector<K>{K::monitor, K::monitor}));
+  EXPECT_EQ(ctrl.started[1].worker, "W2");
+  EXPECT_EQ(agent.plan_version(), 2U);
+}
+
+TEST_F(AgentTest, NewQueueKeepingTheSameWorkContinuesIt) {
+  AgentBehaviorManager agent(config(), ctrl);
+  model::Task t = task("M1", TaskKind::monitor, Vec3(0, 100, 0));
+  t.worker = "W1";
+  agent.receive(make_queue(1, {execute(t, 0, 100, Vec3(0, 0, 0))}));
+  Runner r(agent);
+  r.run_until(10);
+  QueuedStep same = execute(t, 0, 30, Vec3(0, 0, 0));  // the planner shortens the fragment
+  agent.receive(make_queue(2, {same}));
+  r.run_until(31);
+  EXPECT_EQ(ctrl.count(K::monitor), 1);
+  ASSERT_EQ(r.outcomes.size(), 1U);
+  EXPECT_EQ(r.outcomes[0].outcome, OutcomeKind::success);
+  EXPECT_DOUBLE_EQ(r.outcomes[0].time, 30.0);
+  EXPECT_EQ(r.outcomes[0].plan_version, 2U);
+}
+
+TEST_F(AgentTest, OtherWaypointOfTheSameTaskIsNoticed) {
+  ctrl.polls_to_finish = 100;
+  AgentBehaviorManager agent(config(), ctrl);
+  agent.receive(make_queue(1, {inspect("I1", Vec3(10, 0, 0))}));
+  Runner r(agent);
+  r.run_until(3);
+  agent.receive(make_queue(2, {inspect("I1", Vec3(20, 0, 0))}));
+  r.run_until(4);
+  EXPECT_EQ(ctrl.cancels, 1);
+  ASSERT_EQ(ctrl.started.size(), 2U);
+  EXPECT_EQ(ctrl.started[1].target, Vec3(20, 0, 0));
+}
+
+TEST_F(AgentTest, StaleAndForeignQueuesAreIgnored) {
+  AgentBehaviorManager agent(config(), ctrl);
+  agent.receive(make_queue(3, {simple(StepKind::wait, "", Vec3(0, 0, 0), 0, 100)}));
+  Runner r(agent);
+  r.run_until(2);
+  agent.receive(make_queue(2, {inspect("I1", Vec3(10, 0, 0))}));
+  TaskQueue other = make_queue(9, {inspect("I1", Vec3(10, 0, 0))});
+  other.uav = "U2";
+  agent.receive(other);
+  r.run_until(5);
+  EXPECT_EQ(agent.plan_version(), 3U);
+  EXPECT_EQ(ctrl.count(K::go_to), 0);
+}
+
+TEST_F(AgentTest, LatestOfSeveralQueuesBetweenTicksWins) {
+  AgentBehaviorManager agent(config(), ctrl);
+  agent.receive(make_queue(1, {inspect("I1", Vec3(10, 0, 0))}));
+  agent.receive(make_queue(2, {inspect("I2", Vec3(20, 0, 0))}));
+  Runner r(agent);
+  r.run_until(0);
+  EXPECT_EQ(agent.plan_version(), 2U);
+  ASSERT_EQ(ctrl.started.size(), 1U);
+  EXPECT_EQ(ctrl.started[0].target, Vec3(20, 0, 0));
+}
+
+TEST_F(AgentTest, BeaconsArePeriodicAndCarryTheState) {
+  ctrl.polls_to_finish = 100;
+  AgentBehaviorManager agent(config(), ctrl);
+  agent.receive(make_queue(4, {inspect("I1", Vec3(10, 0, 0))}));
+  agent.tick(0);
+  auto b = agent.poll_beacon(0);
+  ASSERT_TRUE(b.has_value());
+  EXPECT_EQ(b->uav, "U1");
+  EXPECT_EQ(b->plan_version, 4U);
+  EXPECT_EQ(b->current_step, 0);
+  EXPECT_EQ(b->current_task, "I1");
+  EXPECT_EQ(b->current_kind, "execute");
+  EXPECT_EQ(b->bt_status, "RUNNING");
+  EXPECT_DOUBLE_EQ(b->charge, 100.0);
+  EXPECT_FALSE(agent.poll_beacon(0.5).has_value());
+  EXPECT_TRUE(agent.poll_beacon(1.0).has_value());
+}
+
+TEST_F(AgentTest, CustomTreeUsesTheSameLeaves) {
+  AgentConfig c = config();
+  c.tree_xml = R"(<root BTCPP_format="4" main_tree_to_execute="Only">
+    <BehaviorTree ID="Only">
+      <Sequence>
+        <Inverter><IsIdle/></Inverter>
+        <GoTo target="{place}"/>
+        <CompleteStep/>
+      </Sequence>
+    </BehaviorTree></root>)";
+  AgentBehaviorManager agent(c, ctrl);
+  agent.receive(make_queue(1, {inspect("I1", Vec3(10, 0, 0)), inspect("I2", Vec3(20, 0, 0))}));
+  Runner r(agent);
+  r.run_until(10);
+  EXPECT_EQ(ctrl.kinds(), (std::vector<K>{K::go_to, K::go_to}));
+  EXPECT_EQ(r.outcomes.size(), 2U);
+}
+
+TEST_F(AgentTest, BadCustomTreeIsALoadError) {
+  AgentConfig c = config();
+  c.tree_xml = R"(<root BTCPP_format="4"><BehaviorTree ID="X"><NoSuchLeaf/></BehaviorTree></root>)";
+  EXPECT_ANY_THROW(AgentBehaviorManager(c, ctrl));
+}
+
+}  // namespace
+}  // namespace linecrew::agent
