@@ -63,11 +63,16 @@ class ControllerAction : public bt::StatefulActionNode {
   MissionContext& ctx_;
 };
 
-/// GoTo(target): fly to a place.
+/// GoTo(target, arrive_by): fly to a place. Landed with a known speed, the UAV stays on the
+/// ground until it must leave to arrive by `arrive_by` (as the plan's timeline assumes), so no
+/// unplanned hover drains the battery.
 class GoTo final : public ControllerAction {
  public:
   using ControllerAction::ControllerAction;
-  static bt::PortsList ports() { return {bt::input_port<Vec3>("target", "where to fly")}; }
+  static bt::PortsList ports() {
+    return {bt::input_port<Vec3>("target", "where to fly"),
+            bt::input_port<double>("arrive_by", "planned arrival time (optional)").optional()};
+  }
 
  protected:
   CommandKind command_kind() const override { return CommandKind::go_to; }
@@ -75,9 +80,27 @@ class GoTo final : public ControllerAction {
     const auto target = in<Vec3>("target");
     if (!target) return fail("go to: no target");
     if (ctx_.near(*target)) return Status::Success;
+    if (!must_leave(*target)) return Status::Running;  // stays landed, no command yet
+    return fly(*target);
+  }
+  Status on_running() override {
+    if (ctx_.command_owner() == this) return follow();
+    const auto target = in<Vec3>("target");
+    if (!target) return fail("go to: no target");
+    return must_leave(*target) ? fly(*target) : Status::Running;
+  }
+
+ private:
+  bool must_leave(const Vec3& target) const {
+    const Sensors s = ctx_.sensors();
+    const auto arrive_by = in<double>("arrive_by");
+    if (!s.landed || !arrive_by || ctx_.config.speed <= 0.0) return true;
+    return ctx_.now >= *arrive_by - model::distance(s.position, target) / ctx_.config.speed - 1e-9;
+  }
+  Status fly(const Vec3& target) {
     Command c;
     c.kind = CommandKind::go_to;
-    c.target = *target;
+    c.target = target;
     return begin(c);
   }
 };
@@ -119,7 +142,7 @@ class MonitorWorker final : public ControllerAction {
   Status on_start() override {
     const auto until = in<double>("until");
     if (!until) return fail("monitor: no end time");
-    if (ctx_.now >= *until) return Status::Success;
+    if (ctx_.now >= *until) return fail("monitor: the fragment's time was over on arrival");
     Command c;
     c.kind = CommandKind::monitor;
     c.worker = in<std::string>("worker").value_or("");

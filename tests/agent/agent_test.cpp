@@ -233,6 +233,31 @@ TEST_F(AgentTest, MonitorWaitsForItsStartAndEndsAtItsTime) {
   EXPECT_EQ(ctrl.cancels, 2);  // the hover, then the monitor when its time was up
 }
 
+TEST_F(AgentTest, MonitorWindowOverOnArrivalIsAFailure) {
+  AgentBehaviorManager agent(config(), ctrl);
+  model::Task t = task("M1", TaskKind::monitor, Vec3(0, 100, 0));
+  agent.receive(make_queue(1, {execute(t, 0, 1, Vec3(0, 95, 0))}));  // arrives at t=2
+  Runner r(agent);
+  r.run_until(6);
+  ASSERT_EQ(r.outcomes.size(), 1U);
+  EXPECT_EQ(r.outcomes[0].outcome, OutcomeKind::failure);
+  EXPECT_EQ(ctrl.count(K::monitor), 0);
+}
+
+TEST_F(AgentTest, LandedUavLeavesJustInTime) {
+  AgentConfig c = config();
+  c.speed = 10;
+  AgentBehaviorManager agent(c, ctrl);  // landed at the origin
+  agent.receive(make_queue(1, {inspect("I1", Vec3(100, 0, 0), 50)}));
+  Runner r(agent);
+  r.run_until(39);
+  EXPECT_TRUE(ctrl.started.empty());
+  EXPECT_TRUE(ctrl.state.landed);
+  r.run_until(40);
+  ASSERT_EQ(ctrl.started.size(), 1U);
+  EXPECT_EQ(ctrl.started[0].kind, K::go_to);
+}
+
 TEST_F(AgentTest, RechargeStepLandsAndCharges) {
   ctrl.state.charge = 50;
   ctrl.state.landed = false;

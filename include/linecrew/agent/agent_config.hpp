@@ -21,7 +21,10 @@ struct AgentConfig {
   double watchdog_timeout = 10.0;
   double beacon_period = 1.0;      ///< poll_beacon() yields one beacon per period
   double arrival_tolerance = 1.0;  ///< "near" a place means within this distance
-  std::string home_station;        ///< station id the agent returns to on its own
+  /// Cruise speed, m/s. When known (> 0) a landed UAV stays landed until it must leave to
+  /// arrive at the step's start, as the plan's timeline assumes; 0: leave at once.
+  double speed = 0.0;
+  std::string home_station;  ///< station id the agent returns to on its own
   model::Vec3 home_position = model::Vec3::Zero();
   /// Where each tool is dropped / picked when the agent decides on its own (the queue's
   /// pick/drop steps carry their own places). The simulator fills it from the scenario.

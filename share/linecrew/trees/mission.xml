@@ -94,7 +94,7 @@
     <Sequence name="Inspect">
       <Fallback name="ReachWaypoint">
         <IsNearWaypoint target="{place}"/>
-        <GoTo name="GoToWaypoint" target="{place}"/>
+        <GoTo name="GoToWaypoint" target="{place}" arrive_by="{step_start}"/>
       </Fallback>
       <WaitUntil name="HoverUntilInspectStart" time="{step_start}"/>
       <TakeImage target="{place}" duration="{step_length}"/>
@@ -105,7 +105,7 @@
     <Sequence name="Monitor">
       <Fallback name="ReachViewpoint">
         <IsNearPlace name="IsNearViewpoint" target="{place}"/>
-        <GoTo name="GoToViewpoint" target="{place}"/>
+        <GoTo name="GoToViewpoint" target="{place}" arrive_by="{step_start}"/>
       </Fallback>
       <WaitUntil name="HoverUntilMonitorStart" time="{step_start}"/>
       <MonitorWorker worker="{worker}" target="{place}" until="{step_end}"/>
@@ -126,7 +126,7 @@
       </Fallback>
       <Fallback name="ReachWorker">
         <IsNearWorker target="{place}"/>
-        <GoTo name="GoToWorker" target="{place}"/>
+        <GoTo name="GoToWorker" target="{place}" arrive_by="{step_start}"/>
       </Fallback>
       <WaitUntil name="HoverUntilDeliveryStart" time="{step_start}"/>
       <DeliverTool tool="{task_tool}" worker="{worker}" duration="{step_length}" target="{place}"/>
@@ -151,7 +151,7 @@
     <Sequence name="Wait">
       <Fallback name="ReachWaitPlace">
         <IsNearPlace name="IsNearWaitPlace" target="{place}"/>
-        <GoTo name="GoToWaitPlace" target="{place}"/>
+        <GoTo name="GoToWaitPlace" target="{place}" arrive_by="{step_start}"/>
       </Fallback>
       <Fallback name="LandIfAtStation">
         <Inverter name="HoverWait">
@@ -169,7 +169,7 @@
     <Sequence name="PickToolStep">
       <Fallback name="ReachPickDepot">
         <IsNearDepot name="IsNearPickDepot" target="{place}"/>
-        <GoTo name="GoToPickDepot" target="{place}"/>
+        <GoTo name="GoToPickDepot" target="{place}" arrive_by="{step_start}"/>
       </Fallback>
       <PickTool name="PickPlannedTool" tool="{task_tool}"/>
     </Sequence>
@@ -179,7 +179,7 @@
     <Sequence name="DropToolStep">
       <Fallback name="ReachDropStepDepot">
         <IsNearDepot name="IsNearDropStepDepot" target="{place}"/>
-        <GoTo name="GoToDropStepDepot" target="{place}"/>
+        <GoTo name="GoToDropStepDepot" target="{place}" arrive_by="{step_start}"/>
       </Fallback>
       <DropTool name="DropPlannedTool" tool="{task_tool}"/>
     </Sequence>
