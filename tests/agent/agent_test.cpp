@@ -293,6 +293,27 @@ TEST_F(AgentTest, LowBatteryRechargesToFullThenResumes) {
   EXPECT_FALSE(agent.emergency());
 }
 
+TEST_F(AgentTest, LowBatteryMidTaskPreemptsThenTheSameStepResumes) {
+  ctrl.polls_to_finish = 4;
+  AgentBehaviorManager agent(config(), ctrl);
+  agent.receive(make_queue(1, {inspect("I1", Vec3(10, 0, 0))}));
+  Runner r(agent);
+  r.run_until(5);
+  ASSERT_EQ(ctrl.kinds().back(), K::take_image);
+  ctrl.state.charge = 15;  // below "enough", above critical
+  r.run_until(6);
+  EXPECT_EQ(ctrl.cancels, 1);
+  EXPECT_EQ(ctrl.kinds().back(), K::go_to);
+  EXPECT_EQ(ctrl.started.back().target, Vec3(0, 0, 0));
+  EXPECT_TRUE(r.outcomes.empty());  // the step is not over, only postponed
+  r.run_until(30);
+  EXPECT_FALSE(agent.emergency());
+  EXPECT_EQ(ctrl.count(K::land_and_charge), 2);  // the recharge, then home after the mission
+  EXPECT_EQ(ctrl.count(K::take_image), 2);
+  ASSERT_EQ(r.outcomes.size(), 1U);
+  EXPECT_EQ(r.outcomes[0].outcome, OutcomeKind::success);
+}
+
 TEST_F(AgentTest, WaitAtStationLandsAndWaitsUntilItsEnd) {
   AgentBehaviorManager agent(config(), ctrl);
   ctrl.state.landed = false;
