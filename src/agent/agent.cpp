@@ -82,7 +82,6 @@ void AgentBehaviorManager::Impl::trigger_emergency(const std::string& reason) {
         ctx.outcomes.push_back(ctx.outcome_for(i, OutcomeKind::failure, 0.0, reason));
       }
     }
-    (void)cur;
   }
   ctx.queue.steps.clear();  // the version stays: only a newer plan is accepted
   ctx.index = 0;
