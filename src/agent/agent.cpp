@@ -74,7 +74,7 @@ void AgentBehaviorManager::Impl::apply(const TaskQueue& next) {
 void AgentBehaviorManager::Impl::trigger_emergency(const std::string& reason) {
   tree.halt();  // the running action cancels its command
   ctx.cancel_any();
-  if (const QueuedStep* cur = ctx.current()) {
+  if (!ctx.idle()) {
     ctx.outcomes.push_back(
         ctx.outcome_for(ctx.index, OutcomeKind::failure, ctx.progress(), reason));
     for (std::size_t i = ctx.index + 1; i < ctx.queue.steps.size(); ++i) {
