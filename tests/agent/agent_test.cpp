@@ -6,6 +6,7 @@
 
 #include "agent/fake_controller.hpp"
 #include "linecrew/bt/tree.hpp"
+#include "linecrew/model/lowering.hpp"
 
 namespace linecrew::agent {
 namespace {
@@ -144,6 +145,29 @@ TEST_F(AgentTest, InspectOfFiveWaypointsTakesFiveImages) {
   EXPECT_TRUE(ctrl.state.landed);
   EXPECT_EQ(ctrl.started.back().kind, K::land_and_charge);
   EXPECT_EQ(ctrl.started.back().station, "S1");
+}
+
+TEST_F(AgentTest, LoweredInspectActionOfFiveWaypointsTakesFiveImages) {
+  // The scenario-level action, lowered by the library: 5 tasks -> 5 execute steps.
+  model::Action action{
+      "A1", 1.0, 0.0, std::nullopt,
+      model::InspectRequest{
+          {Vec3(10, 0, 0), Vec3(20, 0, 0), Vec3(30, 0, 0), Vec3(40, 0, 0), Vec3(50, 0, 0)}, 3.0}};
+  const auto tasks = model::lower(action, model::World{});
+  ASSERT_EQ(tasks.size(), 5U);
+  std::vector<QueuedStep> steps;
+  for (const auto& t : tasks) steps.push_back(execute(t, 0, t.duration, t.slot_position(0)));
+  AgentBehaviorManager agent(config(), ctrl);
+  agent.receive(make_queue(1, steps));
+  Runner r(agent);
+  r.run_until(60);
+  ASSERT_EQ(ctrl.count(K::take_image), 5);
+  std::vector<std::string> done;
+  for (const auto& o : r.outcomes) {
+    if (o.outcome == OutcomeKind::success && o.step_kind == StepKind::execute)
+      done.push_back(o.task);
+  }
+  EXPECT_EQ(done, (std::vector<std::string>{"A1/wp0", "A1/wp1", "A1/wp2", "A1/wp3", "A1/wp4"}));
 }
 
 TEST_F(AgentTest, DeliverPicksThenHandsOver) {
