@@ -1,6 +1,8 @@
 #pragma once
 /// \file Subcommands of the `linecrew` tool. Each lives in its own file and registers itself
 /// on the app; the callback it installs sets `exit_code` (0 ok, 1 infeasible / failed, 2 bad input).
+// Subcommands of the `linecrew` tool. Each lives in its own file and registers itself on the
+// app; the callback it installs sets `exit_code` (0 ok, 1 infeasible / failed, 2 bad input).
 
 #include <CLI/CLI.hpp>
 

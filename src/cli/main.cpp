@@ -1,5 +1,6 @@
 // The `linecrew` command-line tool: a thin front end over the library.
 #include <CLI/CLI.hpp>
+#include <iostream>
 
 #include "commands.hpp"
 
