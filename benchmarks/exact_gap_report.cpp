@@ -1,0 +1,69 @@
+// The greedy planner's gap to the exact optimum: mean and 90th percentile over generated
+// instances per size. Prints "greedy unavailable" when no greedy planner is registered.
+// Usage: exact_gap_report [instances_per_size=100] [time_limit_s=10]
+// Only instances the exact planner proves (optimal / infeasible) enter the statistics.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include "linecrew/check/objective.hpp"
+#include "linecrew/check/validator.hpp"
+#include "linecrew/planner/exact_planner.hpp"
+#include "linecrew/planner/generator.hpp"
+
+int main(int argc, char** argv) {
+  using namespace linecrew;
+  const int count = argc > 1 ? std::atoi(argv[1]) : 100;
+  const double limit = argc > 2 ? std::atof(argv[2]) : 10.0;
+  auto greedy = planner::make_planner("greedy");
+  if (!greedy) {
+    std::printf("greedy unavailable\n");
+    return 0;
+  }
+  std::printf(
+      "| size | instances proven | mean gap | p90 gap | max gap | greedy invalid "
+      "|\n|---|---|---|---|---|---|\n");
+  for (auto [uavs, tasks] : {std::pair{2, 4}, std::pair{3, 6}, std::pair{4, 8}}) {
+    std::vector<double> gaps;
+    int invalid = 0;
+    for (int i = 0; i < count; ++i) {
+      const auto problem = model::make_problem(planner::generate_scenario(
+          {.uavs = uavs, .tasks = tasks, .seed = static_cast<std::uint64_t>(i + 1)}));
+      planner::PlannerOptions options;
+      options.clock = [] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+            .count();
+      };
+      options.time_limit_seconds = limit;
+      const auto g = greedy->plan(problem, options);
+      if (!check::is_feasible(problem, g.plan)) {
+        ++invalid;
+        continue;
+      }
+      const double greedy_value = check::evaluate(problem, g.plan).total;
+      planner::ExactOptions exact_options;
+      exact_options.incumbent = g.plan;
+      planner::ExactPlanner exact(exact_options);
+      const auto e = exact.plan(problem, options);
+      if (e.stats.status != planner::PlanStatus::optimal &&
+          e.stats.status != planner::PlanStatus::infeasible)
+        continue;
+      gaps.push_back((greedy_value - e.stats.objective) /
+                     std::max(1e-9, std::abs(e.stats.objective)));
+    }
+    std::sort(gaps.begin(), gaps.end());
+    double mean = 0.0;
+    for (double x : gaps) mean += x;
+    mean = gaps.empty() ? 0.0 : mean / static_cast<double>(gaps.size());
+    const double p90 =
+        gaps.empty()
+            ? 0.0
+            : gaps[static_cast<std::size_t>(0.9 * static_cast<double>(gaps.size() - 1) + 0.5)];
+    std::printf("| %dx%d | %zu / %d | %.2f%% | %.2f%% | %.2f%% | %d |\n", uavs, tasks, gaps.size(),
+                count, 100 * mean, 100 * p90, gaps.empty() ? 0.0 : 100 * gaps.back(), invalid);
+    std::fflush(stdout);
+  }
+  return 0;
+}
