@@ -1,6 +1,7 @@
 // The exact planner: depth-first branch and bound over "blocks" (one task with its whole crew
 // and relay chains) appended in a global order. docs/exact.md defines the searched space.
 #include "linecrew/planner/exact_planner.hpp"
+#include "linecrew/planner/greedy_planner.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -983,6 +984,15 @@ PlanResult Search::run() {
 
 PlanResult ExactPlanner::plan(const model::Problem& problem, const PlannerOptions& options) {
   stats_ = {};
+  if (!options_.incumbent && options_.seed_with_greedy) {
+    // The greedy plan is the first incumbent: the search then only has to beat it.
+    ExactOptions seeded = options_;
+    PlannerOptions greedy_options = options;
+    greedy_options.progress = nullptr;
+    seeded.incumbent = GreedyPlanner().plan(problem, greedy_options).plan;
+    Search search(problem, options, seeded, stats_);
+    return search.run();
+  }
   Search search(problem, options, options_, stats_);
   return search.run();
 }

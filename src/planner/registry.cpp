@@ -1,4 +1,5 @@
-// Planners by name. The exact solver is hooked in here when it lands.
+// Planners by name.
+#include "linecrew/planner/exact_planner.hpp"
 #include "linecrew/planner/greedy_planner.hpp"
 #include "linecrew/planner/planner.hpp"
 
@@ -22,6 +23,7 @@ std::string_view to_string(PlanStatus status) {
 
 std::unique_ptr<Planner> make_planner(std::string_view name) {
   if (name == "greedy") return std::make_unique<GreedyPlanner>();
+  if (name == "exact") return std::make_unique<ExactPlanner>();
   return nullptr;
 }
 

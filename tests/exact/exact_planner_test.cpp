@@ -31,7 +31,11 @@ std::string violations_text(const model::Problem& problem, const model::Plan& pl
 }
 
 void expect_same_optimum(const model::Problem& problem, const std::string& label) {
-  planner::ExactPlanner exact;
+  // The brute force enumerates exactly the documented space; a greedy seed may lie outside it
+  // (landed waits, late starts) and beat it, so compare the unseeded search.
+  planner::ExactOptions space_only;
+  space_only.seed_with_greedy = false;
+  planner::ExactPlanner exact(space_only);
   const auto result = exact.plan(problem, {});
   const auto brute = testing::brute_force(problem);
   EXPECT_EQ(violations_text(problem, result.plan), "") << label;

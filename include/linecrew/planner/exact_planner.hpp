@@ -27,6 +27,8 @@ struct ExactOptions {
   /// First incumbent, e.g. the greedy plan. Used only when the validator accepts it; returned
   /// when the search finds nothing strictly better.
   std::optional<model::Plan> incumbent;
+  /// Without an `incumbent`, run the greedy planner first and start from its plan.
+  bool seed_with_greedy = true;
   RelayCuts relay_cuts = RelayCuts::battery;
   /// Most fragments one crew slot of a relay task is cut into (members of its relay chain).
   int max_relay_fragments = 3;
