@@ -49,6 +49,12 @@ double step_duration(const ProblemIndex& index, const model::Uav& uav, const mod
   return 0.0;
 }
 
+bool completes_task(const model::Task& task, double offset, double length, double done) {
+  const bool later_fragment = task.split == model::SplitPolicy::fragment && offset > done + kTolerance;
+  const double work = length - (later_fragment ? task.fragment_overhead : 0.0);
+  return offset + work >= task.duration - kTolerance;
+}
+
 double step_energy(const model::Uav& uav, const model::Step& step, const battery::BatteryModel& battery) {
   using model::StepKind;
   const double span = std::max(0.0, step.end - step.start);
@@ -105,8 +111,8 @@ UavTimeline derive_uav_timeline(const ProblemIndex& index, const model::Uav& uav
       case model::StepKind::execute: {
         // A deliver task hands its tool over when its last piece of work ends.
         const model::Task* task = index.task(step.task);
-        if (task && task->kind == model::TaskKind::deliver && task->tool &&
-            step.offset + step.length >= task->duration - kTolerance && tool == task->tool) {
+        if (task && task->kind == model::TaskKind::deliver && task->tool && tool == task->tool &&
+            completes_task(*task, step.offset, step.length, index.done(task->id))) {
           tool.reset();
         }
         break;

@@ -69,6 +69,11 @@ double step_duration(const ProblemIndex& index, const model::Uav& uav, const mod
 /// Energy a step uses between its start and end (work, tool hover, airborne wait).
 double step_energy(const model::Uav& uav, const model::Step& step, const battery::BatteryModel& battery);
 
+/// Whether an execute fragment [offset, offset + length) of `task` finishes its work, given
+/// `done` seconds done before the plan: later fragments of fragment-policy tasks carry
+/// `fragment_overhead` that is not work. A deliver task hands its tool over then.
+bool completes_task(const model::Task& task, double offset, double length, double done);
+
 /// Tolerance for time and charge comparisons, seconds / energy units.
 inline constexpr double kTolerance = 1e-6;
 
