@@ -1,0 +1,80 @@
+#pragma once
+/// \file Trace output: JSON lines through a sink. Formatting is locale-free and deterministic
+/// (shortest round-trip numbers), so equal runs give equal bytes.
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <string_view>
+
+namespace linecrew::sim {
+
+/// Where trace lines go. Each call gets one complete JSON object without the newline.
+class TraceSink {
+ public:
+  virtual ~TraceSink() = default;
+  virtual void write_line(std::string_view line) = 0;
+};
+
+/// Writes lines to a stream, each followed by '\n'.
+class StreamTraceSink final : public TraceSink {
+ public:
+  explicit StreamTraceSink(std::ostream& out) : out_(&out) {}
+  void write_line(std::string_view line) override;
+
+ private:
+  std::ostream* out_;
+};
+
+/// Keeps the whole trace in memory (tests).
+class StringTraceSink final : public TraceSink {
+ public:
+  void write_line(std::string_view line) override;
+  const std::string& text() const { return text_; }
+
+ private:
+  std::string text_;
+};
+
+/// Keeps only a 64-bit FNV-1a hash of the bytes (with newlines) and the line count: replay tests.
+class HashTraceSink final : public TraceSink {
+ public:
+  void write_line(std::string_view line) override;
+  std::uint64_t hash() const { return hash_; }
+  std::uint64_t lines() const { return lines_; }
+
+ private:
+  std::uint64_t hash_ = 0xcbf29ce484222325ULL;
+  std::uint64_t lines_ = 0;
+};
+
+/// Builds one JSON object line: `{"t":1.5,"type":"state",...}`. Keys are written in call order.
+class TraceLine {
+ public:
+  TraceLine& key(std::string_view name);
+  TraceLine& field(std::string_view name, std::string_view value);
+  TraceLine& field(std::string_view name, const char* value) { return field(name, std::string_view(value)); }
+  TraceLine& field(std::string_view name, const std::string& value) { return field(name, std::string_view(value)); }
+  TraceLine& field(std::string_view name, double value);
+  TraceLine& field(std::string_view name, std::int64_t value);
+  TraceLine& field(std::string_view name, std::uint64_t value);
+  TraceLine& field(std::string_view name, int value) { return field(name, static_cast<std::int64_t>(value)); }
+  TraceLine& field(std::string_view name, bool value);
+  TraceLine& vec3(std::string_view name, double x, double y, double z);
+  /// Append raw JSON (an array or object already formatted).
+  TraceLine& raw(std::string_view name, std::string_view json);
+  /// The finished line; the builder can be reused after clear().
+  const std::string& finish();
+  void clear() { text_.clear(); open_ = false; }
+
+  /// Shortest round-trip text of a finite number; non-finite numbers become null.
+  static void append_number(std::string& out, double value);
+  static void append_string(std::string& out, std::string_view value);
+
+ private:
+  void begin_member(std::string_view name);
+  std::string text_;
+  bool open_ = false;
+};
+
+}  // namespace linecrew::sim

@@ -1,0 +1,308 @@
+// The plan follower: a minimal agent that runs its queue exactly as plans are meant to run.
+#include "linecrew/sim/agent_port.hpp"
+
+#include <algorithm>
+
+#include "linecrew/check/timeline.hpp"
+
+namespace linecrew::sim {
+namespace {
+using agent::CommandKind;
+using agent::CommandStatus;
+using model::StepKind;
+constexpr double kEps = 1e-6;
+}  // namespace
+
+PlanFollower::PlanFollower(FollowerConfig config, agent::Controller& controller, double speed)
+    : config_(std::move(config)), controller_(&controller), speed_(speed) {
+  outcomes_.reserve(4);
+}
+
+bool PlanFollower::same_work(const agent::QueuedStep& a, const agent::QueuedStep& b) const {
+  if (a.step.kind != b.step.kind) return false;
+  switch (a.step.kind) {
+    case StepKind::execute: return a.step.task == b.step.task && a.step.slot == b.step.slot;
+    case StepKind::recharge: return a.step.station == b.step.station;
+    case StepKind::pick_tool:
+    case StepKind::drop_tool: return a.step.tool == b.step.tool;
+    case StepKind::wait: return false;
+  }
+  return false;
+}
+
+void PlanFollower::receive(const agent::TaskQueue& queue) {
+  if (queue.uav != config_.uav) return;
+  if (has_queue_ && queue.plan_version < queue_.plan_version) return;  // stale
+  const bool performing = has_queue_ && index_ < queue_.steps.size() && phase_ == Phase::perform;
+  if (performing && !queue.steps.empty() && same_work(queue_.steps[index_], queue.steps.front())) {
+    // Work in progress continues: keep the running command, re-base the work counter.
+    const auto& old_step = queue_.steps[index_].step;
+    const double reached = old_step.offset + work_base_ + (now_ - perform_start_);
+    work_base_ = reached - queue.steps.front().step.offset - (now_ - perform_start_);
+    queue_ = queue;
+    index_ = 0;
+  } else {
+    if (performing || (has_queue_ && index_ < queue_.steps.size() && phase_ != Phase::begin)) {
+      halt_current(now_, "replaced by a new plan");
+    }
+    queue_ = queue;
+    index_ = 0;
+    phase_ = Phase::begin;
+    holding_ = false;
+  }
+  has_queue_ = true;
+  emergency_ = false;
+  awaiting_plan_ = false;
+}
+
+void PlanFollower::issue(const agent::Command& command) {
+  issued_ = command.kind;
+  controller_->start(command);
+}
+
+void PlanFollower::receive(const agent::PlannerBeacon& beacon) {
+  last_planner_beacon_ = std::max(last_planner_beacon_, beacon.time);
+}
+
+void PlanFollower::halt_current(double now, const char* reason) {
+  if (!has_queue_ || index_ >= queue_.steps.size()) return;
+  if (phase_ == Phase::perform) {
+    controller_->cancel();
+    end_step(now, agent::OutcomeKind::halted, reason);
+    --index_;  // end_step advanced; the caller replaces the queue anyway
+  } else {
+    controller_->cancel();
+  }
+}
+
+agent::Command PlanFollower::perform_command(const agent::QueuedStep& queued) const {
+  agent::Command command;
+  const model::Step& step = queued.step;
+  command.target = queued.place;
+  switch (step.kind) {
+    case StepKind::execute: {
+      const model::TaskKind kind = queued.task ? queued.task->kind : model::TaskKind::inspect;
+      if (kind == model::TaskKind::monitor) {
+        command.kind = CommandKind::monitor;
+        command.worker = queued.task ? queued.task->worker : std::string();
+      } else if (kind == model::TaskKind::deliver) {
+        command.kind = CommandKind::hand_over_tool;
+        command.worker = queued.task->worker;
+        command.tool = queued.task->tool.value_or(std::string());
+        command.duration = step.length;
+      } else {
+        command.kind = CommandKind::take_image;
+        command.duration = step.length;
+      }
+      break;
+    }
+    case StepKind::recharge:
+      command.kind = CommandKind::land_and_charge;
+      command.station = step.station;
+      break;
+    case StepKind::pick_tool:
+    case StepKind::drop_tool:
+      command.kind = step.kind == StepKind::pick_tool ? CommandKind::pick_tool : CommandKind::drop_tool;
+      command.tool = step.tool;
+      command.duration = std::max(step.end - step.start, config_.tool_handling_time);
+      break;
+    case StepKind::wait:
+      command.kind = CommandKind::hold;
+      command.station = step.station;
+      break;
+  }
+  return command;
+}
+
+void PlanFollower::end_step(double now, agent::OutcomeKind kind, std::string reason) {
+  const agent::QueuedStep& queued = queue_.steps[index_];
+  agent::TaskOutcome outcome;
+  outcome.uav = config_.uav;
+  outcome.time = now;
+  outcome.plan_version = queue_.plan_version;
+  outcome.step_index = static_cast<int>(index_);
+  outcome.step_kind = queued.step.kind;
+  outcome.task = queued.step.task;
+  outcome.slot = queued.step.slot;
+  outcome.offset = queued.step.offset;
+  if (queued.step.kind == StepKind::execute) {
+    const double done = work_base_ + (now - perform_start_);
+    outcome.work_done = kind == agent::OutcomeKind::success ? queued.step.length
+                                                            : std::clamp(done, 0.0, queued.step.length);
+  }
+  outcome.outcome = kind;
+  outcome.reason = std::move(reason);
+  outcomes_.push_back(std::move(outcome));
+  ++index_;
+  phase_ = Phase::begin;
+  holding_ = false;
+}
+
+void PlanFollower::begin_step(double now) {
+  const agent::QueuedStep& queued = queue_.steps[index_];
+  const agent::Sensors sensors = controller_->sensors();
+  const double travel = model::distance(sensors.position, queued.place) / speed_;
+  if (sensors.landed && now + travel < queued.step.start - kEps) {
+    // Landed UAVs leave just in time (charging or waiting costs nothing on the ground).
+    phase_ = Phase::depart_wait;
+    if (!holding_) {
+      agent::Command hold;
+      hold.kind = CommandKind::hold;
+      issue(hold);
+      holding_ = true;
+    }
+    return;
+  }
+  holding_ = false;
+  if (travel > 0.0) {
+    agent::Command go;
+    go.kind = CommandKind::go_to;
+    go.target = queued.place;
+    issue(go);
+    phase_ = Phase::travel;
+  } else {
+    phase_ = Phase::pre_wait;
+  }
+}
+
+void PlanFollower::start_perform(double now) {
+  const agent::QueuedStep& queued = queue_.steps[index_];
+  issue(perform_command(queued));
+  perform_start_ = now;
+  work_base_ = 0.0;
+  phase_ = Phase::perform;
+  holding_ = false;
+}
+
+void PlanFollower::tick(double now) {
+  now_ = now;
+  if (!emergency_ && now - last_planner_beacon_ > config_.planner_timeout) {
+    // Emergency protocol: stop the mission, go home, land and wait for a new plan.
+    halt_current(now, "planner link lost");
+    emergency_ = true;
+    awaiting_plan_ = true;
+    has_queue_ = false;
+    agent::Command go;
+    go.kind = CommandKind::go_to;
+    go.target = config_.home;
+    issue(go);
+    return;
+  }
+  if (emergency_) {
+    if (controller_->poll().status == CommandStatus::succeeded && issued_ == CommandKind::go_to) {
+      agent::Command hold;
+      hold.kind = CommandKind::hold;
+      hold.station = config_.home_station;
+      issue(hold);
+    }
+    return;
+  }
+  if (!has_queue_) return;
+  // A few transitions may happen in one tick (arrive, start at once); bounded to stay O(1).
+  for (int guard = 0; guard < 4 && index_ < queue_.steps.size(); ++guard) {
+    const agent::QueuedStep& queued = queue_.steps[index_];
+    switch (phase_) {
+      case Phase::begin: begin_step(now); break;
+      case Phase::depart_wait: {
+        const double travel = model::distance(controller_->sensors().position, queued.place) / speed_;
+        if (now + travel < queued.step.start - kEps) return;
+        agent::Command go;
+        go.kind = CommandKind::go_to;
+        go.target = queued.place;
+        issue(go);
+        phase_ = Phase::travel;
+        holding_ = false;
+        break;
+      }
+      case Phase::travel: {
+        const auto state = controller_->poll();
+        if (state.status == CommandStatus::running) return;
+        if (state.status == CommandStatus::failed) {
+          end_step(now, agent::OutcomeKind::failure, state.failure_reason);
+          break;
+        }
+        phase_ = Phase::pre_wait;
+        break;
+      }
+      case Phase::pre_wait: {
+        const bool timed = queued.step.kind != StepKind::wait;
+        if (timed && now < queued.step.start - kEps) {
+          if (!holding_) {
+            agent::Command hold;
+            hold.kind = CommandKind::hold;
+            issue(hold);
+            holding_ = true;
+          }
+          return;
+        }
+        start_perform(now);
+        return;  // the command runs during this step
+      }
+      case Phase::perform: {
+        const model::Step& step = queued.step;
+        const auto state = controller_->poll();
+        if (state.status == CommandStatus::failed) {
+          end_step(now, agent::OutcomeKind::failure, state.failure_reason);
+          break;
+        }
+        bool done = state.status == CommandStatus::succeeded;
+        if (step.kind == StepKind::execute && issued_ == CommandKind::monitor) {
+          done = work_base_ + (now - perform_start_) >= step.length - kEps;
+        } else if (step.kind == StepKind::wait) {
+          done = now >= step.end - kEps;
+        }
+        if (!done) return;
+        if (state.status == CommandStatus::running) controller_->cancel();
+        end_step(now, agent::OutcomeKind::success, {});
+        break;
+      }
+    }
+  }
+  if (index_ >= queue_.steps.size() && !holding_) {
+    // Queue done: hold where it is (landed stays landed).
+    agent::Command hold;
+    hold.kind = CommandKind::hold;
+    issue(hold);
+    holding_ = true;
+  }
+}
+
+agent::Beacon PlanFollower::beacon(double now) {
+  agent::Beacon beacon;
+  const agent::Sensors sensors = controller_->sensors();
+  beacon.uav = config_.uav;
+  beacon.time = now;
+  beacon.plan_version = has_queue_ || queue_.plan_version ? queue_.plan_version : 0;
+  beacon.charge = sensors.charge;
+  beacon.position = sensors.position;
+  beacon.tool = sensors.has_tool ? sensors.tool : std::string();
+  beacon.landed = sensors.landed;
+  beacon.emergency = emergency_;
+  beacon.awaiting_plan = awaiting_plan_;
+  beacon.bt_status = std::string(status());
+  if (has_queue_ && index_ < queue_.steps.size()) {
+    const auto& step = queue_.steps[index_].step;
+    beacon.current_step = static_cast<int>(index_);
+    beacon.current_kind = std::string(model::to_string(step.kind));
+    beacon.current_task = step.task;
+    if (phase_ == Phase::perform && step.kind == StepKind::execute) {
+      beacon.progress = std::clamp(work_base_ + (now - perform_start_), 0.0, step.length);
+    }
+  } else {
+    beacon.current_kind = "idle";
+  }
+  return beacon;
+}
+
+void PlanFollower::take_outcomes(std::vector<agent::TaskOutcome>& out) {
+  for (auto& outcome : outcomes_) out.push_back(std::move(outcome));
+  outcomes_.clear();
+}
+
+std::string_view PlanFollower::status() const {
+  if (emergency_) return "emergency";
+  if (!has_queue_ || index_ >= queue_.steps.size()) return "idle";
+  return "running";
+}
+
+}  // namespace linecrew::sim

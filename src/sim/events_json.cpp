@@ -1,0 +1,131 @@
+// Event timelines from and to JSON, through io's strict pointer-tracking reader.
+#include "linecrew/sim/events_json.hpp"
+
+#include <array>
+#include <fstream>
+#include <sstream>
+
+#include "linecrew/io/json.hpp"
+#include "linecrew/io/json_reader.hpp"
+
+namespace linecrew::sim {
+namespace {
+using io::JsonCursor;
+using nlohmann::json;
+
+constexpr std::array<EventKind, 9> kKinds = {EventKind::new_action,   EventKind::update_action,
+                                             EventKind::cancel_action, EventKind::battery_drop,
+                                             EventKind::drain_factor,  EventKind::comm_dropout,
+                                             EventKind::uav_failure,   EventKind::task_failure,
+                                             EventKind::worker_move};
+
+EventKind parse_kind(const JsonCursor& c) {
+  const std::string text = c.as_string();
+  for (EventKind kind : kKinds)
+    if (to_string(kind) == text) return kind;
+  std::string allowed;
+  for (EventKind kind : kKinds) allowed += (allowed.empty() ? "" : ", ") + std::string(to_string(kind));
+  c.fail("unknown event kind \"" + text + "\" (allowed: " + allowed + ")");
+}
+
+Event parse_event(const JsonCursor& c) {
+  c.expect_object();
+  Event event;
+  event.time = c.at("time").non_negative();
+  switch (parse_kind(c.at("kind"))) {
+    case EventKind::new_action: event.body = NewAction{io::action_from_json(c.at("action").value(), c.at("action").pointer())}; break;
+    case EventKind::update_action:
+      event.body = UpdateAction{io::action_from_json(c.at("action").value(), c.at("action").pointer())};
+      break;
+    case EventKind::cancel_action: event.body = CancelAction{c.at("action").as_id()}; break;
+    case EventKind::battery_drop: event.body = BatteryDrop{c.at("uav").as_id(), c.at("amount").positive()}; break;
+    case EventKind::drain_factor: event.body = DrainFactor{c.at("uav").as_id(), c.at("factor").positive()}; break;
+    case EventKind::comm_dropout: {
+      CommDropout dropout{c.at("uav").as_id(), c.at("until").non_negative()};
+      if (dropout.until < event.time) c.at("until").fail("must not be before time");
+      event.body = dropout;
+      break;
+    }
+    case EventKind::uav_failure: event.body = UavFailure{c.at("uav").as_id()}; break;
+    case EventKind::task_failure: {
+      TaskFailure failure;
+      failure.uav = c.at("uav").as_id();
+      failure.task = c.optional<std::string>("task", "");
+      failure.reason = c.optional<std::string>("reason", failure.reason);
+      event.body = failure;
+      break;
+    }
+    case EventKind::worker_move: {
+      WorkerMove move;
+      move.worker = c.at("worker").as_id();
+      const JsonCursor path = c.at("path");
+      for (const auto& point : path.items()) move.path.push_back(point.as_vec3());
+      if (move.path.empty()) path.fail("must not be empty");
+      if (const auto speed = c.find("speed")) move.speed = speed->positive();
+      event.body = move;
+      break;
+    }
+  }
+  c.finish();
+  return event;
+}
+
+json vec3_json(const model::Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+}  // namespace
+
+EventTimeline events_from_json(const nlohmann::json& value) {
+  const JsonCursor root(value);
+  root.expect_object();
+  EventTimeline timeline;
+  for (const auto& item : root.array("events")) timeline.events.push_back(parse_event(item));
+  root.finish();
+  timeline.sort();
+  return timeline;
+}
+
+nlohmann::json to_json(const EventTimeline& timeline) {
+  json events = json::array();
+  for (const auto& event : timeline.events) {
+    json j = {{"time", event.time}, {"kind", std::string(to_string(event.kind()))}};
+    std::visit(
+        [&j](const auto& body) {
+          using T = std::decay_t<decltype(body)>;
+          if constexpr (std::is_same_v<T, NewAction> || std::is_same_v<T, UpdateAction>) {
+            j["action"] = io::to_json(body.action);
+          } else if constexpr (std::is_same_v<T, CancelAction>) {
+            j["action"] = body.action;
+          } else if constexpr (std::is_same_v<T, BatteryDrop>) {
+            j["uav"] = body.uav;
+            j["amount"] = body.amount;
+          } else if constexpr (std::is_same_v<T, DrainFactor>) {
+            j["uav"] = body.uav;
+            j["factor"] = body.factor;
+          } else if constexpr (std::is_same_v<T, CommDropout>) {
+            j["uav"] = body.uav;
+            j["until"] = body.until;
+          } else if constexpr (std::is_same_v<T, UavFailure>) {
+            j["uav"] = body.uav;
+          } else if constexpr (std::is_same_v<T, TaskFailure>) {
+            j["uav"] = body.uav;
+            if (!body.task.empty()) j["task"] = body.task;
+            j["reason"] = body.reason;
+          } else if constexpr (std::is_same_v<T, WorkerMove>) {
+            j["worker"] = body.worker;
+            json path = json::array();
+            for (const auto& p : body.path) path.push_back(vec3_json(p));
+            j["path"] = path;
+            j["speed"] = body.speed;
+          }
+        },
+        event.body);
+    events.push_back(std::move(j));
+  }
+  return json{{"events", events}};
+}
+
+EventTimeline load_events(const std::filesystem::path& path) {
+  return events_from_json(io::read_json_file(path));
+}
+
+}  // namespace linecrew::sim

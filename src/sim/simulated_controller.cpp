@@ -1,0 +1,223 @@
+// Simulated low-level controller: kinematics and battery drain of one UAV per world step.
+#include "linecrew/sim/simulated_controller.hpp"
+
+#include <algorithm>
+
+namespace linecrew::sim {
+namespace {
+using agent::CommandKind;
+using agent::CommandStatus;
+
+bool is_task_command(CommandKind kind) {
+  return kind == CommandKind::take_image || kind == CommandKind::monitor || kind == CommandKind::hand_over_tool;
+}
+}  // namespace
+
+SimulatedController::SimulatedController(WorldState& world, std::size_t uav, double arrival_tolerance)
+    : world_(&world), index_(uav), tolerance_(arrival_tolerance) {}
+
+void SimulatedController::start(const agent::Command& command) {
+  UavBody& body = world_->uavs[index_];
+  command_ = command;
+  status_ = body.alive ? CommandStatus::running : CommandStatus::failed;
+  failure_reason_ = body.alive ? std::string() : std::string("uav failed");
+  elapsed_ = 0.0;
+  worker_ = command.worker.empty() ? -1 : world_->worker_index(command.worker);
+  if (command.kind == CommandKind::monitor && worker_ >= 0) {
+    monitor_offset_ = command.target - world_->workers[static_cast<std::size_t>(worker_)].position;
+  }
+  if (command.kind == CommandKind::land_and_charge) {
+    charge_start_ = body.charge;
+    charge_total_ = world_->battery->recharge_duration(*body.spec, body.charge);
+  }
+  if (status_ == CommandStatus::running && armed_ && is_task_command(command.kind)) {
+    bool match = armed_places_.empty();
+    for (const auto& place : armed_places_) match = match || (place - command.target).norm() <= 0.5;
+    if (match) {
+      armed_ = false;
+      finish(false, armed_reason_);
+    }
+  }
+}
+
+agent::CommandState SimulatedController::poll() {
+  agent::CommandState state;
+  state.status = status_;
+  if (status_ == CommandStatus::failed) state.failure_reason = failure_reason_;
+  return state;
+}
+
+void SimulatedController::cancel() {
+  if (status_ == CommandStatus::running) status_ = CommandStatus::idle;
+  command_ = agent::Command{};
+}
+
+agent::Sensors SimulatedController::sensors() const {
+  const UavBody& body = world_->uavs[index_];
+  agent::Sensors sensors;
+  sensors.position = body.position;
+  sensors.charge = body.charge;
+  sensors.has_tool = body.has_tool;
+  sensors.tool = body.tool;
+  sensors.landed = body.landed;
+  return sensors;
+}
+
+void SimulatedController::arm_failure(std::vector<model::Vec3> places, std::string reason) {
+  armed_ = true;
+  armed_places_ = std::move(places);
+  armed_reason_ = std::move(reason);
+}
+
+void SimulatedController::fail_permanently() {
+  UavBody& body = world_->uavs[index_];
+  body.alive = false;
+  body.landed = true;
+  if (status_ == CommandStatus::running) finish(false, "uav failed");
+}
+
+void SimulatedController::finish(bool ok, std::string reason) {
+  status_ = ok ? CommandStatus::succeeded : CommandStatus::failed;
+  failure_reason_ = std::move(reason);
+}
+
+void SimulatedController::drain(double energy) {
+  UavBody& body = world_->uavs[index_];
+  energy *= body.drain_factor;
+  body.charge -= energy;
+  body.energy_used += energy;
+  if (body.charge < body.min_charge) body.min_charge = body.charge;
+  if (body.charge <= 0.0 && !body.landed && body.alive) {
+    // Out of energy in the air: the UAV goes down and is gone for the mission.
+    body.depleted = true;
+    fail_permanently();
+  }
+}
+
+double SimulatedController::move_toward(const model::Vec3& target, double dt) {
+  UavBody& body = world_->uavs[index_];
+  const model::Vec3 to = target - body.position;
+  const double gap = to.norm();
+  if (gap <= tolerance_) return 0.0;
+  const double reach = body.spec->speed * dt;
+  if (gap <= reach) {
+    body.position = target;
+    body.distance += gap;
+    return gap / body.spec->speed;
+  }
+  body.position += to * (reach / gap);
+  body.distance += reach;
+  return dt;
+}
+
+void SimulatedController::advance(double dt) {
+  UavBody& body = world_->uavs[index_];
+  if (!body.alive) return;
+  const model::Uav& spec = *body.spec;
+  const battery::BatteryModel& battery = *world_->battery;
+  if (status_ != CommandStatus::running) {
+    // No command: hover where it is (or stay landed), which is what a real autopilot does.
+    if (!body.landed) {
+      body.hover_wait += dt;
+      drain(battery.hover_energy(spec, dt));
+    } else {
+      body.landed_wait += dt;
+    }
+    return;
+  }
+  elapsed_ += dt;
+  switch (command_.kind) {
+    case CommandKind::go_to: {
+      if (body.landed) body.landed = false;  // take off
+      const double moving = move_toward(command_.target, dt);
+      drain(battery.travel_energy(spec, moving) + battery.hover_energy(spec, dt - moving));
+      if ((command_.target - body.position).norm() <= tolerance_ && status_ == CommandStatus::running) finish(true);
+      break;
+    }
+    case CommandKind::take_image: {
+      // The duration is the step's work; the last partial step is charged only for its share.
+      const double used = std::min(dt, std::max(0.0, command_.duration - (elapsed_ - dt)));
+      drain(battery.work_energy(spec, used) + battery.hover_energy(spec, dt - used));
+      if (elapsed_ >= command_.duration - 1e-9 && status_ == CommandStatus::running) {
+        world_->images.push_back({index_, command_.target});
+        finish(true);
+      }
+      break;
+    }
+    case CommandKind::monitor: {
+      double moving = 0.0;
+      if (worker_ >= 0) {
+        // Keep the viewpoint's offset from the worker as they walk.
+        const model::Vec3 target = world_->workers[static_cast<std::size_t>(worker_)].position + monitor_offset_;
+        moving = move_toward(target, dt);
+      }
+      drain(battery.travel_energy(spec, moving) + battery.work_energy(spec, dt - moving));
+      break;  // runs until cancelled
+    }
+    case CommandKind::hand_over_tool: {
+      double moving = 0.0;
+      if (worker_ >= 0) {
+        // Reach the worker where they are now (they may have walked since the plan).
+        const model::Vec3& at = world_->workers[static_cast<std::size_t>(worker_)].position;
+        if ((at - body.position).norm() > 1.0) {
+          moving = move_toward(at, dt);
+          elapsed_ -= moving;  // hand-over time counts only at the worker
+        }
+      }
+      const double work = dt - moving;
+      const double used = std::min(work, std::max(0.0, command_.duration - (elapsed_ - work)));
+      drain(battery.travel_energy(spec, moving) + battery.work_energy(spec, used) +
+            battery.hover_energy(spec, work - used));
+      if (elapsed_ >= command_.duration - 1e-9 && status_ == CommandStatus::running) {
+        if (!body.has_tool || body.tool != command_.tool) {
+          finish(false, "tool not carried");
+        } else {
+          body.has_tool = false;
+          body.tool.clear();
+          finish(true);
+        }
+      }
+      break;
+    }
+    case CommandKind::pick_tool:
+    case CommandKind::drop_tool: {
+      drain(battery.hover_energy(spec, dt));  // tool handling hovers at the depot
+      if (elapsed_ >= command_.duration - 1e-9 && status_ == CommandStatus::running) {
+        if (command_.kind == CommandKind::pick_tool) {
+          body.has_tool = true;
+          body.tool = command_.tool;
+        } else {
+          body.has_tool = false;
+          body.tool.clear();
+        }
+        finish(true);
+      }
+      break;
+    }
+    case CommandKind::land_and_charge: {
+      body.landed = true;
+      const double fixed = spec.battery.recharge_fixed_time;
+      const double charging = charge_total_ - fixed;
+      if (elapsed_ >= charge_total_ - 1e-9) {
+        body.charge = spec.battery.capacity;
+        finish(true);
+      } else if (elapsed_ > fixed && charging > 0.0) {
+        const double share = (elapsed_ - fixed) / charging;
+        body.charge = charge_start_ + (spec.battery.capacity - charge_start_) * share;
+      }
+      break;
+    }
+    case CommandKind::hold: {
+      if (!command_.station.empty()) body.landed = true;
+      if (body.landed) {
+        body.landed_wait += dt;
+      } else {
+        body.hover_wait += dt;
+        drain(battery.hover_energy(spec, dt));
+      }
+      break;
+    }
+  }
+}
+
+}  // namespace linecrew::sim

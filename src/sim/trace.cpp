@@ -1,0 +1,130 @@
+// Deterministic JSON-lines formatting and the stock sinks.
+#include "linecrew/sim/trace.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <ostream>
+
+namespace linecrew::sim {
+
+void StreamTraceSink::write_line(std::string_view line) {
+  out_->write(line.data(), static_cast<std::streamsize>(line.size()));
+  out_->put('\n');
+}
+
+void StringTraceSink::write_line(std::string_view line) {
+  text_.append(line);
+  text_.push_back('\n');
+}
+
+void HashTraceSink::write_line(std::string_view line) {
+  auto mix = [this](unsigned char c) {
+    hash_ ^= c;
+    hash_ *= 0x100000001b3ULL;
+  };
+  for (char c : line) mix(static_cast<unsigned char>(c));
+  mix('\n');
+  ++lines_;
+}
+
+void TraceLine::append_number(std::string& out, double value) {
+  if (!std::isfinite(value)) {
+    out += "null";
+    return;
+  }
+  if (value == 0.0) value = 0.0;  // no "-0"
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  out.append(buffer, result.ptr);
+}
+
+void TraceLine::append_string(std::string& out, std::string_view value) {
+  out.push_back('"');
+  for (char c : value) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          static const char* hex = "0123456789abcdef";
+          out += "\\u00";
+          out.push_back(hex[(c >> 4) & 0xf]);
+          out.push_back(hex[c & 0xf]);
+        } else {
+          out.push_back(c);
+        }
+    }
+  }
+  out.push_back('"');
+}
+
+void TraceLine::begin_member(std::string_view name) {
+  text_.push_back(open_ ? ',' : '{');
+  open_ = true;
+  append_string(text_, name);
+  text_.push_back(':');
+}
+
+TraceLine& TraceLine::key(std::string_view name) {
+  begin_member(name);
+  return *this;
+}
+
+TraceLine& TraceLine::field(std::string_view name, std::string_view value) {
+  begin_member(name);
+  append_string(text_, value);
+  return *this;
+}
+
+TraceLine& TraceLine::field(std::string_view name, double value) {
+  begin_member(name);
+  append_number(text_, value);
+  return *this;
+}
+
+TraceLine& TraceLine::field(std::string_view name, std::int64_t value) {
+  begin_member(name);
+  text_ += std::to_string(value);
+  return *this;
+}
+
+TraceLine& TraceLine::field(std::string_view name, std::uint64_t value) {
+  begin_member(name);
+  text_ += std::to_string(value);
+  return *this;
+}
+
+TraceLine& TraceLine::field(std::string_view name, bool value) {
+  begin_member(name);
+  text_ += value ? "true" : "false";
+  return *this;
+}
+
+TraceLine& TraceLine::vec3(std::string_view name, double x, double y, double z) {
+  begin_member(name);
+  text_.push_back('[');
+  append_number(text_, x);
+  text_.push_back(',');
+  append_number(text_, y);
+  text_.push_back(',');
+  append_number(text_, z);
+  text_.push_back(']');
+  return *this;
+}
+
+TraceLine& TraceLine::raw(std::string_view name, std::string_view json) {
+  begin_member(name);
+  text_.append(json);
+  return *this;
+}
+
+const std::string& TraceLine::finish() {
+  text_.push_back(open_ ? '}' : '{');
+  if (!open_) text_.push_back('}');
+  open_ = false;
+  return text_;
+}
+
+}  // namespace linecrew::sim
