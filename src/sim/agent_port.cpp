@@ -2,6 +2,7 @@
 #include "linecrew/sim/agent_port.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include "linecrew/check/timeline.hpp"
 
@@ -51,6 +52,7 @@ void PlanFollower::receive(const agent::TaskQueue& queue) {
     holding_ = false;
   }
   has_queue_ = true;
+  landing_ = false;
   emergency_ = false;
   awaiting_plan_ = false;
 }
@@ -182,22 +184,20 @@ void PlanFollower::tick(double now) {
     emergency_ = true;
     awaiting_plan_ = true;
     has_queue_ = false;
-    agent::Command go;
-    go.kind = CommandKind::go_to;
-    go.target = config_.home;
-    issue(go);
+    go_land();
     return;
   }
-  if (emergency_) {
-    if (controller_->poll().status == CommandStatus::succeeded && issued_ == CommandKind::go_to) {
+  if (landing_) {
+    if (controller_->poll().status != CommandStatus::running && issued_ == CommandKind::go_to) {
       agent::Command hold;
       hold.kind = CommandKind::hold;
-      hold.station = config_.home_station;
+      hold.station = landing_station_;
       issue(hold);
+      landing_ = false;
     }
     return;
   }
-  if (!has_queue_) return;
+  if (emergency_ || !has_queue_) return;
   // A few transitions may happen in one tick (arrive, start at once); bounded to stay O(1).
   for (int guard = 0; guard < 4 && index_ < queue_.steps.size(); ++guard) {
     const agent::QueuedStep& queued = queue_.steps[index_];
@@ -259,12 +259,36 @@ void PlanFollower::tick(double now) {
     }
   }
   if (index_ >= queue_.steps.size() && !holding_) {
-    // Queue done: hold where it is (landed stays landed).
-    agent::Command hold;
-    hold.kind = CommandKind::hold;
-    issue(hold);
+    // Queue done: land at the nearest station rather than hover (landed stays landed).
     holding_ = true;
+    if (controller_->sensors().landed) {
+      agent::Command hold;
+      hold.kind = CommandKind::hold;
+      issue(hold);
+    } else {
+      go_land();
+    }
   }
+}
+
+void PlanFollower::go_land() {
+  const model::Vec3 at = controller_->sensors().position;
+  model::Vec3 target = config_.home;
+  landing_station_ = config_.home_station;
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& [id, position] : config_.stations) {
+    const double d = model::distance(at, position);
+    if (d < best) {
+      best = d;
+      target = position;
+      landing_station_ = id;
+    }
+  }
+  agent::Command go;
+  go.kind = CommandKind::go_to;
+  go.target = target;
+  issue(go);
+  landing_ = true;
 }
 
 agent::Beacon PlanFollower::beacon(double now) {

@@ -127,6 +127,7 @@ class Simulator::Impl {
         fc.home_station = uav.home_station;
         const model::Station* home = scenario_.world.find_station(uav.home_station);
         fc.home = home ? home->position : uav.start_position;
+        for (const auto& station : scenario_.world.stations) fc.stations.emplace_back(station.id, station.position);
         fc.planner_timeout = config_.agent_timeout;
         fc.tool_handling_time = scenario_.tool_handling_time;
         link.agent = std::make_unique<PlanFollower>(fc, *link.controller, uav.speed);
@@ -387,7 +388,11 @@ class Simulator::Impl {
   /// noise margin, and what the plan still needs before its next recharge would cross the reserve.
   void check_battery(std::size_t i, const agent::Beacon& beacon, double now) {
     UavLink& link = links_[i];
-    if (!have_plan_ || link.battery_checked_version == plan_.version || link.profile.empty()) return;
+    // Only airborne, within the plan's span: landed UAVs use nothing, and after its last step a
+    // UAV flies to a station, which the plan does not describe.
+    if (!have_plan_ || link.battery_checked_version == plan_.version || link.profile.empty() || beacon.landed ||
+        now > link.profile.back().first)
+      return;
     const model::Uav& uav = scenario_.uavs[i];
     const double expected = planned_charge(link, now);
     const double shortfall = expected - beacon.charge;
@@ -617,6 +622,9 @@ class Simulator::Impl {
             link.profile.emplace_back(st.departure, st.charge_at_departure);
             link.profile.emplace_back(st.arrival, st.charge_at_arrival);
             link.profile.emplace_back(std::max(st.arrival, st.start), st.charge_at_start);
+            if (up->steps[k].kind == model::StepKind::recharge)  // charging starts after the fixed part
+              link.profile.emplace_back(std::min(st.end, st.start + scenario_.uavs[i].battery.recharge_fixed_time),
+                                        st.charge_at_start);
             link.profile.emplace_back(std::max(st.start, st.end), st.charge_at_end);
             if (up->steps[k].kind == model::StepKind::recharge) link.recharge_ends.push_back(st.end);
           }

@@ -38,6 +38,9 @@ struct FollowerConfig {
   std::string uav;
   model::Vec3 home = model::Vec3::Zero();  ///< station to land at in an emergency
   std::string home_station;
+  /// Stations (id, position): with its queue done, or in an emergency, the UAV lands at the
+  /// nearest one instead of hovering its battery away. Empty: `home`.
+  std::vector<std::pair<std::string, model::Vec3>> stations;
   double planner_timeout = 4.0;            ///< planner silence → emergency (go home, land, wait)
   double tool_handling_time = 5.0;
 };
@@ -65,6 +68,10 @@ class PlanFollower final : public AgentPort {
   void halt_current(double now, const char* reason);
   agent::Command perform_command(const agent::QueuedStep& step) const;
   void issue(const agent::Command& command);
+  /// Fly to the nearest station and land there (queue done, or emergency).
+  void go_land();
+  bool landing_ = false;  // go_land in progress
+  std::string landing_station_;
   bool same_work(const agent::QueuedStep& a, const agent::QueuedStep& b) const;
 
   FollowerConfig config_;
