@@ -1,0 +1,50 @@
+// Simulator throughput: 20 UAVs, one hour of mission time at dt = 0.1 s, agents ticking at
+// 10 Hz, no trace. Target: <= 1 s wall on one core (>= 3600x real time).
+#include <benchmark/benchmark.h>
+
+#include "linecrew/planner/generator.hpp"
+#include "linecrew/sim/simulator.hpp"
+
+namespace {
+
+linecrew::model::Scenario fleet_scenario(int uavs, int tasks) {
+  linecrew::planner::GeneratorOptions options;
+  options.uavs = uavs;
+  options.tasks = tasks;
+  options.seed = 42;
+  options.site_size = 1500.0;
+  options.arrival_spread = 3000.0;  // work keeps arriving through the hour
+  return linecrew::planner::generate_scenario(options);
+}
+
+void run(benchmark::State& state, bool replan_on_finish) {
+  const auto scenario = fleet_scenario(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  linecrew::sim::SimConfig config;
+  config.dt = 0.1;
+  config.control_period = 0.1;
+  config.max_time = 3600.0;
+  config.planner_options.improve = false;
+  config.replan_on_task_finished = replan_on_finish;
+  double simulated = 0.0;
+  int replans = 0;
+  for (auto _ : state) {
+    linecrew::sim::Simulator simulator(scenario, {}, config);
+    const auto& summary = simulator.run();
+    simulated = summary.end_time - summary.start_time;
+    replans = summary.replans;
+    benchmark::DoNotOptimize(summary.tasks_done);
+  }
+  state.counters["sim_seconds"] = simulated;
+  state.counters["replans"] = replans;
+  state.counters["steps_per_s"] =
+      benchmark::Counter(simulated / config.dt, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_SimFleetHour(benchmark::State& state) { run(state, true); }
+void BM_SimFleetHourNoTaskReplan(benchmark::State& state) { run(state, false); }
+
+}  // namespace
+
+BENCHMARK(BM_SimFleetHour)->Args({20, 200})->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_SimFleetHourNoTaskReplan)->Args({20, 200})->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_MAIN();
