@@ -30,11 +30,11 @@ void SimulatedController::start(const agent::Command& command) {
     charge_start_ = body.charge;
     charge_total_ = world_->battery->recharge_duration(*body.spec, body.charge);
   }
-  if (status_ == CommandStatus::running && armed_ && is_task_command(command.kind)) {
+  if (status_ == CommandStatus::running && armed_ > 0 && is_task_command(command.kind)) {
     bool match = armed_places_.empty();
     for (const auto& place : armed_places_) match = match || (place - command.target).norm() <= 0.5;
     if (match) {
-      armed_ = false;
+      --armed_;
       finish(false, armed_reason_);
     }
   }
@@ -64,7 +64,7 @@ agent::Sensors SimulatedController::sensors() const {
 }
 
 void SimulatedController::arm_failure(std::vector<model::Vec3> places, std::string reason) {
-  armed_ = true;
+  ++armed_;
   armed_places_ = std::move(places);
   armed_reason_ = std::move(reason);
 }

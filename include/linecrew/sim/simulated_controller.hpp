@@ -28,6 +28,7 @@ class SimulatedController final : public agent::Controller {
   void advance(double dt);
   /// Make the next task command (take image, monitor, hand-over) fail with `reason`; when
   /// `places` is not empty, only a command whose target is within 0.5 m of one of them.
+  /// Each call arms one more failure (the latest places and reason apply).
   void arm_failure(std::vector<model::Vec3> places, std::string reason);
   /// The UAV stops for good (permanent failure): it drops to the ground where it is.
   void fail_permanently();
@@ -52,7 +53,7 @@ class SimulatedController final : public agent::Controller {
   double charge_total_ = 0.0;     // land_and_charge: total duration
   model::Vec3 monitor_offset_ = model::Vec3::Zero();  // monitor: viewpoint relative to the worker
   int worker_ = -1;               // monitor / hand-over: worker index
-  bool armed_ = false;
+  int armed_ = 0;
   std::vector<model::Vec3> armed_places_;
   std::string armed_reason_;
 };
