@@ -51,6 +51,7 @@ void PlanFollower::receive(const agent::TaskQueue& queue) {
     phase_ = Phase::begin;
     holding_ = false;
   }
+  last_planner_beacon_ = std::max(last_planner_beacon_, queue.sent_at);  // a queue is a sign of life
   has_queue_ = true;
   landing_ = false;
   emergency_ = false;

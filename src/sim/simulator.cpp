@@ -474,7 +474,7 @@ class Simulator::Impl {
       s.charge = b.charge;
       if (!b.tool.empty()) s.tool = b.tool;
       s.landed = b.landed;
-      s.available = !watchdog_.lost(i) && !b.emergency;
+      s.available = !watchdog_.lost(i);
       s.ready_time = now;
       if (s.available && b.current_kind == "execute" && b.progress > 0.0 && b.plan_version == link.queue.plan_version &&
           b.current_step >= 0 && static_cast<std::size_t>(b.current_step) < link.queue.steps.size()) {

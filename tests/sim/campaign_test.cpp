@@ -1,0 +1,132 @@
+// Invariants over campaigns of seeded missions with random faults. ~100 missions by default;
+// the full 1000 run in SimCampaignFull.* with LINECREW_FULL_PROPERTY_TESTS=1.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <set>
+
+#include "linecrew/model/lowering.hpp"
+#include "linecrew/sim/fault_generator.hpp"
+#include "linecrew/util/rng.hpp"
+#include "sim/sim_support.hpp"
+
+namespace linecrew {
+namespace {
+
+int trigger_count(const sim::Summary& s, const char* name) {
+  const auto it = s.triggers.find(name);
+  return it == s.triggers.end() ? 0 : it->second;
+}
+
+void check_mission(std::uint64_t seed) {
+  SCOPED_TRACE("mission seed " + std::to_string(seed));
+  util::Rng rng(seed);
+  const int uavs = static_cast<int>(rng.integer(3, 6));
+  const int tasks = static_cast<int>(rng.integer(4, 12));
+  const model::Scenario scenario = testing::sim_scenario(seed, uavs, tasks);
+  sim::FaultOptions faults;
+  faults.seed = seed;
+  faults.horizon = 400;
+  faults.battery_drops = static_cast<int>(rng.integer(0, 2));
+  faults.drain_faults = static_cast<int>(rng.integer(0, 1));
+  faults.short_dropouts = static_cast<int>(rng.integer(0, 2));
+  faults.long_dropouts = static_cast<int>(rng.integer(0, 1));
+  faults.uav_failures = static_cast<int>(rng.integer(0, 1));
+  faults.task_failures = static_cast<int>(rng.integer(0, 2));
+  faults.new_actions = static_cast<int>(rng.integer(0, 2));
+  faults.cancellations = static_cast<int>(rng.integer(0, 1));
+  const sim::EventTimeline events = sim::generate_faults(scenario, faults);
+  sim::SimConfig config = testing::fast_config();
+  config.seed = seed;
+  const sim::Summary s = sim::simulate(scenario, events, config);
+
+  // Every requested task is accounted for exactly once.
+  std::set<std::string> requested;
+  for (const auto& t : model::lower_tasks(scenario)) requested.insert(t.id);
+  int new_actions = 0, cancels = 0, battery = 0, long_dropouts = 0, short_dropouts = 0, failures = 0, task_failures = 0;
+  std::set<std::string> faulted;
+  for (const auto& e : events.events) {
+    if (e.time > s.end_time) continue;  // never applied
+    switch (e.kind()) {
+      case sim::EventKind::new_action:
+        ++new_actions;
+        for (const auto& t : model::lower(std::get<sim::NewAction>(e.body).action, scenario.world)) requested.insert(t.id);
+        break;
+      case sim::EventKind::cancel_action: ++cancels; break;
+      case sim::EventKind::battery_drop: ++battery, faulted.insert(std::get<sim::BatteryDrop>(e.body).uav); break;
+      case sim::EventKind::drain_factor: ++battery, faulted.insert(std::get<sim::DrainFactor>(e.body).uav); break;
+      case sim::EventKind::comm_dropout: {
+        const auto& d = std::get<sim::CommDropout>(e.body);
+        (d.until - e.time > faults.long_limit - 1e-9 ? long_dropouts : short_dropouts)++;
+        break;
+      }
+      case sim::EventKind::uav_failure: ++failures; break;
+      case sim::EventKind::task_failure: ++task_failures; break;
+      default: break;
+    }
+  }
+  std::set<std::string> reported;
+  for (const auto& t : s.tasks) {
+    EXPECT_TRUE(reported.insert(t.task).second) << "reported twice: " << t.task;
+    if (t.fate != sim::TaskFate::done) {
+      EXPECT_FALSE(t.reason.empty()) << t.task;
+    }
+    if (t.fate == sim::TaskFate::cancelled) {
+      EXPECT_GT(cancels, 0) << t.task;
+    }
+    if (t.task.find("/wp") != std::string::npos) {
+      EXPECT_LE(t.images, 1) << "imaged twice: " << t.task;
+      if (t.fate == sim::TaskFate::done) {
+        EXPECT_EQ(t.images, 1) << t.task;
+      }
+    }
+  }
+  EXPECT_EQ(reported, requested);
+  EXPECT_FALSE(s.timed_out);
+
+  // Charge never below zero except on a UAV that got an injected battery fault.
+  for (const auto& u : s.uavs) {
+    if (!faulted.count(u.uav)) {
+      EXPECT_GE(u.min_charge, 0.0) << u.uav;
+    }
+  }
+
+  // Replans and their triggers match the events.
+  EXPECT_EQ(trigger_count(s, "initial"), 1);
+  EXPECT_EQ(trigger_count(s, "new_action"), new_actions);
+  EXPECT_EQ(trigger_count(s, "action_cancelled"), cancels);
+  EXPECT_EQ(trigger_count(s, "action_updated"), 0);
+  EXPECT_LE(trigger_count(s, "task_failed"), task_failures);
+  EXPECT_LE(trigger_count(s, "battery_fault"), battery * 2);
+  int depleted = 0;
+  for (const auto& u : s.uavs) depleted += u.depleted ? 1 : 0;
+  EXPECT_LE(trigger_count(s, "uav_lost"), long_dropouts + failures + depleted);
+  EXPECT_LE(trigger_count(s, "uav_back"), long_dropouts);
+  if (long_dropouts + failures + depleted == 0) {
+    EXPECT_EQ(trigger_count(s, "uav_lost"), 0);
+  }
+  if (long_dropouts == 0) {
+    EXPECT_EQ(trigger_count(s, "uav_back"), 0);
+  }
+  int total = 0;
+  for (const auto& [name, count] : s.triggers) total += count;
+  EXPECT_GE(total, s.replans + 1);  // every plan had at least one trigger
+}
+
+void run_campaign(std::uint64_t first, std::uint64_t count) {
+  for (std::uint64_t seed = first; seed < first + count; ++seed) {
+    check_mission(seed);
+    if (::testing::Test::HasFailure()) break;  // one failing mission is enough to look at
+  }
+}
+
+TEST(SimCampaign, HundredSeededMissionsKeepTheInvariants) { run_campaign(1, 100); }
+
+TEST(SimCampaignFull, ThousandSeededMissionsKeepTheInvariants) {
+  const char* full = std::getenv("LINECREW_FULL_PROPERTY_TESTS");
+  if (!full || std::string(full) != "1") GTEST_SKIP() << "set LINECREW_FULL_PROPERTY_TESTS=1";
+  run_campaign(1, 1000);
+}
+
+}  // namespace
+}  // namespace linecrew
