@@ -19,6 +19,10 @@ PlanFollower::PlanFollower(FollowerConfig config, agent::Controller& controller,
   outcomes_.reserve(4);
 }
 
+bool PlanFollower::discrete(const agent::QueuedStep& q) const {
+  return q.step.kind == StepKind::execute && (!q.task || q.task->kind != model::TaskKind::monitor);
+}
+
 bool PlanFollower::same_work(const agent::QueuedStep& a, const agent::QueuedStep& b) const {
   if (a.step.kind != b.step.kind) return false;
   switch (a.step.kind) {
@@ -199,6 +203,13 @@ void PlanFollower::tick(double now) {
     return;
   }
   if (emergency_ || !has_queue_) return;
+  const bool silent = now - last_planner_beacon_ > config_.pause_after;
+  if (silent && phase_ == Phase::perform && index_ < queue_.steps.size() && discrete(queue_.steps[index_])) {
+    // Pause: drop the unfinished image / hand-over; it restarts when the planner is heard again.
+    controller_->cancel();
+    phase_ = Phase::pre_wait;
+    holding_ = false;
+  }
   // A few transitions may happen in one tick (arrive, start at once); bounded to stay O(1).
   for (int guard = 0; guard < 4 && index_ < queue_.steps.size(); ++guard) {
     const agent::QueuedStep& queued = queue_.steps[index_];
@@ -227,7 +238,7 @@ void PlanFollower::tick(double now) {
       }
       case Phase::pre_wait: {
         const bool timed = queued.step.kind != StepKind::wait;
-        if (timed && now < queued.step.start - kEps) {
+        if ((timed && now < queued.step.start - kEps) || (silent && discrete(queued))) {
           if (!holding_) {
             agent::Command hold;
             hold.kind = CommandKind::hold;

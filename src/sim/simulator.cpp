@@ -725,8 +725,15 @@ class Simulator::Impl {
 
   void record_images(double t) {
     for (const auto& image : world_.images) {
+      // The task is the one the agent is performing (several tasks may share a waypoint);
+      // the position decides only when the agent names none.
       TaskRecord* best = nullptr;
+      const agent::Beacon b = links_[image.uav].agent->beacon(t);
+      if (TaskRecord* r = find_task(b.current_task);
+          r && r->task.kind == model::TaskKind::inspect && (r->task.position - image.target).norm() <= 1e-6)
+        best = r;
       for (auto& r : tasks_) {
+        if (best && best->task.id == b.current_task) break;
         if (r.task.kind != model::TaskKind::inspect || (r.task.position - image.target).norm() > 1e-6) continue;
         if (!best || (best->state != State::open && r.state == State::open)) best = &r;
       }

@@ -42,6 +42,9 @@ struct FollowerConfig {
   /// nearest one instead of hovering its battery away. Empty: `home`.
   std::vector<std::pair<std::string, model::Vec3>> stations;
   double planner_timeout = 4.0;            ///< planner silence → emergency (go home, land, wait)
+  /// Planner silence after which discrete work (images, hand-overs) is not started or finished:
+  /// the planner could not hear of it and might give it to another UAV. Monitoring goes on.
+  double pause_after = 1.5;
   double tool_handling_time = 5.0;
 };
 
@@ -72,6 +75,7 @@ class PlanFollower final : public AgentPort {
   void go_land();
   bool landing_ = false;  // go_land in progress
   std::string landing_station_;
+  bool discrete(const agent::QueuedStep& step) const;
   bool same_work(const agent::QueuedStep& a, const agent::QueuedStep& b) const;
 
   FollowerConfig config_;
