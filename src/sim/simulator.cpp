@@ -51,6 +51,7 @@ std::string_view to_string(Trigger trigger) {
     case Trigger::uav_lost: return "uav_lost";
     case Trigger::uav_back: return "uav_back";
     case Trigger::battery_fault: return "battery_fault";
+    case Trigger::work_released: return "work_released";
   }
   return "unknown";
 }
@@ -73,6 +74,8 @@ class Simulator::Impl {
     bool started = false;
     double monitor_gap = 0.0;
     model::Vec3 worker_at_lowering = model::Vec3::Zero();
+    double held_until = kNever;  // unconfirmed work of a lost UAV: not planned before this
+    int held_by = -1;
   };
 
   /// One UAV's agent, controller, link and what the planner knows of it.
@@ -129,6 +132,7 @@ class Simulator::Impl {
         fc.home = home ? home->position : uav.start_position;
         for (const auto& station : scenario_.world.stations) fc.stations.emplace_back(station.id, station.position);
         fc.planner_timeout = config_.agent_timeout;
+        fc.pause_after = config_.pause_after;
         fc.tool_handling_time = scenario_.tool_handling_time;
         link.agent = std::make_unique<PlanFollower>(fc, *link.controller, uav.speed);
       }
@@ -351,6 +355,7 @@ class Simulator::Impl {
     }
     if (watchdog_.heard(i, now) == WatchdogChange::back) {
       trace_watchdog("uav_back", i, now);
+      release_held(static_cast<int>(i));
       trigger(Trigger::uav_back);
       link.resync_requested = true;
     } else if (beacon.awaiting_plan && !link.resync_requested) {
@@ -363,6 +368,29 @@ class Simulator::Impl {
       deliver_queue(i, now);  // its queue was lost in a drop-out: send it again
     }
     check_battery(i, beacon, now);
+  }
+
+  void release_held(int uav) {
+    for (auto& r : tasks_)
+      if (r.held_by == uav) {
+        r.held_by = -1;
+        r.held_until = kNever;
+      }
+  }
+
+  /// The lost UAV may have finished its discrete task unheard (it was close to the end when last
+  /// heard): hold the task back instead of giving it to another UAV at once.
+  void hold_unconfirmed(std::size_t i, double now) {
+    const agent::Beacon& b = links_[i].last;
+    if (b.current_kind != "execute" || b.progress <= 0.0 || b.plan_version != links_[i].queue.plan_version) return;
+    if (b.current_step < 0 || static_cast<std::size_t>(b.current_step) >= links_[i].queue.steps.size()) return;
+    TaskRecord* r = find_task(b.current_task);
+    if (!r || r->state != State::open || r->task.kind == model::TaskKind::monitor) return;
+    const double length = links_[i].queue.steps[static_cast<std::size_t>(b.current_step)].step.length;
+    if (length - b.progress > config_.pause_after + config_.beacon_period + config_.dt) return;
+    r->held_until = now + config_.unconfirmed_hold;
+    r->held_by = static_cast<int>(i);
+    any_held_ = true;
   }
 
   void trace_watchdog(const char* what, std::size_t i, double now) {
@@ -498,7 +526,7 @@ class Simulator::Impl {
       if (slot < slots.size()) slots[slot] = std::max(slots[slot], step.offset + links_[i].last.progress);
     }
     for (auto& r : tasks_) {
-      if (r.state != State::open) continue;
+      if (r.state != State::open || r.held_by >= 0) continue;
       model::Task task = r.task;
       if (!task.worker.empty()) {
         // The planner plans with where the worker is now.
@@ -528,6 +556,7 @@ class Simulator::Impl {
       links_[i].last = links_[i].agent->beacon(now);
       if (watchdog_.heard(i, now) == WatchdogChange::back) {
         trace_watchdog("uav_back", i, now);
+        release_held(static_cast<int>(i));
         pending_.push_back(Trigger::uav_back);
       }
     }
@@ -705,8 +734,17 @@ class Simulator::Impl {
       for (std::size_t i = 0; i < links_.size(); ++i) {
         if (watchdog_.check(i, t) == WatchdogChange::lost) {
           trace_watchdog("uav_lost", i, t);
+          hold_unconfirmed(i, t);
           trigger(Trigger::uav_lost);
         }
+      }
+    }
+    for (auto& r : tasks_) {
+      if (!any_held_) break;
+      if (r.held_by >= 0 && t >= r.held_until) {
+        r.held_by = -1;
+        r.held_until = kNever;
+        if (r.state == State::open) trigger(Trigger::work_released);
       }
     }
     if (!pending_.empty()) replan(t);
@@ -912,6 +950,7 @@ class Simulator::Impl {
   bool finished_ = false;
   bool timed_out_ = false;
   bool trigger_silent_ = false;
+  bool any_held_ = false;
   bool validate_plans_ = false;
   Summary summary_;
   TraceLine line_;

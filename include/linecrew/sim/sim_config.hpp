@@ -25,6 +25,10 @@ struct SimConfig {
   /// against the plan, would cross the reserve; shortfalls below this fraction of capacity are
   /// treated as simulation noise.
   double battery_margin = 0.01;
+  /// A UAV lost while finishing an image or hand-over may have finished it unheard: that task
+  /// is held back from replanning this long (or until the UAV is back), so it is not done twice.
+  double unconfirmed_hold = 90.0;
+  double pause_after = 1.5;         ///< agents pause discrete work after this much planner silence
   double trace_state_period = 1.0;  ///< per-UAV state lines in the trace this often (0: every step)
   double arrival_tolerance = 0.05;  ///< metres: go_to is done when this close
 };

@@ -37,7 +37,8 @@ enum class Trigger {
   action_cancelled,
   uav_lost,
   uav_back,
-  battery_fault
+  battery_fault,
+  work_released  ///< a lost UAV's unconfirmed work is released after SimConfig::unconfirmed_hold
 };
 
 std::string_view to_string(Trigger trigger);
