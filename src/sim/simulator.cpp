@@ -86,6 +86,7 @@ class Simulator::Impl {
     bool failed = false;           // permanent failure injected (or depleted)
     agent::Beacon last;            // last beacon the planner received
     agent::TaskQueue queue;        // last queue the planner built for it
+    agent::TaskQueue delivered;    // last queue that reached it (what its beacons refer to)
     bool queue_delivered = false;
     bool resync_requested = false;
     double known_factor = 1.0;     // drain factor the planner plans with
@@ -326,6 +327,7 @@ class Simulator::Impl {
     const bool up = link_up(i, now);
     if (up) {
       link.agent->receive(link.queue);
+      link.delivered = link.queue;
       link.queue_delivered = true;
       link.resync_requested = false;
       ++summary_.messages;
@@ -382,11 +384,12 @@ class Simulator::Impl {
   /// heard): hold the task back instead of giving it to another UAV at once.
   void hold_unconfirmed(std::size_t i, double now) {
     const agent::Beacon& b = links_[i].last;
-    if (b.current_kind != "execute" || b.progress <= 0.0 || b.plan_version != links_[i].queue.plan_version) return;
-    if (b.current_step < 0 || static_cast<std::size_t>(b.current_step) >= links_[i].queue.steps.size()) return;
+    const agent::TaskQueue& q = links_[i].delivered;
+    if (b.current_kind != "execute" || b.progress <= 0.0 || b.plan_version != q.plan_version) return;
+    if (b.current_step < 0 || static_cast<std::size_t>(b.current_step) >= q.steps.size()) return;
     TaskRecord* r = find_task(b.current_task);
     if (!r || r->state != State::open || r->task.kind == model::TaskKind::monitor) return;
-    const double length = links_[i].queue.steps[static_cast<std::size_t>(b.current_step)].step.length;
+    const double length = q.steps[static_cast<std::size_t>(b.current_step)].step.length;
     if (length - b.progress > config_.pause_after + config_.beacon_period + config_.dt) return;
     r->held_until = now + config_.unconfirmed_hold;
     r->held_by = static_cast<int>(i);
@@ -504,12 +507,12 @@ class Simulator::Impl {
       s.landed = b.landed;
       s.available = !watchdog_.lost(i);
       s.ready_time = now;
-      if (s.available && b.current_kind == "execute" && b.progress > 0.0 && b.plan_version == link.queue.plan_version &&
-          b.current_step >= 0 && static_cast<std::size_t>(b.current_step) < link.queue.steps.size()) {
+      if (s.available && b.current_kind == "execute" && b.progress > 0.0 && b.plan_version == link.delivered.plan_version &&
+          b.current_step >= 0 && static_cast<std::size_t>(b.current_step) < link.delivered.steps.size()) {
         const TaskRecord* r = find_task(b.current_task);
         if (r && r->state == State::open) {
           s.current_task = b.current_task;
-          s.current_slot = link.queue.steps[static_cast<std::size_t>(b.current_step)].step.slot;
+          s.current_slot = link.delivered.steps[static_cast<std::size_t>(b.current_step)].step.slot;
         }
       }
       problem.state.uavs.push_back(std::move(s));
@@ -520,7 +523,7 @@ class Simulator::Impl {
       const model::UavState& s = problem.state.uavs[i];
       if (!s.current_task) continue;
       const TaskRecord* r = find_task(*s.current_task);
-      const auto& step = links_[i].queue.steps[static_cast<std::size_t>(links_[i].last.current_step)].step;
+      const auto& step = links_[i].delivered.steps[static_cast<std::size_t>(links_[i].last.current_step)].step;
       auto& slots = live.try_emplace(r->task.id, r->slot_done).first->second;
       const auto slot = static_cast<std::size_t>(step.slot);
       if (slot < slots.size()) slots[slot] = std::max(slots[slot], step.offset + links_[i].last.progress);
