@@ -204,7 +204,8 @@ void PlanFollower::tick(double now) {
   }
   if (emergency_ || !has_queue_) return;
   const bool silent = now - last_planner_beacon_ > config_.pause_after;
-  if (silent && phase_ == Phase::perform && index_ < queue_.steps.size() && discrete(queue_.steps[index_])) {
+  if (silent && phase_ == Phase::perform && index_ < queue_.steps.size() && discrete(queue_.steps[index_]) &&
+      controller_->poll().status == CommandStatus::running) {
     // Pause: drop the unfinished image / hand-over; it restarts when the planner is heard again.
     controller_->cancel();
     phase_ = Phase::pre_wait;
