@@ -97,7 +97,8 @@ void check_mission(std::uint64_t seed) {
   EXPECT_EQ(trigger_count(s, "action_cancelled"), cancels);
   EXPECT_EQ(trigger_count(s, "action_updated"), 0);
   EXPECT_LE(trigger_count(s, "task_failed"), task_failures);
-  EXPECT_LE(trigger_count(s, "battery_fault"), battery * 2);
+  // A drop-out can also make a plan infeasible: agents pause images while the planner is silent.
+  EXPECT_LE(trigger_count(s, "battery_fault"), 2 * (battery + short_dropouts + long_dropouts));
   int depleted = 0;
   for (const auto& u : s.uavs) depleted += u.depleted ? 1 : 0;
   EXPECT_LE(trigger_count(s, "uav_lost"), long_dropouts + failures + depleted);
