@@ -18,7 +18,8 @@ linecrew::model::Scenario fleet_scenario(int uavs, int tasks) {
 }
 
 void run(benchmark::State& state, bool replan_on_finish) {
-  const auto scenario = fleet_scenario(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  const auto scenario =
+      fleet_scenario(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   linecrew::sim::SimConfig config;
   config.dt = 0.1;
   config.control_period = 0.1;
@@ -40,11 +41,18 @@ void run(benchmark::State& state, bool replan_on_finish) {
       benchmark::Counter(simulated / config.dt, benchmark::Counter::kIsIterationInvariantRate);
 }
 
-void BM_SimFleetHour(benchmark::State& state) { run(state, true); }
-void BM_SimFleetHourNoTaskReplan(benchmark::State& state) { run(state, false); }
+void BM_SimFleetHour(benchmark::State& state) {
+  run(state, true);
+}
+void BM_SimFleetHourNoTaskReplan(benchmark::State& state) {
+  run(state, false);
+}
 
 }  // namespace
 
 BENCHMARK(BM_SimFleetHour)->Args({20, 200})->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_SimFleetHourNoTaskReplan)->Args({20, 200})->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_SimFleetHourNoTaskReplan)
+    ->Args({20, 200})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 BENCHMARK_MAIN();

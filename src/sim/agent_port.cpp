@@ -26,11 +26,15 @@ bool PlanFollower::discrete(const agent::QueuedStep& q) const {
 bool PlanFollower::same_work(const agent::QueuedStep& a, const agent::QueuedStep& b) const {
   if (a.step.kind != b.step.kind) return false;
   switch (a.step.kind) {
-    case StepKind::execute: return a.step.task == b.step.task && a.step.slot == b.step.slot;
-    case StepKind::recharge: return a.step.station == b.step.station;
+    case StepKind::execute:
+      return a.step.task == b.step.task && a.step.slot == b.step.slot;
+    case StepKind::recharge:
+      return a.step.station == b.step.station;
     case StepKind::pick_tool:
-    case StepKind::drop_tool: return a.step.tool == b.step.tool;
-    case StepKind::wait: return false;
+    case StepKind::drop_tool:
+      return a.step.tool == b.step.tool;
+    case StepKind::wait:
+      return false;
   }
   return false;
 }
@@ -55,7 +59,8 @@ void PlanFollower::receive(const agent::TaskQueue& queue) {
     phase_ = Phase::begin;
     holding_ = false;
   }
-  last_planner_beacon_ = std::max(last_planner_beacon_, queue.sent_at);  // a queue is a sign of life
+  last_planner_beacon_ =
+      std::max(last_planner_beacon_, queue.sent_at);  // a queue is a sign of life
   has_queue_ = true;
   landing_ = false;
   emergency_ = false;
@@ -109,7 +114,8 @@ agent::Command PlanFollower::perform_command(const agent::QueuedStep& queued) co
       break;
     case StepKind::pick_tool:
     case StepKind::drop_tool:
-      command.kind = step.kind == StepKind::pick_tool ? CommandKind::pick_tool : CommandKind::drop_tool;
+      command.kind =
+          step.kind == StepKind::pick_tool ? CommandKind::pick_tool : CommandKind::drop_tool;
       command.tool = step.tool;
       command.duration = std::max(step.end - step.start, config_.tool_handling_time);
       break;
@@ -134,8 +140,9 @@ void PlanFollower::end_step(double now, agent::OutcomeKind kind, std::string rea
   outcome.offset = queued.step.offset;
   if (queued.step.kind == StepKind::execute) {
     const double done = work_base_ + (now - perform_start_);
-    outcome.work_done = kind == agent::OutcomeKind::success ? queued.step.length
-                                                            : std::clamp(done, 0.0, queued.step.length);
+    outcome.work_done = kind == agent::OutcomeKind::success
+                            ? queued.step.length
+                            : std::clamp(done, 0.0, queued.step.length);
   }
   outcome.outcome = kind;
   outcome.reason = std::move(reason);
@@ -204,8 +211,8 @@ void PlanFollower::tick(double now) {
   }
   if (emergency_ || !has_queue_) return;
   const bool silent = now - last_planner_beacon_ > config_.pause_after;
-  if (silent && phase_ == Phase::perform && index_ < queue_.steps.size() && discrete(queue_.steps[index_]) &&
-      controller_->poll().status == CommandStatus::running) {
+  if (silent && phase_ == Phase::perform && index_ < queue_.steps.size() &&
+      discrete(queue_.steps[index_]) && controller_->poll().status == CommandStatus::running) {
     // Pause: drop the unfinished image / hand-over; it restarts when the planner is heard again.
     controller_->cancel();
     phase_ = Phase::pre_wait;
@@ -215,9 +222,12 @@ void PlanFollower::tick(double now) {
   for (int guard = 0; guard < 4 && index_ < queue_.steps.size(); ++guard) {
     const agent::QueuedStep& queued = queue_.steps[index_];
     switch (phase_) {
-      case Phase::begin: begin_step(now); break;
+      case Phase::begin:
+        begin_step(now);
+        break;
       case Phase::depart_wait: {
-        const double travel = model::distance(controller_->sensors().position, queued.place) / speed_;
+        const double travel =
+            model::distance(controller_->sensors().position, queued.place) / speed_;
         if (now + travel < queued.step.start - kEps) return;
         agent::Command go;
         go.kind = CommandKind::go_to;

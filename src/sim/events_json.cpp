@@ -13,18 +13,18 @@ namespace {
 using io::JsonCursor;
 using nlohmann::json;
 
-constexpr std::array<EventKind, 9> kKinds = {EventKind::new_action,   EventKind::update_action,
-                                             EventKind::cancel_action, EventKind::battery_drop,
-                                             EventKind::drain_factor,  EventKind::comm_dropout,
-                                             EventKind::uav_failure,   EventKind::task_failure,
-                                             EventKind::worker_move};
+constexpr std::array<EventKind, 9> kKinds = {
+    EventKind::new_action,   EventKind::update_action, EventKind::cancel_action,
+    EventKind::battery_drop, EventKind::drain_factor,  EventKind::comm_dropout,
+    EventKind::uav_failure,  EventKind::task_failure,  EventKind::worker_move};
 
 EventKind parse_kind(const JsonCursor& c) {
   const std::string text = c.as_string();
   for (EventKind kind : kKinds)
     if (to_string(kind) == text) return kind;
   std::string allowed;
-  for (EventKind kind : kKinds) allowed += (allowed.empty() ? "" : ", ") + std::string(to_string(kind));
+  for (EventKind kind : kKinds)
+    allowed += (allowed.empty() ? "" : ", ") + std::string(to_string(kind));
   c.fail("unknown event kind \"" + text + "\" (allowed: " + allowed + ")");
 }
 
@@ -33,20 +33,32 @@ Event parse_event(const JsonCursor& c) {
   Event event;
   event.time = c.at("time").non_negative();
   switch (parse_kind(c.at("kind"))) {
-    case EventKind::new_action: event.body = NewAction{io::action_from_json(c.at("action").value(), c.at("action").pointer())}; break;
-    case EventKind::update_action:
-      event.body = UpdateAction{io::action_from_json(c.at("action").value(), c.at("action").pointer())};
+    case EventKind::new_action:
+      event.body =
+          NewAction{io::action_from_json(c.at("action").value(), c.at("action").pointer())};
       break;
-    case EventKind::cancel_action: event.body = CancelAction{c.at("action").as_id()}; break;
-    case EventKind::battery_drop: event.body = BatteryDrop{c.at("uav").as_id(), c.at("amount").positive()}; break;
-    case EventKind::drain_factor: event.body = DrainFactor{c.at("uav").as_id(), c.at("factor").positive()}; break;
+    case EventKind::update_action:
+      event.body =
+          UpdateAction{io::action_from_json(c.at("action").value(), c.at("action").pointer())};
+      break;
+    case EventKind::cancel_action:
+      event.body = CancelAction{c.at("action").as_id()};
+      break;
+    case EventKind::battery_drop:
+      event.body = BatteryDrop{c.at("uav").as_id(), c.at("amount").positive()};
+      break;
+    case EventKind::drain_factor:
+      event.body = DrainFactor{c.at("uav").as_id(), c.at("factor").positive()};
+      break;
     case EventKind::comm_dropout: {
       CommDropout dropout{c.at("uav").as_id(), c.at("until").non_negative()};
       if (dropout.until < event.time) c.at("until").fail("must not be before time");
       event.body = dropout;
       break;
     }
-    case EventKind::uav_failure: event.body = UavFailure{c.at("uav").as_id()}; break;
+    case EventKind::uav_failure:
+      event.body = UavFailure{c.at("uav").as_id()};
+      break;
     case EventKind::task_failure: {
       TaskFailure failure;
       failure.uav = c.at("uav").as_id();
@@ -70,7 +82,9 @@ Event parse_event(const JsonCursor& c) {
   return event;
 }
 
-json vec3_json(const model::Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
+json vec3_json(const model::Vec3& v) {
+  return json::array({v.x(), v.y(), v.z()});
+}
 
 }  // namespace
 

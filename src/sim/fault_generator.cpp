@@ -15,7 +15,9 @@ EventTimeline generate_faults(const model::Scenario& scenario, const FaultOption
   const double t0 = scenario.start_time + 1.0;
   const double t1 = scenario.start_time + std::max(2.0, options.horizon);
   auto when = [&] { return std::round(rng.uniform(t0, t1) * 10.0) / 10.0; };
-  auto pick = [&] { return static_cast<std::size_t>(rng.integer(0, static_cast<std::int64_t>(n) - 1)); };
+  auto pick = [&] {
+    return static_cast<std::size_t>(rng.integer(0, static_cast<std::int64_t>(n) - 1));
+  };
   // UAVs given a drop-out or a failure, so effects never overlap.
   std::vector<bool> taken(n, false);
   auto free_uav = [&]() -> int {
@@ -31,25 +33,30 @@ EventTimeline generate_faults(const model::Scenario& scenario, const FaultOption
 
   for (int k = 0; k < options.battery_drops; ++k) {
     const model::Uav& uav = scenario.uavs[pick()];
-    timeline.events.push_back({when(), BatteryDrop{uav.id, std::round(rng.uniform(0.1, 0.4) * uav.battery.capacity)}});
+    timeline.events.push_back(
+        {when(), BatteryDrop{uav.id, std::round(rng.uniform(0.1, 0.4) * uav.battery.capacity)}});
   }
   for (int k = 0; k < options.drain_faults; ++k) {
     const model::Uav& uav = scenario.uavs[pick()];
-    timeline.events.push_back({when(), DrainFactor{uav.id, std::round(rng.uniform(1.2, 2.0) * 10.0) / 10.0}});
+    timeline.events.push_back(
+        {when(), DrainFactor{uav.id, std::round(rng.uniform(1.2, 2.0) * 10.0) / 10.0}});
   }
   for (int k = 0; k < options.short_dropouts; ++k) {
     const int u = free_uav();
     if (u < 0) break;
     const double t = when();
     const double length = std::round(rng.uniform(0.5, options.short_limit) * 10.0) / 10.0;
-    timeline.events.push_back({t, CommDropout{scenario.uavs[static_cast<std::size_t>(u)].id, t + length}});
+    timeline.events.push_back(
+        {t, CommDropout{scenario.uavs[static_cast<std::size_t>(u)].id, t + length}});
   }
   for (int k = 0; k < options.long_dropouts; ++k) {
     const int u = free_uav();
     if (u < 0) break;
     const double t = when();
-    const double length = std::round(rng.uniform(options.long_limit, options.long_max) * 10.0) / 10.0;
-    timeline.events.push_back({t, CommDropout{scenario.uavs[static_cast<std::size_t>(u)].id, t + length}});
+    const double length =
+        std::round(rng.uniform(options.long_limit, options.long_max) * 10.0) / 10.0;
+    timeline.events.push_back(
+        {t, CommDropout{scenario.uavs[static_cast<std::size_t>(u)].id, t + length}});
   }
   for (int k = 0; k < std::min<int>(options.uav_failures, static_cast<int>(n) - 1); ++k) {
     const int u = free_uav();
@@ -57,7 +64,8 @@ EventTimeline generate_faults(const model::Scenario& scenario, const FaultOption
     timeline.events.push_back({when(), UavFailure{scenario.uavs[static_cast<std::size_t>(u)].id}});
   }
   for (int k = 0; k < options.task_failures; ++k) {
-    timeline.events.push_back({when(), TaskFailure{scenario.uavs[pick()].id, "", "injected controller failure"}});
+    timeline.events.push_back(
+        {when(), TaskFailure{scenario.uavs[pick()].id, "", "injected controller failure"}});
   }
   // New inspect actions near existing stations.
   for (int k = 0; k < options.new_actions; ++k) {
@@ -66,10 +74,13 @@ EventTimeline generate_faults(const model::Scenario& scenario, const FaultOption
     action.priority = std::round(rng.uniform(1.0, 3.0));
     model::InspectRequest request;
     const model::Vec3 base =
-        scenario.world.stations.empty() ? model::Vec3::Zero() : scenario.world.stations[pick() % scenario.world.stations.size()].position;
+        scenario.world.stations.empty()
+            ? model::Vec3::Zero()
+            : scenario.world.stations[pick() % scenario.world.stations.size()].position;
     const int points = static_cast<int>(rng.integer(1, 3));
     for (int p = 0; p < points; ++p)
-      request.waypoints.push_back(base + model::Vec3(std::round(rng.uniform(-60, 60)), std::round(rng.uniform(-60, 60)),
+      request.waypoints.push_back(base + model::Vec3(std::round(rng.uniform(-60, 60)),
+                                                     std::round(rng.uniform(-60, 60)),
                                                      std::round(rng.uniform(5, 20))));
     request.time_per_waypoint = 5.0;
     action.request = request;
@@ -78,7 +89,8 @@ EventTimeline generate_faults(const model::Scenario& scenario, const FaultOption
     timeline.events.push_back({t, NewAction{action}});
   }
   for (int k = 0; k < options.cancellations && !scenario.actions.empty(); ++k) {
-    const auto& action = scenario.actions[static_cast<std::size_t>(rng.integer(0, static_cast<std::int64_t>(scenario.actions.size()) - 1))];
+    const auto& action = scenario.actions[static_cast<std::size_t>(
+        rng.integer(0, static_cast<std::int64_t>(scenario.actions.size()) - 1))];
     timeline.events.push_back({when(), CancelAction{action.id}});
   }
   timeline.sort();

@@ -9,11 +9,13 @@ using agent::CommandKind;
 using agent::CommandStatus;
 
 bool is_task_command(CommandKind kind) {
-  return kind == CommandKind::take_image || kind == CommandKind::monitor || kind == CommandKind::hand_over_tool;
+  return kind == CommandKind::take_image || kind == CommandKind::monitor ||
+         kind == CommandKind::hand_over_tool;
 }
 }  // namespace
 
-SimulatedController::SimulatedController(WorldState& world, std::size_t uav, double arrival_tolerance)
+SimulatedController::SimulatedController(WorldState& world, std::size_t uav,
+                                         double arrival_tolerance)
     : world_(&world), index_(uav), tolerance_(arrival_tolerance) {}
 
 void SimulatedController::start(const agent::Command& command) {
@@ -131,7 +133,9 @@ void SimulatedController::advance(double dt) {
       if (body.landed) body.landed = false;  // take off
       const double moving = move_toward(command_.target, dt);
       drain(battery.travel_energy(spec, moving) + battery.hover_energy(spec, dt - moving));
-      if ((command_.target - body.position).norm() <= tolerance_ && status_ == CommandStatus::running) finish(true);
+      if ((command_.target - body.position).norm() <= tolerance_ &&
+          status_ == CommandStatus::running)
+        finish(true);
       break;
     }
     case CommandKind::take_image: {
@@ -148,7 +152,8 @@ void SimulatedController::advance(double dt) {
       double moving = 0.0;
       if (worker_ >= 0) {
         // Keep the viewpoint's offset from the worker as they walk.
-        const model::Vec3 target = world_->workers[static_cast<std::size_t>(worker_)].position + monitor_offset_;
+        const model::Vec3 target =
+            world_->workers[static_cast<std::size_t>(worker_)].position + monitor_offset_;
         moving = move_toward(target, dt);
       }
       drain(battery.travel_energy(spec, moving) + battery.work_energy(spec, dt - moving));

@@ -17,10 +17,12 @@ namespace {
 constexpr double kTol = 1e-6;
 constexpr double kNever = -std::numeric_limits<double>::infinity();
 
-// Local names: agent's to_string lives in the agent library part, which the simulator does not need.
+// Local names: agent's to_string lives in the agent library part, which the simulator does not
+// need.
 std::string_view command_name(agent::CommandKind kind) {
-  static constexpr std::string_view names[] = {"go_to", "take_image", "monitor", "pick_tool", "drop_tool",
-                                               "hand_over_tool", "land_and_charge", "hold"};
+  static constexpr std::string_view names[] = {"go_to",           "take_image", "monitor",
+                                               "pick_tool",       "drop_tool",  "hand_over_tool",
+                                               "land_and_charge", "hold"};
   return names[static_cast<int>(kind)];
 }
 std::string_view outcome_name(agent::OutcomeKind kind) {
@@ -28,8 +30,12 @@ std::string_view outcome_name(agent::OutcomeKind kind) {
   return names[static_cast<int>(kind)];
 }
 
-double round6(double v) { return std::round(v * 1e6) / 1e6; }
-double round3(double v) { return std::round(v * 1e3) / 1e3; }
+double round6(double v) {
+  return std::round(v * 1e6) / 1e6;
+}
+double round3(double v) {
+  return std::round(v * 1e3) / 1e3;
+}
 
 /// Battery rates scaled by a drain factor: what the planner knows of a faulty UAV.
 model::Uav scaled(model::Uav uav, double factor) {
@@ -42,16 +48,26 @@ model::Uav scaled(model::Uav uav, double factor) {
 
 std::string_view to_string(Trigger trigger) {
   switch (trigger) {
-    case Trigger::initial: return "initial";
-    case Trigger::task_finished: return "task_finished";
-    case Trigger::task_failed: return "task_failed";
-    case Trigger::new_action: return "new_action";
-    case Trigger::action_updated: return "action_updated";
-    case Trigger::action_cancelled: return "action_cancelled";
-    case Trigger::uav_lost: return "uav_lost";
-    case Trigger::uav_back: return "uav_back";
-    case Trigger::battery_fault: return "battery_fault";
-    case Trigger::work_released: return "work_released";
+    case Trigger::initial:
+      return "initial";
+    case Trigger::task_finished:
+      return "task_finished";
+    case Trigger::task_failed:
+      return "task_failed";
+    case Trigger::new_action:
+      return "new_action";
+    case Trigger::action_updated:
+      return "action_updated";
+    case Trigger::action_cancelled:
+      return "action_cancelled";
+    case Trigger::uav_lost:
+      return "uav_lost";
+    case Trigger::uav_back:
+      return "uav_back";
+    case Trigger::battery_fault:
+      return "battery_fault";
+    case Trigger::work_released:
+      return "work_released";
   }
   return "unknown";
 }
@@ -83,22 +99,22 @@ class Simulator::Impl {
     std::unique_ptr<SimulatedController> controller;
     std::unique_ptr<AgentPort> agent;
     double down_until = kNever;
-    bool failed = false;           // permanent failure injected (or depleted)
-    agent::Beacon last;            // last beacon the planner received
-    agent::TaskQueue queue;        // last queue the planner built for it
-    agent::TaskQueue delivered;    // last queue that reached it (what its beacons refer to)
+    bool failed = false;         // permanent failure injected (or depleted)
+    agent::Beacon last;          // last beacon the planner received
+    agent::TaskQueue queue;      // last queue the planner built for it
+    agent::TaskQueue delivered;  // last queue that reached it (what its beacons refer to)
     bool queue_delivered = false;
     bool resync_requested = false;
-    double known_factor = 1.0;     // drain factor the planner plans with
-    bool faulted = false;          // got an injected battery fault
+    double known_factor = 1.0;  // drain factor the planner plans with
+    bool faulted = false;       // got an injected battery fault
     std::uint64_t battery_checked_version = 0;
     std::vector<std::pair<double, double>> profile;  // planned (time, charge)
     std::vector<double> recharge_ends;               // planned recharge end times
     std::vector<agent::TaskOutcome> outbox;          // outcomes waiting for the link
   };
 
-  Impl(model::Scenario scenario, EventTimeline events, SimConfig config, std::unique_ptr<planner::Planner> planner,
-       TraceSink* trace, AgentFactory factory)
+  Impl(model::Scenario scenario, EventTimeline events, SimConfig config,
+       std::unique_ptr<planner::Planner> planner, TraceSink* trace, AgentFactory factory)
       : scenario_(std::move(scenario)),
         events_(std::move(events)),
         config_(std::move(config)),
@@ -111,11 +127,14 @@ class Simulator::Impl {
     events_.sort();
     battery_ = &config_.planner_options.battery_model();
     world_ = WorldState::from_scenario(scenario_, *battery_);
-    control_every_ = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(config_.control_period / config_.dt)));
-    beacon_every_ = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(config_.beacon_period / config_.dt)));
+    control_every_ = std::max<std::uint64_t>(
+        1, static_cast<std::uint64_t>(std::llround(config_.control_period / config_.dt)));
+    beacon_every_ = std::max<std::uint64_t>(
+        1, static_cast<std::uint64_t>(std::llround(config_.beacon_period / config_.dt)));
     state_every_ = config_.trace_state_period <= 0.0
                        ? 1
-                       : std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(config_.trace_state_period / config_.dt)));
+                       : std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(
+                                                        config_.trace_state_period / config_.dt)));
     actions_ = scenario_.actions;
     for (const auto& task : model::lower_tasks(scenario_)) add_task(task);
     links_.resize(scenario_.uavs.size());
@@ -131,7 +150,8 @@ class Simulator::Impl {
         fc.home_station = uav.home_station;
         const model::Station* home = scenario_.world.find_station(uav.home_station);
         fc.home = home ? home->position : uav.start_position;
-        for (const auto& station : scenario_.world.stations) fc.stations.emplace_back(station.id, station.position);
+        for (const auto& station : scenario_.world.stations)
+          fc.stations.emplace_back(station.id, station.position);
         fc.planner_timeout = config_.agent_timeout;
         fc.pause_after = config_.pause_after;
         fc.tool_handling_time = scenario_.tool_handling_time;
@@ -146,15 +166,19 @@ class Simulator::Impl {
 
   // ---------------------------------------------------------------------------------------
   double now() const { return scenario_.start_time + static_cast<double>(step_) * config_.dt; }
-  bool link_up(std::size_t i, double now) const { return !links_[i].failed && now >= links_[i].down_until - kTol; }
+  bool link_up(std::size_t i, double now) const {
+    return !links_[i].failed && now >= links_[i].down_until - kTol;
+  }
 
   void add_task(model::Task task) {
     TaskRecord record;
     record.slot_done.assign(static_cast<std::size_t>(std::max(1, task.crew_size)), 0.0);
     if (!task.worker.empty()) {
-      if (const model::Worker* w = scenario_.world.find_worker(task.worker)) record.worker_at_lowering = w->position;
+      if (const model::Worker* w = scenario_.world.find_worker(task.worker))
+        record.worker_at_lowering = w->position;
       const int wi = world_.worker_index(task.worker);
-      if (wi >= 0) record.worker_at_lowering = world_.workers[static_cast<std::size_t>(wi)].position;
+      if (wi >= 0)
+        record.worker_at_lowering = world_.workers[static_cast<std::size_t>(wi)].position;
     }
     record.task = std::move(task);
     index_[record.task.id] = tasks_.size();
@@ -181,7 +205,9 @@ class Simulator::Impl {
     if (tracing()) {
       line_.clear();
       line_.field("t", round6(now)).field("type", "task").field("task", r.task.id);
-      line_.field("fate", state == State::done ? "done" : state == State::failed ? "failed" : "cancelled");
+      line_.field("fate", state == State::done     ? "done"
+                          : state == State::failed ? "failed"
+                                                   : "cancelled");
       if (!r.reason.empty()) line_.field("reason", r.reason);
       emit();
     }
@@ -202,7 +228,8 @@ class Simulator::Impl {
   }
 
   void apply_action(model::Action action, bool update, double now) {
-    auto existing = std::find_if(actions_.begin(), actions_.end(), [&](const model::Action& a) { return a.id == action.id; });
+    auto existing = std::find_if(actions_.begin(), actions_.end(),
+                                 [&](const model::Action& a) { return a.id == action.id; });
     if (existing == actions_.end()) {
       action.arrival_time = std::max(action.arrival_time, now);
       actions_.push_back(action);
@@ -214,7 +241,8 @@ class Simulator::Impl {
     std::vector<bool> kept(lowered.size(), false);
     for (auto& record : tasks_) {
       if (record.task.action_id != action.id || record.state != State::open) continue;
-      auto it = std::find_if(lowered.begin(), lowered.end(), [&](const model::Task& t) { return t.id == record.task.id; });
+      auto it = std::find_if(lowered.begin(), lowered.end(),
+                             [&](const model::Task& t) { return t.id == record.task.id; });
       if (it == lowered.end()) {
         close_task(record, State::cancelled, "removed by an update of its action", now);
         continue;
@@ -243,7 +271,8 @@ class Simulator::Impl {
       for (const auto& v : r->task.viewpoints) places.push_back(v);
       if (places.empty()) places.push_back(r->task.position);
     } else {
-      places.push_back(model::Vec3::Constant(std::numeric_limits<double>::quiet_NaN()));  // never matches
+      places.push_back(
+          model::Vec3::Constant(std::numeric_limits<double>::quiet_NaN()));  // never matches
     }
     return places;
   }
@@ -265,12 +294,14 @@ class Simulator::Impl {
           } else if constexpr (std::is_same_v<T, CancelAction>) {
             if (tracing()) line_.field("action", body.action);
             for (auto& r : tasks_)
-              if (r.task.action_id == body.action && r.state == State::open) close_task(r, State::cancelled, "action cancelled", now);
+              if (r.task.action_id == body.action && r.state == State::open)
+                close_task(r, State::cancelled, "action cancelled", now);
             std::erase_if(actions_, [&](const model::Action& a) { return a.id == body.action; });
             trigger(Trigger::action_cancelled);
           } else {
             const int ui = world_.uav_index(body_uav(body));
-            if (tracing()) line_.field(std::is_same_v<T, WorkerMove> ? "worker" : "uav", body_uav(body));
+            if (tracing())
+              line_.field(std::is_same_v<T, WorkerMove> ? "worker" : "uav", body_uav(body));
             if constexpr (std::is_same_v<T, WorkerMove>) {
               const int wi = world_.worker_index(body.worker);
               if (wi >= 0) {
@@ -302,8 +333,9 @@ class Simulator::Impl {
                 link.controller->fail_permanently();
                 link.failed = true;
               } else if constexpr (std::is_same_v<T, TaskFailure>) {
-                link.controller->arm_failure(body.task.empty() ? std::vector<model::Vec3>{} : task_places(body.task),
-                                             body.reason);
+                link.controller->arm_failure(
+                    body.task.empty() ? std::vector<model::Vec3>{} : task_places(body.task),
+                    body.reason);
               }
             }
           }
@@ -337,7 +369,8 @@ class Simulator::Impl {
     if (tracing()) {
       line_.clear();
       line_.field("t", round6(now)).field("type", "queue").field("uav", scenario_.uavs[i].id);
-      line_.field("version", link.queue.plan_version).field("steps", static_cast<std::uint64_t>(link.queue.steps.size()));
+      line_.field("version", link.queue.plan_version)
+          .field("steps", static_cast<std::uint64_t>(link.queue.steps.size()));
       line_.field("delivered", up);
       emit();
     }
@@ -349,8 +382,13 @@ class Simulator::Impl {
     ++summary_.messages;
     if (tracing()) {
       line_.clear();
-      line_.field("t", round6(now)).field("type", "beacon").field("uav", beacon.uav).field("version", beacon.plan_version);
-      line_.field("step", beacon.current_step).field("kind", beacon.current_kind).field("task", beacon.current_task);
+      line_.field("t", round6(now))
+          .field("type", "beacon")
+          .field("uav", beacon.uav)
+          .field("version", beacon.plan_version);
+      line_.field("step", beacon.current_step)
+          .field("kind", beacon.current_kind)
+          .field("task", beacon.current_task);
       line_.field("charge", round3(beacon.charge)).field("bt", beacon.bt_status);
       if (beacon.emergency) line_.field("emergency", true);
       emit();
@@ -365,8 +403,8 @@ class Simulator::Impl {
       trace_watchdog("uav_reconnected", i, now);
       trigger(Trigger::uav_back);
       link.resync_requested = true;
-    } else if (!beacon.awaiting_plan && beacon.plan_version < plan_.version && link.queue.plan_version == plan_.version &&
-               have_plan_) {
+    } else if (!beacon.awaiting_plan && beacon.plan_version < plan_.version &&
+               link.queue.plan_version == plan_.version && have_plan_) {
       deliver_queue(i, now);  // its queue was lost in a drop-out: send it again
     }
     check_battery(i, beacon, now);
@@ -385,7 +423,8 @@ class Simulator::Impl {
   void hold_unconfirmed(std::size_t i, double now) {
     const agent::Beacon& b = links_[i].last;
     const agent::TaskQueue& q = links_[i].delivered;
-    if (b.current_kind != "execute" || b.progress <= 0.0 || b.plan_version != q.plan_version) return;
+    if (b.current_kind != "execute" || b.progress <= 0.0 || b.plan_version != q.plan_version)
+      return;
     if (b.current_step < 0 || static_cast<std::size_t>(b.current_step) >= q.steps.size()) return;
     TaskRecord* r = find_task(b.current_task);
     if (!r || r->state != State::open || r->task.kind == model::TaskKind::monitor) return;
@@ -408,7 +447,8 @@ class Simulator::Impl {
     if (p.empty()) return std::numeric_limits<double>::quiet_NaN();
     if (t <= p.front().first) return p.front().second;
     if (t >= p.back().first) return p.back().second;
-    auto it = std::upper_bound(p.begin(), p.end(), t, [](double v, const auto& e) { return v < e.first; });
+    auto it = std::upper_bound(p.begin(), p.end(), t,
+                               [](double v, const auto& e) { return v < e.first; });
     const auto& b = *it;
     const auto& a = *(it - 1);
     if (b.first - a.first <= kTol) return b.second;
@@ -421,8 +461,8 @@ class Simulator::Impl {
     UavLink& link = links_[i];
     // Only airborne, within the plan's span: landed UAVs use nothing, and after its last step a
     // UAV flies to a station, which the plan does not describe.
-    if (!have_plan_ || link.battery_checked_version == plan_.version || link.profile.empty() || beacon.landed ||
-        now > link.profile.back().first)
+    if (!have_plan_ || link.battery_checked_version == plan_.version || link.profile.empty() ||
+        beacon.landed || now > link.profile.back().first)
       return;
     const model::Uav& uav = scenario_.uavs[i];
     const double expected = planned_charge(link, now);
@@ -456,10 +496,14 @@ class Simulator::Impl {
     ++summary_.messages;
     if (tracing()) {
       line_.clear();
-      line_.field("t", round6(now)).field("type", "outcome").field("uav", outcome.uav).field("version", outcome.plan_version);
+      line_.field("t", round6(now))
+          .field("type", "outcome")
+          .field("uav", outcome.uav)
+          .field("version", outcome.plan_version);
       line_.field("step", outcome.step_index).field("kind", model::to_string(outcome.step_kind));
       if (!outcome.task.empty()) line_.field("task", outcome.task).field("slot", outcome.slot);
-      line_.field("work", round6(outcome.work_done)).field("outcome", outcome_name(outcome.outcome));
+      line_.field("work", round6(outcome.work_done))
+          .field("outcome", outcome_name(outcome.outcome));
       if (!outcome.reason.empty()) line_.field("reason", outcome.reason);
       line_.field("sent", round6(outcome.time));
       emit();
@@ -473,16 +517,20 @@ class Simulator::Impl {
     if (outcome.outcome == agent::OutcomeKind::failure) {
       ++r->failures;
       if (r->failures > config_.retry_limit) {
-        close_task(*r, State::failed, outcome.reason.empty() ? "failed at the controller" : outcome.reason, now);
+        close_task(*r, State::failed,
+                   outcome.reason.empty() ? "failed at the controller" : outcome.reason, now);
       }
       trigger(Trigger::task_failed);
       return;
     }
     r->slot_done[slot] = std::max(r->slot_done[slot], outcome.offset + outcome.work_done);
-    if (outcome.outcome == agent::OutcomeKind::success && task_done(*r) >= r->task.duration - 1e-6) {
+    if (outcome.outcome == agent::OutcomeKind::success &&
+        task_done(*r) >= r->task.duration - 1e-6) {
       close_task(*r, State::done, {}, outcome.time);
-      if (config_.replan_on_task_finished) trigger(Trigger::task_finished);
-      else trigger_silent_ = true;
+      if (config_.replan_on_task_finished)
+        trigger(Trigger::task_finished);
+      else
+        trigger_silent_ = true;
     }
   }
 
@@ -494,7 +542,8 @@ class Simulator::Impl {
     problem.scenario.actions = actions_;
     problem.scenario.tasks.clear();
     for (std::size_t i = 0; i < links_.size(); ++i)
-      if (links_[i].known_factor != 1.0) problem.scenario.uavs[i] = scaled(scenario_.uavs[i], links_[i].known_factor);
+      if (links_[i].known_factor != 1.0)
+        problem.scenario.uavs[i] = scaled(scenario_.uavs[i], links_[i].known_factor);
     problem.state.time = now;
     for (std::size_t i = 0; i < links_.size(); ++i) {
       const UavLink& link = links_[i];
@@ -507,8 +556,9 @@ class Simulator::Impl {
       s.landed = b.landed;
       s.available = !watchdog_.lost(i);
       s.ready_time = now;
-      if (s.available && b.current_kind == "execute" && b.progress > 0.0 && b.plan_version == link.delivered.plan_version &&
-          b.current_step >= 0 && static_cast<std::size_t>(b.current_step) < link.delivered.steps.size()) {
+      if (s.available && b.current_kind == "execute" && b.progress > 0.0 &&
+          b.plan_version == link.delivered.plan_version && b.current_step >= 0 &&
+          static_cast<std::size_t>(b.current_step) < link.delivered.steps.size()) {
         const TaskRecord* r = find_task(b.current_task);
         if (r && r->state == State::open) {
           s.current_task = b.current_task;
@@ -523,10 +573,12 @@ class Simulator::Impl {
       const model::UavState& s = problem.state.uavs[i];
       if (!s.current_task) continue;
       const TaskRecord* r = find_task(*s.current_task);
-      const auto& step = links_[i].delivered.steps[static_cast<std::size_t>(links_[i].last.current_step)].step;
+      const auto& step =
+          links_[i].delivered.steps[static_cast<std::size_t>(links_[i].last.current_step)].step;
       auto& slots = live.try_emplace(r->task.id, r->slot_done).first->second;
       const auto slot = static_cast<std::size_t>(step.slot);
-      if (slot < slots.size()) slots[slot] = std::max(slots[slot], step.offset + links_[i].last.progress);
+      if (slot < slots.size())
+        slots[slot] = std::max(slots[slot], step.offset + links_[i].last.progress);
     }
     for (auto& r : tasks_) {
       if (r.state != State::open || r.held_by >= 0) continue;
@@ -535,7 +587,8 @@ class Simulator::Impl {
         // The planner plans with where the worker is now.
         const int wi = world_.worker_index(task.worker);
         if (wi >= 0) {
-          const model::Vec3 shift = world_.workers[static_cast<std::size_t>(wi)].position - r.worker_at_lowering;
+          const model::Vec3 shift =
+              world_.workers[static_cast<std::size_t>(wi)].position - r.worker_at_lowering;
           task.position += shift;
           for (auto& v : task.viewpoints) v += shift;
         }
@@ -547,7 +600,9 @@ class Simulator::Impl {
         for (double d : it->second) done = std::min(done, d);
         done = std::min(done, r.task.duration);
       }
-      if (done > kTol) problem.state.progress.push_back({r.task.id, std::min(done, r.task.duration - 1e-3), false});
+      if (done > kTol)
+        problem.state.progress.push_back(
+            {r.task.id, std::min(done, r.task.duration - 1e-3), false});
     }
     return problem;
   }
@@ -584,7 +639,9 @@ class Simulator::Impl {
       if (tracing())
         for (const auto& v : violations) {
           line_.clear();
-          line_.field("t", round6(now)).field("type", "violation").field("message", check::describe(v));
+          line_.field("t", round6(now))
+              .field("type", "violation")
+              .field("message", check::describe(v));
           emit();
         }
     }
@@ -599,7 +656,8 @@ class Simulator::Impl {
     for (const auto& u : plan_.unassignable) {
       if (TaskRecord* r = find_task(u.task)) {
         r->unassignable = true;
-        r->unassignable_reason = std::string(model::to_string(u.reason)) + (u.detail.empty() ? "" : ": " + u.detail);
+        r->unassignable_reason =
+            std::string(model::to_string(u.reason)) + (u.detail.empty() ? "" : ": " + u.detail);
       }
     }
 
@@ -654,11 +712,14 @@ class Simulator::Impl {
             link.profile.emplace_back(st.departure, st.charge_at_departure);
             link.profile.emplace_back(st.arrival, st.charge_at_arrival);
             link.profile.emplace_back(std::max(st.arrival, st.start), st.charge_at_start);
-            if (up->steps[k].kind == model::StepKind::recharge)  // charging starts after the fixed part
-              link.profile.emplace_back(std::min(st.end, st.start + scenario_.uavs[i].battery.recharge_fixed_time),
-                                        st.charge_at_start);
+            if (up->steps[k].kind ==
+                model::StepKind::recharge)  // charging starts after the fixed part
+              link.profile.emplace_back(
+                  std::min(st.end, st.start + scenario_.uavs[i].battery.recharge_fixed_time),
+                  st.charge_at_start);
             link.profile.emplace_back(std::max(st.start, st.end), st.charge_at_end);
-            if (up->steps[k].kind == model::StepKind::recharge) link.recharge_ends.push_back(st.end);
+            if (up->steps[k].kind == model::StepKind::recharge)
+              link.recharge_ends.push_back(st.end);
           }
           // Keep times non-decreasing so lookups stay well defined.
           for (std::size_t k = 1; k < link.profile.size(); ++k)
@@ -699,7 +760,10 @@ class Simulator::Impl {
       }
       if (tracing()) {
         line_.clear();
-        line_.field("t", round6(t)).field("type", "planner_beacon").field("version", plan_.version).field("reached", reached);
+        line_.field("t", round6(t))
+            .field("type", "planner_beacon")
+            .field("version", plan_.version)
+            .field("reached", reached);
         emit();
       }
     }
@@ -771,17 +835,22 @@ class Simulator::Impl {
       TaskRecord* best = nullptr;
       const agent::Beacon b = links_[image.uav].agent->beacon(t);
       if (TaskRecord* r = find_task(b.current_task);
-          r && r->task.kind == model::TaskKind::inspect && (r->task.position - image.target).norm() <= 1e-6)
+          r && r->task.kind == model::TaskKind::inspect &&
+          (r->task.position - image.target).norm() <= 1e-6)
         best = r;
       for (auto& r : tasks_) {
         if (best && best->task.id == b.current_task) break;
-        if (r.task.kind != model::TaskKind::inspect || (r.task.position - image.target).norm() > 1e-6) continue;
+        if (r.task.kind != model::TaskKind::inspect ||
+            (r.task.position - image.target).norm() > 1e-6)
+          continue;
         if (!best || (best->state != State::open && r.state == State::open)) best = &r;
       }
       if (best) ++best->images;
       if (tracing()) {
         line_.clear();
-        line_.field("t", round6(t)).field("type", "image").field("uav", scenario_.uavs[image.uav].id);
+        line_.field("t", round6(t))
+            .field("type", "image")
+            .field("uav", scenario_.uavs[image.uav].id);
         line_.field("task", best ? best->task.id : std::string());
         emit();
       }
@@ -962,12 +1031,15 @@ class Simulator::Impl {
 };
 
 Simulator::Simulator(model::Scenario scenario, EventTimeline events, SimConfig config,
-                     std::unique_ptr<planner::Planner> planner, TraceSink* trace, AgentFactory agents)
-    : impl_(std::make_unique<Impl>(std::move(scenario), std::move(events), std::move(config), std::move(planner), trace,
-                                   std::move(agents))) {}
+                     std::unique_ptr<planner::Planner> planner, TraceSink* trace,
+                     AgentFactory agents)
+    : impl_(std::make_unique<Impl>(std::move(scenario), std::move(events), std::move(config),
+                                   std::move(planner), trace, std::move(agents))) {}
 Simulator::~Simulator() = default;
 
-bool Simulator::step() { return impl_->step(); }
+bool Simulator::step() {
+  return impl_->step();
+}
 
 const Summary& Simulator::run() {
   while (impl_->step()) {
@@ -982,21 +1054,37 @@ void Simulator::on_progress(std::function<void(double, double)> callback, std::u
   impl_->progress_every_ = std::max<std::uint64_t>(1, every);
 }
 
-double Simulator::now() const { return impl_->now(); }
-std::uint64_t Simulator::steps() const { return impl_->step_; }
-bool Simulator::finished() const { return impl_->finished_; }
+double Simulator::now() const {
+  return impl_->now();
+}
+std::uint64_t Simulator::steps() const {
+  return impl_->step_;
+}
+bool Simulator::finished() const {
+  return impl_->finished_;
+}
 const Summary& Simulator::summary() {
   if (!impl_->finished_) impl_->build_summary(impl_->now());
   return impl_->summary_;
 }
-const model::Plan& Simulator::plan() const { return impl_->plan_; }
-const std::vector<ReplanRecord>& Simulator::replans() const { return impl_->replans_; }
-const WorldState& Simulator::world() const { return impl_->world_; }
-const model::Scenario& Simulator::scenario() const { return impl_->scenario_; }
-void Simulator::set_validate_plans(bool on) { impl_->validate_plans_ = on; }
+const model::Plan& Simulator::plan() const {
+  return impl_->plan_;
+}
+const std::vector<ReplanRecord>& Simulator::replans() const {
+  return impl_->replans_;
+}
+const WorldState& Simulator::world() const {
+  return impl_->world_;
+}
+const model::Scenario& Simulator::scenario() const {
+  return impl_->scenario_;
+}
+void Simulator::set_validate_plans(bool on) {
+  impl_->validate_plans_ = on;
+}
 
-Summary simulate(const model::Scenario& scenario, const EventTimeline& events, const SimConfig& config,
-                 TraceSink* trace) {
+Summary simulate(const model::Scenario& scenario, const EventTimeline& events,
+                 const SimConfig& config, TraceSink* trace) {
   Simulator simulator(scenario, events, config, nullptr, trace);
   return simulator.run();
 }

@@ -7,10 +7,14 @@ namespace linecrew::sim {
 
 std::string_view to_string(TaskFate fate) {
   switch (fate) {
-    case TaskFate::done: return "done";
-    case TaskFate::failed: return "failed";
-    case TaskFate::unassignable: return "unassignable";
-    case TaskFate::cancelled: return "cancelled";
+    case TaskFate::done:
+      return "done";
+    case TaskFate::failed:
+      return "failed";
+    case TaskFate::unassignable:
+      return "unassignable";
+    case TaskFate::cancelled:
+      return "cancelled";
   }
   return "unknown";
 }
@@ -68,11 +72,13 @@ std::string format_summary(const Summary& s) {
   std::ostringstream out;
   out << "mission time " << s.mission_time << " s (stopped at " << s.end_time - s.start_time << " s"
       << (s.timed_out ? ", time limit" : "") << ")\n";
-  out << "tasks: " << s.tasks_done << " done, " << s.tasks_failed << " failed, " << s.tasks_unassignable
-      << " unassignable, " << s.tasks_cancelled << " cancelled\n";
+  out << "tasks: " << s.tasks_done << " done, " << s.tasks_failed << " failed, "
+      << s.tasks_unassignable << " unassignable, " << s.tasks_cancelled << " cancelled\n";
   for (const auto& t : s.tasks)
-    if (t.fate != TaskFate::done) out << "  " << t.task << ": " << to_string(t.fate) << " (" << t.reason << ")\n";
-  out << "energy " << s.energy_used << ", distance " << s.distance << " m, waiting " << s.waiting << " s\n";
+    if (t.fate != TaskFate::done)
+      out << "  " << t.task << ": " << to_string(t.fate) << " (" << t.reason << ")\n";
+  out << "energy " << s.energy_used << ", distance " << s.distance << " m, waiting " << s.waiting
+      << " s\n";
   out << "replans " << s.replans << ":";
   for (const auto& [name, count] : s.triggers) out << " " << name << "=" << count;
   out << "\n";

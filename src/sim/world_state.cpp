@@ -5,7 +5,8 @@
 
 namespace linecrew::sim {
 
-WorldState WorldState::from_scenario(const model::Scenario& scenario, const battery::BatteryModel& battery) {
+WorldState WorldState::from_scenario(const model::Scenario& scenario,
+                                     const battery::BatteryModel& battery) {
   WorldState world;
   world.scenario = &scenario;
   world.battery = &battery;

@@ -17,7 +17,8 @@ TEST(SimBasic, FaultFreeMissionCompletesEveryTask) {
   EXPECT_FALSE(summary.timed_out);
   EXPECT_EQ(summary.tasks_failed, 0);
   EXPECT_EQ(summary.plan_violations, 0);
-  EXPECT_EQ(summary.tasks_done + summary.tasks_unassignable, static_cast<int>(summary.tasks.size()));
+  EXPECT_EQ(summary.tasks_done + summary.tasks_unassignable,
+            static_cast<int>(summary.tasks.size()));
 }
 
 }  // namespace

@@ -43,26 +43,39 @@ void check_mission(std::uint64_t seed) {
   // Every requested task is accounted for exactly once.
   std::set<std::string> requested;
   for (const auto& t : model::lower_tasks(scenario)) requested.insert(t.id);
-  int new_actions = 0, cancels = 0, battery = 0, long_dropouts = 0, short_dropouts = 0, failures = 0, task_failures = 0;
+  int new_actions = 0, cancels = 0, battery = 0, long_dropouts = 0, short_dropouts = 0,
+      failures = 0, task_failures = 0;
   std::set<std::string> faulted;
   for (const auto& e : events.events) {
     if (e.time > s.end_time) continue;  // never applied
     switch (e.kind()) {
       case sim::EventKind::new_action:
         ++new_actions;
-        for (const auto& t : model::lower(std::get<sim::NewAction>(e.body).action, scenario.world)) requested.insert(t.id);
+        for (const auto& t : model::lower(std::get<sim::NewAction>(e.body).action, scenario.world))
+          requested.insert(t.id);
         break;
-      case sim::EventKind::cancel_action: ++cancels; break;
-      case sim::EventKind::battery_drop: ++battery, faulted.insert(std::get<sim::BatteryDrop>(e.body).uav); break;
-      case sim::EventKind::drain_factor: ++battery, faulted.insert(std::get<sim::DrainFactor>(e.body).uav); break;
+      case sim::EventKind::cancel_action:
+        ++cancels;
+        break;
+      case sim::EventKind::battery_drop:
+        ++battery, faulted.insert(std::get<sim::BatteryDrop>(e.body).uav);
+        break;
+      case sim::EventKind::drain_factor:
+        ++battery, faulted.insert(std::get<sim::DrainFactor>(e.body).uav);
+        break;
       case sim::EventKind::comm_dropout: {
         const auto& d = std::get<sim::CommDropout>(e.body);
         (d.until - e.time > faults.long_limit - 1e-9 ? long_dropouts : short_dropouts)++;
         break;
       }
-      case sim::EventKind::uav_failure: ++failures; break;
-      case sim::EventKind::task_failure: ++task_failures; break;
-      default: break;
+      case sim::EventKind::uav_failure:
+        ++failures;
+        break;
+      case sim::EventKind::task_failure:
+        ++task_failures;
+        break;
+      default:
+        break;
     }
   }
   // An image taken by a UAV that was destroyed before it could report it never reached anyone,
@@ -125,7 +138,9 @@ void run_campaign(std::uint64_t first, std::uint64_t count) {
   }
 }
 
-TEST(SimCampaign, HundredSeededMissionsKeepTheInvariants) { run_campaign(1, 100); }
+TEST(SimCampaign, HundredSeededMissionsKeepTheInvariants) {
+  run_campaign(1, 100);
+}
 
 TEST(SimCampaignFull, ThousandSeededMissionsKeepTheInvariants) {
   const char* full = std::getenv("LINECREW_FULL_PROPERTY_TESTS");

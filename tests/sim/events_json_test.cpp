@@ -34,15 +34,21 @@ TEST(SimEventsJson, ErrorsNameThePointer) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(error_of(R"({"events": [{"time": 1, "kind": "battery_drop", "uav": "U1", "amount": -1}]})"),
-            "/events/0/amount");
-  EXPECT_EQ(error_of(R"({"events": [{"time": 1, "kind": "meteor", "uav": "U1"}]})"), "/events/0/kind");
-  EXPECT_EQ(error_of(R"({"events": [{"time": 5, "kind": "comm_dropout", "uav": "U1", "until": 2}]})"),
-            "/events/0/until");
-  EXPECT_EQ(error_of(R"({"events": [{"time": 1, "kind": "uav_failure", "uav": "U1", "colour": 2}]})"),
-            "/events/0/colour");
-  EXPECT_EQ(error_of(R"({"events": [{"time": 1, "kind": "new_action", "action": {"id": "X", "kind": "inspect"}}]})"),
-            "/events/0/action/waypoints");
+  EXPECT_EQ(
+      error_of(R"({"events": [{"time": 1, "kind": "battery_drop", "uav": "U1", "amount": -1}]})"),
+      "/events/0/amount");
+  EXPECT_EQ(error_of(R"({"events": [{"time": 1, "kind": "meteor", "uav": "U1"}]})"),
+            "/events/0/kind");
+  EXPECT_EQ(
+      error_of(R"({"events": [{"time": 5, "kind": "comm_dropout", "uav": "U1", "until": 2}]})"),
+      "/events/0/until");
+  EXPECT_EQ(
+      error_of(R"({"events": [{"time": 1, "kind": "uav_failure", "uav": "U1", "colour": 2}]})"),
+      "/events/0/colour");
+  EXPECT_EQ(
+      error_of(
+          R"({"events": [{"time": 1, "kind": "new_action", "action": {"id": "X", "kind": "inspect"}}]})"),
+      "/events/0/action/waypoints");
 }
 
 TEST(SimEventsJson, GeneratedFaultsAreDeterministicAndRoundTrip) {

@@ -32,8 +32,9 @@ model::Scenario relay_scenario() {
     s.uavs.push_back(u);
   }
   s.actions.push_back({"M", 2.0, 0.0, std::nullopt, MonitorRequest{"W1", 2, 6.0, 3.0, 400.0}});
-  s.actions.push_back({"I", 1.0, 0.0, std::nullopt,
-                       InspectRequest{{Vec3(10, 30, 10), Vec3(20, 50, 10), Vec3(-20, 40, 12)}, 8.0}});
+  s.actions.push_back(
+      {"I", 1.0, 0.0, std::nullopt,
+       InspectRequest{{Vec3(10, 30, 10), Vec3(20, 50, 10), Vec3(-20, 40, 12)}, 8.0}});
   return s;
 }
 
@@ -49,7 +50,8 @@ std::string monitoring_uav_at(const model::Scenario& scenario, double t) {
   }
   for (const auto& u : simulator.plan().uavs)
     for (const auto& s : u.steps)
-      if (s.kind == model::StepKind::execute && s.task == "M/monitor" && s.start <= t && s.end > t) return u.uav;
+      if (s.kind == model::StepKind::execute && s.task == "M/monitor" && s.start <= t && s.end > t)
+        return u.uav;
   return "";
 }
 
@@ -105,7 +107,8 @@ TEST(SimScenario, LongDropoutReassignsTheLostUavsWork) {
   // The plan made when it was lost gives it nothing and gives its monitor slot to another UAV.
   bool checked = false;
   for (const auto& r : simulator.replans()) {
-    if (std::find(r.triggers.begin(), r.triggers.end(), sim::Trigger::uav_lost) == r.triggers.end()) continue;
+    if (std::find(r.triggers.begin(), r.triggers.end(), sim::Trigger::uav_lost) == r.triggers.end())
+      continue;
     EXPECT_NEAR(r.time, 100.0 + 5.0, 1.5);
     checked = true;
   }
@@ -130,7 +133,8 @@ TEST(SimScenario, BatteryFaultMidMonitorHandsTheRoleOver) {
   std::set<std::string> monitors;
   std::istringstream in(trace.text());
   for (std::string line; std::getline(in, line);) {
-    if (line.find("\"type\":\"outcome\"") == std::string::npos || line.find("\"task\":\"M/monitor\"") == std::string::npos)
+    if (line.find("\"type\":\"outcome\"") == std::string::npos ||
+        line.find("\"task\":\"M/monitor\"") == std::string::npos)
       continue;
     const auto at = line.find("\"uav\":\"") + 7;
     monitors.insert(line.substr(at, line.find('"', at) - at));
@@ -147,7 +151,8 @@ TEST(SimScenario, ControllerFailureIsRetriedThenReported) {
   const auto scenario = relay_scenario();
   sim::EventTimeline events;
   for (int k = 0; k < 4; ++k)
-    for (const char* u : {"U1", "U2", "U3", "U4"}) events.events.push_back({1.0, sim::TaskFailure{u, "I/wp1", "camera"}});
+    for (const char* u : {"U1", "U2", "U3", "U4"})
+      events.events.push_back({1.0, sim::TaskFailure{u, "I/wp1", "camera"}});
   // Each event arms one failure at I/wp1 on that UAV's controller, whoever gets the retry.
   sim::SimConfig config = testing::fast_config();
   config.retry_limit = 1;

@@ -25,16 +25,19 @@ TEST(SimTolerance, FaultFreeMissionMatchesPlannedMakespan) {
     for (const auto& u : result.plan.uavs) {
       longest = std::max(longest, u.steps.size());
       for (const auto& s : u.steps)
-        if (s.kind == model::StepKind::execute) makespan = std::max(makespan, s.end - scenario.start_time);
+        if (s.kind == model::StepKind::execute)
+          makespan = std::max(makespan, s.end - scenario.start_time);
     }
     sim::Simulator simulator(scenario, {}, config);
     const sim::Summary& summary = simulator.run();
-    ASSERT_EQ(summary.tasks_done, static_cast<int>(result.plan.uavs.empty() ? 0 : summary.tasks.size()) -
-                                      static_cast<int>(result.plan.unassignable.size()))
+    ASSERT_EQ(summary.tasks_done,
+              static_cast<int>(result.plan.uavs.empty() ? 0 : summary.tasks.size()) -
+                  static_cast<int>(result.plan.unassignable.size()))
         << "seed " << seed;
-    const double tolerance = 0.01 * makespan + config.control_period * (2.0 + static_cast<double>(longest));
-    std::cerr << "seed " << seed << ": planned " << makespan << " simulated " << summary.mission_time
-              << " tolerance " << tolerance << "\n";
+    const double tolerance =
+        0.01 * makespan + config.control_period * (2.0 + static_cast<double>(longest));
+    std::cerr << "seed " << seed << ": planned " << makespan << " simulated "
+              << summary.mission_time << " tolerance " << tolerance << "\n";
     EXPECT_NEAR(summary.mission_time, makespan, tolerance) << "seed " << seed;
   }
 }

@@ -41,7 +41,7 @@ struct FollowerConfig {
   /// Stations (id, position): with its queue done, or in an emergency, the UAV lands at the
   /// nearest one instead of hovering its battery away. Empty: `home`.
   std::vector<std::pair<std::string, model::Vec3>> stations;
-  double planner_timeout = 4.0;            ///< planner silence → emergency (go home, land, wait)
+  double planner_timeout = 4.0;  ///< planner silence → emergency (go home, land, wait)
   /// Planner silence after which discrete work (images, hand-overs) is not started or finished:
   /// the planner could not hear of it and might give it to another UAV. Monitoring goes on.
   double pause_after = 1.5;

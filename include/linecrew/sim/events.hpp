@@ -84,8 +84,8 @@ std::string_view to_string(EventKind kind);
 /// One event at an absolute mission time.
 struct Event {
   double time = 0.0;
-  std::variant<NewAction, UpdateAction, CancelAction, BatteryDrop, DrainFactor, CommDropout, UavFailure,
-               TaskFailure, WorkerMove>
+  std::variant<NewAction, UpdateAction, CancelAction, BatteryDrop, DrainFactor, CommDropout,
+               UavFailure, TaskFailure, WorkerMove>
       body;
   bool operator==(const Event&) const = default;
 

@@ -10,16 +10,16 @@ namespace linecrew::sim {
 
 /// Everything that tunes a run besides the scenario and the events. Times in seconds.
 struct SimConfig {
-  double dt = 0.1;                 ///< world step; the clock is step × dt (integer counter, no drift)
-  double control_period = 0.1;     ///< agents tick their trees this often (rounded to whole steps)
-  double beacon_period = 1.0;      ///< agents and planner send beacons this often
-  double watchdog_timeout = 5.0;   ///< planner side: beacon silence longer than this → UAV lost
-  double agent_timeout = 4.0;      ///< agent side: planner silence longer than this → emergency
-  std::uint64_t seed = 1;          ///< seeds the simulator's own randomness (none in the fault-free path)
+  double dt = 0.1;              ///< world step; the clock is step × dt (integer counter, no drift)
+  double control_period = 0.1;  ///< agents tick their trees this often (rounded to whole steps)
+  double beacon_period = 1.0;   ///< agents and planner send beacons this often
+  double watchdog_timeout = 5.0;  ///< planner side: beacon silence longer than this → UAV lost
+  double agent_timeout = 4.0;     ///< agent side: planner silence longer than this → emergency
+  std::uint64_t seed = 1;  ///< seeds the simulator's own randomness (none in the fault-free path)
   double max_time = 4.0 * 3600.0;  ///< mission clock limit, seconds after the scenario start
   std::string planner = "greedy";  ///< make_planner() name when no planner is passed in
   planner::PlannerOptions planner_options;  ///< `clock` is ignored: the simulator has no wall clock
-  int retry_limit = 2;             ///< a task failing at the controller is re-planned this many times
+  int retry_limit = 2;  ///< a task failing at the controller is re-planned this many times
   bool replan_on_task_finished = true;  ///< the paper's "task finished" trigger
   /// A battery fault is declared when the charge the plan still needs, minus the shortfall
   /// against the plan, would cross the reserve; shortfalls below this fraction of capacity are

@@ -48,11 +48,11 @@ class SimulatedController final : public agent::Controller {
   agent::Command command_;
   agent::CommandStatus status_ = agent::CommandStatus::idle;
   std::string failure_reason_;
-  double elapsed_ = 0.0;          // seconds since the command started
-  double charge_start_ = 0.0;     // land_and_charge: charge at landing
-  double charge_total_ = 0.0;     // land_and_charge: total duration
+  double elapsed_ = 0.0;                              // seconds since the command started
+  double charge_start_ = 0.0;                         // land_and_charge: charge at landing
+  double charge_total_ = 0.0;                         // land_and_charge: total duration
   model::Vec3 monitor_offset_ = model::Vec3::Zero();  // monitor: viewpoint relative to the worker
-  int worker_ = -1;               // monitor / hand-over: worker index
+  int worker_ = -1;                                   // monitor / hand-over: worker index
   int armed_ = 0;
   std::vector<model::Vec3> armed_places_;
   std::string armed_reason_;

@@ -53,8 +53,9 @@ struct ReplanRecord {
 };
 
 /// Builds the agent of one UAV. The default builds a PlanFollower.
-using AgentFactory = std::function<std::unique_ptr<AgentPort>(const model::Uav& uav, agent::Controller& controller,
-                                                              const model::Scenario& scenario, const SimConfig& config)>;
+using AgentFactory = std::function<std::unique_ptr<AgentPort>(
+    const model::Uav& uav, agent::Controller& controller, const model::Scenario& scenario,
+    const SimConfig& config)>;
 
 /// A whole mission, stepped deterministically. Time is the simulator's own clock:
 /// start_time + step × dt. The planner's options.clock is never set.
@@ -73,7 +74,8 @@ class Simulator {
   /// Step until the mission is over (all work resolved and no events left, or max_time).
   const Summary& run();
   /// Called every `every` steps during run() with the current time (progress display).
-  void on_progress(std::function<void(double now, double max_time)> callback, std::uint64_t every = 3000);
+  void on_progress(std::function<void(double now, double max_time)> callback,
+                   std::uint64_t every = 3000);
 
   double now() const;
   std::uint64_t steps() const;
@@ -94,7 +96,7 @@ class Simulator {
 };
 
 /// Run one mission and return its summary (convenience for tests and campaigns).
-Summary simulate(const model::Scenario& scenario, const EventTimeline& events, const SimConfig& config = {},
-                 TraceSink* trace = nullptr);
+Summary simulate(const model::Scenario& scenario, const EventTimeline& events,
+                 const SimConfig& config = {}, TraceSink* trace = nullptr);
 
 }  // namespace linecrew::sim

@@ -21,11 +21,12 @@ struct TaskReport {
   std::string task;
   std::string action;
   TaskFate fate = TaskFate::done;
-  std::string reason;       ///< failed / unassignable / cancelled: why
-  double finished_at = 0.0; ///< done: completion time
-  int images = 0;           ///< inspect tasks: images taken at its waypoint
-  int failures = 0;         ///< controller failures seen
-  double monitor_gap = 0.0; ///< monitor tasks: slot-seconds with a viewpoint unmanned after the start
+  std::string reason;        ///< failed / unassignable / cancelled: why
+  double finished_at = 0.0;  ///< done: completion time
+  int images = 0;            ///< inspect tasks: images taken at its waypoint
+  int failures = 0;          ///< controller failures seen
+  double monitor_gap =
+      0.0;  ///< monitor tasks: slot-seconds with a viewpoint unmanned after the start
 };
 
 /// Per-UAV figures.
@@ -40,27 +41,27 @@ struct UavReport {
   bool lost = false;          ///< lost at the end of the mission
   bool failed = false;        ///< failed permanently (fault or depleted battery)
   bool depleted = false;
-  bool faulted = false;       ///< received an injected battery fault
+  bool faulted = false;  ///< received an injected battery fault
 };
 
 /// The whole mission.
 struct Summary {
   double start_time = 0.0;
-  double end_time = 0.0;        ///< when the simulation stopped
-  double mission_time = 0.0;    ///< last task completion − start (0 when none done)
+  double end_time = 0.0;      ///< when the simulation stopped
+  double mission_time = 0.0;  ///< last task completion − start (0 when none done)
   std::uint64_t steps = 0;
   int tasks_done = 0, tasks_failed = 0, tasks_unassignable = 0, tasks_cancelled = 0;
   std::vector<TaskReport> tasks;  ///< in the order tasks were requested
   std::vector<UavReport> uavs;
   double energy_used = 0.0;
   double distance = 0.0;
-  double waiting = 0.0;         ///< Σ hover_wait + landed_wait
-  int replans = 0;              ///< plans made after the first
+  double waiting = 0.0;                 ///< Σ hover_wait + landed_wait
+  int replans = 0;                      ///< plans made after the first
   std::map<std::string, int> triggers;  ///< trigger → count (a replan may have several)
-  int plan_violations = 0;      ///< validator findings on plans (when SimConfig asks to check)
-  std::uint64_t messages = 0;   ///< messages delivered (queues, beacons, outcomes)
+  int plan_violations = 0;     ///< validator findings on plans (when SimConfig asks to check)
+  std::uint64_t messages = 0;  ///< messages delivered (queues, beacons, outcomes)
   std::uint64_t messages_dropped = 0;
-  bool timed_out = false;       ///< stopped by max_time with work left
+  bool timed_out = false;  ///< stopped by max_time with work left
 };
 
 nlohmann::json to_json(const Summary& summary);

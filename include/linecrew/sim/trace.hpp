@@ -53,19 +53,28 @@ class TraceLine {
  public:
   TraceLine& key(std::string_view name);
   TraceLine& field(std::string_view name, std::string_view value);
-  TraceLine& field(std::string_view name, const char* value) { return field(name, std::string_view(value)); }
-  TraceLine& field(std::string_view name, const std::string& value) { return field(name, std::string_view(value)); }
+  TraceLine& field(std::string_view name, const char* value) {
+    return field(name, std::string_view(value));
+  }
+  TraceLine& field(std::string_view name, const std::string& value) {
+    return field(name, std::string_view(value));
+  }
   TraceLine& field(std::string_view name, double value);
   TraceLine& field(std::string_view name, std::int64_t value);
   TraceLine& field(std::string_view name, std::uint64_t value);
-  TraceLine& field(std::string_view name, int value) { return field(name, static_cast<std::int64_t>(value)); }
+  TraceLine& field(std::string_view name, int value) {
+    return field(name, static_cast<std::int64_t>(value));
+  }
   TraceLine& field(std::string_view name, bool value);
   TraceLine& vec3(std::string_view name, double x, double y, double z);
   /// Append raw JSON (an array or object already formatted).
   TraceLine& raw(std::string_view name, std::string_view json);
   /// The finished line; the builder can be reused after clear().
   const std::string& finish();
-  void clear() { text_.clear(); open_ = false; }
+  void clear() {
+    text_.clear();
+    open_ = false;
+  }
 
   /// Shortest round-trip text of a finite number; non-finite numbers become null.
   static void append_number(std::string& out, double value);

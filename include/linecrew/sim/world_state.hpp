@@ -18,15 +18,15 @@ struct UavBody {
   bool landed = false;
   bool has_tool = false;
   std::string tool;
-  bool alive = true;            ///< false after a permanent failure or a depleted battery
-  bool depleted = false;        ///< charge reached zero in the air
-  double drain_factor = 1.0;    ///< consumption multiplier (battery faults)
-  double fault_energy = 0.0;    ///< energy removed by injected charge drops
-  double energy_used = 0.0;     ///< energy consumed flying, hovering and working
-  double distance = 0.0;        ///< metres flown
-  double min_charge = 0.0;      ///< lowest charge seen
-  double hover_wait = 0.0;      ///< seconds holding airborne (waiting)
-  double landed_wait = 0.0;     ///< seconds holding landed (waiting at a station)
+  bool alive = true;          ///< false after a permanent failure or a depleted battery
+  bool depleted = false;      ///< charge reached zero in the air
+  double drain_factor = 1.0;  ///< consumption multiplier (battery faults)
+  double fault_energy = 0.0;  ///< energy removed by injected charge drops
+  double energy_used = 0.0;   ///< energy consumed flying, hovering and working
+  double distance = 0.0;      ///< metres flown
+  double min_charge = 0.0;    ///< lowest charge seen
+  double hover_wait = 0.0;    ///< seconds holding airborne (waiting)
+  double landed_wait = 0.0;   ///< seconds holding landed (waiting at a station)
 };
 
 /// A worker; when walking, follows `path` at `speed`.
@@ -54,7 +54,8 @@ struct WorldState {
 
   /// Bodies at the scenario's start (start position, initial charge and tool; landed when the
   /// UAV starts on a station).
-  static WorldState from_scenario(const model::Scenario& scenario, const battery::BatteryModel& battery);
+  static WorldState from_scenario(const model::Scenario& scenario,
+                                  const battery::BatteryModel& battery);
 
   /// Index of a UAV / worker by id, or -1.
   int uav_index(const std::string& id) const;
