@@ -1,5 +1,5 @@
 // The `linecrew` command-line tool: a thin front end over the library.
-#include <iostream>
+#include <CLI/CLI.hpp>
 
 #include "commands.hpp"
 
@@ -8,6 +8,11 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = linecrew::cli::kOk;
   linecrew::cli::add_validate_command(app, exit_code);
+  linecrew::cli::add_bt_command(app, exit_code);
+  linecrew::cli::add_gantt_command(app, exit_code);
+  linecrew::cli::add_map_command(app, exit_code);
+  linecrew::cli::add_plan_command(app, exit_code);
+  linecrew::cli::add_generate_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
