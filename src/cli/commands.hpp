@@ -21,5 +21,7 @@ void add_map_command(CLI::App& app, int& exit_code);
 void add_plan_command(CLI::App& app, int& exit_code);
 /// `linecrew generate --uavs N --tasks M --seed S [-o FILE]`
 void add_generate_command(CLI::App& app, int& exit_code);
+/// `linecrew simulate SCENARIO [--events EVENTS] [--seed N] [--dt S] [-o TRACE] [--summary]`
+void add_simulate_command(CLI::App& app, int& exit_code);
 
 }  // namespace linecrew::cli
