@@ -1,5 +1,6 @@
 // `linecrew gantt SCENARIO PLAN_OR_TRACE [-o FILE.svg] [--text] [--width N] [--state STATE]`: draw
-// a plan as a Gantt chart (SVG, or ASCII for terminals). A plan needs its scenario to derive times.
+// a plan or a simulator trace (`linecrew simulate --trace`) as a Gantt chart (SVG, or ASCII for
+// terminals). A plan needs its scenario to derive times; a trace needs it for labels and types.
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -12,6 +13,7 @@
 #include "linecrew/viz/gantt.hpp"
 #include "linecrew/viz/svg_gantt.hpp"
 #include "linecrew/viz/text_gantt.hpp"
+#include "linecrew/viz/trace_chart.hpp"
 
 namespace linecrew::cli {
 namespace {
@@ -36,6 +38,17 @@ bool looks_like_trace(const std::string& path) {
   return json.is_object() && json.contains("type");
 }
 
+/// The execution chart of a trace file; throws FileInputError.
+viz::GanttChart read_trace_chart(const model::Scenario& scenario, const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw FileInputError{path, io::InputError("", "cannot open")};
+  try {
+    return viz::gantt_from_trace(scenario, in);
+  } catch (const io::InputError& e) {
+    throw FileInputError{path, e};
+  }
+}
+
 bool write_text(const std::string& path, const std::string& content) {
   if (path.empty() || path == "-") {
     std::cout << content;
@@ -47,14 +60,11 @@ bool write_text(const std::string& path, const std::string& content) {
 }
 
 int run_gantt(const GanttOptions& o) {
-  if (looks_like_trace(o.input)) {
-    std::cerr << "error: " << o.input << ": traces not supported yet (only plans)\n";
-    return kBadInput;
-  }
+  const bool trace = looks_like_trace(o.input);
   return run_reporting_input_errors(std::cerr, [&] {
     const model::Problem problem = load_problem(o.scenario, o.state);
-    const model::Plan plan = read_plan_file(o.input);
-    const viz::GanttChart chart = viz::gantt_from_plan(problem, plan);
+    const viz::GanttChart chart = trace ? read_trace_chart(problem.scenario, o.input)
+                                        : viz::gantt_from_plan(problem, read_plan_file(o.input));
     const std::string content =
         o.text ? viz::render_gantt_text(chart, o.width) : viz::render_gantt_svg(chart);
     if (!write_text(o.output, content)) {
@@ -71,9 +81,10 @@ void add_gantt_command(CLI::App& app, int& exit_code) {
   // Options live as long as the app: the callback runs after parsing, from app.parse().
   auto options = std::make_shared<GanttOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "gantt", "draw a plan as a Gantt chart: SVG (default) or plain text (--text)");
+      "gantt", "draw a plan or a simulator trace as a Gantt chart: SVG (default) or plain text (--text)");
   cmd->add_option("scenario", options->scenario, "scenario JSON file")->required();
-  cmd->add_option("plan", options->input, "plan JSON file (simulator traces: not yet)")->required();
+  cmd->add_option("plan_or_trace", options->input,
+                  "plan JSON file, or simulator trace (JSON lines, linecrew simulate --trace)")->required();
   cmd->add_option("--state", options->state,
                   "fleet state JSON file replacing the scenario's initial state");
   cmd->add_option("-o,--output", options->output, "output file (default: standard output)");

@@ -1,5 +1,5 @@
-// `linecrew map SCENARIO [--plan PLAN] [-o FILE.svg]`: a top-down SVG map of the site, with
-// each UAV's path when a plan is given.
+// `linecrew map SCENARIO [--plan PLAN | --trace TRACE] [-o FILE.svg]`: a top-down SVG map of the
+// site, with each UAV's planned path (plan) or flown path (simulator trace).
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "linecrew/viz/svg_map.hpp"
+#include "linecrew/viz/trace_chart.hpp"
 
 namespace linecrew::cli {
 namespace {
@@ -15,6 +16,7 @@ namespace {
 struct MapOptions {
   std::string scenario;
   std::string plan;
+  std::string trace;
   std::string output;
   double width = 900.0;
 };
@@ -24,6 +26,15 @@ int run_map(const MapOptions& o) {
     const model::Problem problem = load_problem(o.scenario, "");
     viz::MapOverlay overlay;
     if (!o.plan.empty()) overlay = viz::paths_from_plan(problem, read_plan_file(o.plan));
+    if (!o.trace.empty()) {
+      std::ifstream in(o.trace, std::ios::binary);
+      if (!in) throw FileInputError{o.trace, io::InputError("", "cannot open")};
+      try {
+        overlay = viz::paths_from_trace(problem.scenario, in);
+      } catch (const io::InputError& e) {
+        throw FileInputError{o.trace, e};
+      }
+    }
     overlay.width = o.width;
     const std::string svg = viz::render_map_svg(problem.scenario, overlay);
     if (o.output.empty() || o.output == "-") {
@@ -45,9 +56,12 @@ int run_map(const MapOptions& o) {
 void add_map_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<MapOptions>();
   CLI::App* cmd =
-      app.add_subcommand("map", "draw a top-down SVG map of a scenario (and a plan's paths)");
+      app.add_subcommand("map", "draw a top-down SVG map of a scenario (and a plan's or a trace's paths)");
   cmd->add_option("scenario", options->scenario, "scenario JSON file")->required();
-  cmd->add_option("--plan", options->plan, "plan JSON file whose UAV paths to draw");
+  CLI::Option* plan = cmd->add_option("--plan", options->plan, "plan JSON file whose UAV paths to draw");
+  cmd->add_option("--trace", options->trace,
+                  "simulator trace (JSON lines) whose flown UAV paths to draw")
+      ->excludes(plan);
   cmd->add_option("-o,--output", options->output, "output SVG file (default: standard output)");
   cmd->add_option("--width", options->width, "picture width in pixels")
       ->check(CLI::Range(300.0, 10000.0))

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -175,6 +176,9 @@ std::string render_gantt_svg(const GanttChart& chart, const GanttStyle& style) {
     double top, bar_mid, bottom;
   };
   std::vector<RowBox> boxes;
+  // Markers (replans) get a band of labels above the rows.
+  const double marker_label_y = y + fs - 2;
+  if (!chart.markers.empty()) y += fs + 6;
   const double rows_top = y;
   for (const auto& row : chart.rows) {
     const double spark = any_charge && row.charge ? style.spark_height + 3 : 0.0;
@@ -322,14 +326,18 @@ std::string render_gantt_svg(const GanttChart& chart, const GanttStyle& style) {
     for (const auto& bar : chart.rows[i].bars) {
       if (!bar.relay_in) continue;
       const double x = L.x(bar.start);
+      // The bar ending at the cut (exactly, as in plans; or a hand-over ending near it, as in
+      // sampled traces).
       std::optional<std::size_t> from;
-      for (std::size_t j = 0; j < chart.rows.size() && !from; ++j) {
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t j = 0; j < chart.rows.size(); ++j) {
         if (j == i) continue;
         for (const auto& other : chart.rows[j].bars) {
-          if (other.task == bar.task && other.slot == bar.slot &&
-              std::fabs(other.end - bar.start) <= 1e-3) {
+          if (other.task != bar.task || other.slot != bar.slot) continue;
+          const double d = std::fabs(other.end - bar.start);
+          if ((d <= 1e-3 || (other.relay_out && d <= 5.0)) && d < best) {
+            best = d;
             from = j;
-            break;
           }
         }
       }
@@ -352,8 +360,35 @@ std::string render_gantt_svg(const GanttChart& chart, const GanttStyle& style) {
   }
   body += "</g>\n";
 
-  // Time axis.
+  // Markers: thin labelled ticks over the rows; labels that would overlap the previous one are
+  // left to the tooltip.
   const double axis_y = rows_bottom + 8;
+  if (!chart.markers.empty()) {
+    body += "<g class=\"markers\" font-size=\"" + num(fs - 3) + "\" fill=\"" +
+            std::string(detail::kVermillion) + "\">\n";
+    double free_x = -std::numeric_limits<double>::infinity();
+    for (const auto& [t, label] : chart.markers) {
+      if (t < L.t0 - 1e-9 || t > L.t1 + 1e-9) continue;
+      const double x = L.x(t);
+      body += "<line class=\"marker\" x1=\"" + num(x) + "\" y1=\"" + num(rows_top - 4) +
+              "\" x2=\"" + num(x) + "\" y2=\"" + num(axis_y) + "\" stroke=\"" +
+              std::string(detail::kVermillion) +
+              "\" stroke-width=\"0.6\" stroke-opacity=\"0.7\"><title>";
+      body += escape(label);
+      body += " at ";
+      body += num(t);
+      body += " s</title></line>\n";
+      const double w = detail::text_width(label, fs - 3);
+      if (x >= free_x && x + w <= width - kMargin / 2) {
+        body += "<text x=\"" + num(x) + "\" y=\"" + num(marker_label_y) + "\">" + escape(label) +
+                "</text>\n";
+        free_x = x + w + 4;
+      }
+    }
+    body += "</g>\n";
+  }
+
+  // Time axis.
   body += "<g class=\"axis\" font-size=\"" + num(fs - 1) + "\">\n";
   body += "<line x1=\"" + num(L.x0) + "\" y1=\"" + num(axis_y) + "\" x2=\"" + num(L.x1) +
           "\" y2=\"" + num(axis_y) + "\" stroke=\"#000000\" stroke-width=\"1\"/>\n";

@@ -61,6 +61,8 @@ struct GanttChart {
   std::vector<GanttRow> rows;
   double t0 = 0.0;
   double t1 = 1.0;
+  /// (time, label) ticks on the time axis, e.g. a trace's replans ("v3 task_finished").
+  std::vector<std::pair<double, std::string>> markers;
   bool operator==(const GanttChart&) const = default;
 };
 
