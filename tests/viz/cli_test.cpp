@@ -75,10 +75,10 @@ TEST_F(VizCli, GanttTextGoesToStandardOutput) {
   EXPECT_EQ(out.find("<svg"), std::string::npos);
 }
 
-TEST_F(VizCli, GanttRejectsTracesForNow) {
+TEST_F(VizCli, GanttReadsTracesAndReportsTheirBadLines) {
   std::ofstream(dir / "trace.jsonl") << "{\"type\":\"state\",\"time\":0}\n{\"type\":\"end\"}\n";
   EXPECT_EQ(run("gantt " + file("scenario.json") + " " + file("trace.jsonl")), 2);
-  EXPECT_NE(err.find("traces not supported yet"), std::string::npos) << err;
+  EXPECT_NE(err.find("trace.jsonl: line 1: /t: missing"), std::string::npos) << err;
 }
 
 TEST_F(VizCli, BadInputExitsTwo) {
