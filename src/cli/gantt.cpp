@@ -81,10 +81,12 @@ void add_gantt_command(CLI::App& app, int& exit_code) {
   // Options live as long as the app: the callback runs after parsing, from app.parse().
   auto options = std::make_shared<GanttOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "gantt", "draw a plan or a simulator trace as a Gantt chart: SVG (default) or plain text (--text)");
+      "gantt",
+      "draw a plan or a simulator trace as a Gantt chart: SVG (default) or plain text (--text)");
   cmd->add_option("scenario", options->scenario, "scenario JSON file")->required();
   cmd->add_option("plan_or_trace", options->input,
-                  "plan JSON file, or simulator trace (JSON lines, linecrew simulate --trace)")->required();
+                  "plan JSON file, or simulator trace (JSON lines, linecrew simulate --trace)")
+      ->required();
   cmd->add_option("--state", options->state,
                   "fleet state JSON file replacing the scenario's initial state");
   cmd->add_option("-o,--output", options->output, "output file (default: standard output)");

@@ -55,10 +55,11 @@ int run_map(const MapOptions& o) {
 
 void add_map_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<MapOptions>();
-  CLI::App* cmd =
-      app.add_subcommand("map", "draw a top-down SVG map of a scenario (and a plan's or a trace's paths)");
+  CLI::App* cmd = app.add_subcommand(
+      "map", "draw a top-down SVG map of a scenario (and a plan's or a trace's paths)");
   cmd->add_option("scenario", options->scenario, "scenario JSON file")->required();
-  CLI::Option* plan = cmd->add_option("--plan", options->plan, "plan JSON file whose UAV paths to draw");
+  CLI::Option* plan =
+      cmd->add_option("--plan", options->plan, "plan JSON file whose UAV paths to draw");
   cmd->add_option("--trace", options->trace,
                   "simulator trace (JSON lines) whose flown UAV paths to draw")
       ->excludes(plan);

@@ -144,7 +144,8 @@ TraceData parse_trace(std::istream& in) {
       const json& triggers = member(j, line, "triggers");
       if (!triggers.is_array()) fail(line, "/triggers", "must be an array");
       for (std::size_t k = 0; k < triggers.size(); ++k) {
-        if (!triggers[k].is_string()) fail(line, "/triggers/" + std::to_string(k), "must be a string");
+        if (!triggers[k].is_string())
+          fail(line, "/triggers/" + std::to_string(k), "must be a string");
         r.triggers.push_back(triggers[k].get<std::string>());
       }
       data.replans.push_back(std::move(r));

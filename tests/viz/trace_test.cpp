@@ -70,7 +70,9 @@ TEST(TraceChart, OneRowPerUavCoveringTheMissionWithoutOverlaps) {
     EXPECT_NEAR(row.bars.back().end, data.end_time, 1e-9) << row.uav;
     for (std::size_t b = 0; b < row.bars.size(); ++b) {
       EXPECT_LT(row.bars[b].start, row.bars[b].end);
-      if (b > 0) EXPECT_NEAR(row.bars[b - 1].end, row.bars[b].start, 1e-9) << row.uav << " " << b;
+      if (b > 0) {
+        EXPECT_NEAR(row.bars[b - 1].end, row.bars[b].start, 1e-9) << row.uav << " " << b;
+      }
     }
     ASSERT_TRUE(row.charge.has_value());
     EXPECT_GE(row.charge->size(), 2u);
@@ -254,9 +256,8 @@ class TraceCli : public ::testing::Test {
 };
 
 TEST_F(TraceCli, GanttAndMapFromATrace) {
-  ASSERT_EQ(run("gantt " + file("scenario.json") + " " + file("trace.jsonl") + " -o " +
-                file("g.svg")),
-            0)
+  ASSERT_EQ(
+      run("gantt " + file("scenario.json") + " " + file("trace.jsonl") + " -o " + file("g.svg")), 0)
       << err;
   // The scenario goes through JSON; the picture equals the in-process one.
   EXPECT_EQ(slurp(dir / "g.svg"), viz::render_gantt_svg(small_chart()));
