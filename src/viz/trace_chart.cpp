@@ -9,6 +9,7 @@
 #include <optional>
 #include <string_view>
 
+#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
 #include "linecrew/io/input_error.hpp"

@@ -250,7 +250,13 @@ class TraceCli : public ::testing::Test {
     s << in.rdbuf();
     return s.str();
   }
-  std::string file(const char* name) const { return "'" + (dir / name).string() + "'"; }
+  std::string file(const char* name) const {
+    // Appended piece by piece: g++ 12 warns falsely (-Wrestrict) on "lit" + std::string here.
+    std::string quoted(1, '\'');
+    quoted += (dir / name).string();
+    quoted += '\'';
+    return quoted;
+  }
   fs::path dir;
   std::string out, err;
 };
