@@ -127,8 +127,8 @@ TraceData parse_trace(std::istream& in) {
     ++line;
     if (text.find_first_not_of(" \t\r") == std::string::npos) continue;
     const json j = json::parse(text, nullptr, /*allow_exceptions=*/false);
-    if (j.is_discarded()) fail(line, "", "not valid JSON");
-    if (!j.is_object()) fail(line, "", "must be a JSON object");
+    if (j.is_discarded()) fail(line, "/", "not valid JSON");
+    if (!j.is_object()) fail(line, "/", "must be a JSON object");
     const double t = number(j, line, "t");
     const std::string type = string(j, line, "type");
     if (!any) data.first_time = data.end_time = t;
