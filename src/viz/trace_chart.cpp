@@ -236,7 +236,14 @@ GanttChart gantt_from_trace(const model::Scenario& scenario, const TraceData& tr
           const auto t = tasks.find(task);
           bar.label = t != tasks.end() && !t->second.action_id.empty() ? t->second.action_id : task;
         } else if (kind == BarKind::tool) {
-          const std::string& tool = !s.tool.empty() ? s.tool : next ? next->tool : std::string();
+          // A pick shows the tool once it is carried; a drop while it still is.
+          std::string tool = s.tool;
+          for (std::size_t k = i + 1; tool.empty() && k < samples.size(); ++k) {
+            if (samples[k]->command != s.command) {
+              tool = samples[k]->tool;
+              break;
+            }
+          }
           bar.label = (s.command == "pick_tool" ? "+" : "-") + tool;
         }
         row.bars.push_back(std::move(bar));
