@@ -6,10 +6,12 @@
 //
 // Prints the summary and writes to the current directory: powerline_scenario.json,
 // powerline_events.json, powerline_trace.jsonl, powerline_plan_gantt.svg (the first plan),
-// powerline_final_plan_gantt.svg (the last plan), powerline_map.svg.
+// powerline_execution_gantt.svg (what was flown), powerline_map.svg (flown paths).
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <memory>
+#include <sstream>
 
 #include "linecrew/check/objective.hpp"
 #include "linecrew/io/json.hpp"
@@ -18,6 +20,7 @@
 #include "linecrew/viz/gantt.hpp"
 #include "linecrew/viz/svg_gantt.hpp"
 #include "linecrew/viz/svg_map.hpp"
+#include "linecrew/viz/trace_chart.hpp"
 
 using namespace linecrew;
 
@@ -99,8 +102,7 @@ int main() {
   io::write_json_file("powerline_scenario.json", io::to_json(scenario));
   io::write_json_file("powerline_events.json", sim::to_json(events));
 
-  std::ofstream trace_file("powerline_trace.jsonl");
-  sim::StreamTraceSink trace(trace_file);
+  sim::StringTraceSink trace;  // kept in memory for the execution chart, written out below
   sim::SimConfig config;  // dt 0.1 s, agents at 10 Hz, watchdog 5 s
   sim::Simulator simulator(scenario, events, config, nullptr, &trace);
 
@@ -116,14 +118,21 @@ int main() {
     std::printf("\n");
   }
 
-  // Pictures: the first plan, the last plan, and the site with the first plan's paths.
+  std::ofstream("powerline_trace.jsonl") << trace.text();
+
+  // Pictures: the first plan, what was actually flown, and the site with the flown paths.
   const model::Problem problem = model::make_problem(scenario);
   std::ofstream("powerline_plan_gantt.svg") << viz::render_gantt_svg(viz::gantt_from_plan(problem, first_plan));
-  viz::MapOverlay overlay = viz::paths_from_plan(problem, first_plan);
-  overlay.title = scenario.name;
+  std::istringstream trace_stream(trace.text());
+  const viz::TraceData flown = viz::parse_trace(trace_stream);
+  viz::GanttChart execution = viz::gantt_from_trace(scenario, flown);
+  execution.title = "Execution (simulated, with faults)";
+  std::ofstream("powerline_execution_gantt.svg") << viz::render_gantt_svg(execution);
+  viz::MapOverlay overlay = viz::paths_from_trace(scenario, flown);
+  overlay.title = scenario.name + " - flown paths";
   std::ofstream("powerline_map.svg") << viz::render_map_svg(scenario, overlay);
   std::printf("\nwrote powerline_scenario.json, powerline_events.json, powerline_trace.jsonl,\n"
-              "      powerline_plan_gantt.svg, powerline_map.svg\n");
+              "      powerline_plan_gantt.svg, powerline_execution_gantt.svg, powerline_map.svg\n");
   const bool all_accounted = summary.tasks_done + summary.tasks_failed + summary.tasks_unassignable +
                                  summary.tasks_cancelled ==
                              static_cast<int>(summary.tasks.size());
