@@ -1,5 +1,6 @@
 // Simulator throughput: 20 UAVs, one hour of mission time at dt = 0.1 s, agents ticking at
-// 10 Hz, no trace. Target: <= 1 s wall on one core (>= 3600x real time).
+// 10 Hz, no trace. Target: <= 1 s wall on one core (>= 3600x real time). BM_SimFleetHour* run
+// the plan follower, BM_SimFleetHourBt* the behavior-tree agent.
 #include <benchmark/benchmark.h>
 
 #include "linecrew/planner/generator.hpp"
@@ -17,7 +18,8 @@ linecrew::model::Scenario fleet_scenario(int uavs, int tasks) {
   return linecrew::planner::generate_scenario(options);
 }
 
-void run(benchmark::State& state, bool replan_on_finish) {
+void run(benchmark::State& state, bool replan_on_finish,
+         linecrew::sim::AgentKind agent = linecrew::sim::AgentKind::plan_follower) {
   const auto scenario =
       fleet_scenario(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   linecrew::sim::SimConfig config;
@@ -26,6 +28,7 @@ void run(benchmark::State& state, bool replan_on_finish) {
   config.max_time = 3600.0;
   config.planner_options.improve = false;
   config.replan_on_task_finished = replan_on_finish;
+  config.agent = agent;
   double simulated = 0.0;
   int replans = 0;
   for (auto _ : state) {
@@ -47,11 +50,23 @@ void BM_SimFleetHour(benchmark::State& state) {
 void BM_SimFleetHourNoTaskReplan(benchmark::State& state) {
   run(state, false);
 }
+// The same hour with the behavior-tree Agent Behavior Manager on every UAV.
+void BM_SimFleetHourBt(benchmark::State& state) {
+  run(state, true, linecrew::sim::AgentKind::behavior_tree);
+}
+void BM_SimFleetHourBtNoTaskReplan(benchmark::State& state) {
+  run(state, false, linecrew::sim::AgentKind::behavior_tree);
+}
 
 }  // namespace
 
 BENCHMARK(BM_SimFleetHour)->Args({20, 200})->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_SimFleetHourNoTaskReplan)
+    ->Args({20, 200})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK(BM_SimFleetHourBt)->Args({20, 200})->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_SimFleetHourBtNoTaskReplan)
     ->Args({20, 200})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);

@@ -66,6 +66,7 @@ void AgentBehaviorManager::Impl::apply(const TaskQueue& next) {
   }
   ctx.queue = next;
   ctx.index = 0;
+  ctx.refuge.reset();
   ctx.emergency = false;
   ctx.emergency_reason.clear();
   ctx.publish();
@@ -122,6 +123,7 @@ bt::Status AgentBehaviorManager::tick(double now) {
   m.heard = false;
   ctx.link_ok =
       m.config.watchdog_timeout <= 0.0 || now - *m.last_heard <= m.config.watchdog_timeout;
+  ctx.paused = m.config.pause_after > 0.0 && now - *m.last_heard > m.config.pause_after;
 
   if (m.pending) {
     const TaskQueue next = std::move(*m.pending);
@@ -139,6 +141,13 @@ bt::Status AgentBehaviorManager::tick(double now) {
     } else if (!ctx.link_ok) {
       m.trigger_emergency("planner link lost");
     }
+  }
+  // Nothing planned (queue done, before the first one, emergency) or recharging on its own:
+  // the nearest station, chosen once, is where the agent lands.
+  if (ctx.emergency || ctx.idle() || ctx.low_battery) {
+    ctx.choose_refuge();
+  } else {
+    ctx.refuge.reset();
   }
   const bool awaiting = ctx.emergency && ctx.link_ok;
   if (awaiting && !m.was_awaiting) m.force_beacon = true;  // report state when the link is back

@@ -105,10 +105,53 @@ class GoTo final : public ControllerAction {
   }
 };
 
-/// TakeImage(target, duration): one image of the waypoint.
-class TakeImage final : public ControllerAction {
+/// Base of the discrete work (an image, a hand-over): while the planner is silent for longer
+/// than config.pause_after it is not started, and a running one is dropped; the UAV hovers
+/// where it is and starts the work afresh once the planner is heard again.
+class DiscreteWork : public ControllerAction {
  public:
   using ControllerAction::ControllerAction;
+
+ protected:
+  virtual Status start_work() = 0;
+  Status on_start() override {
+    if (ctx_.paused) return hold();
+    return start_work();
+  }
+  Status on_running() override {
+    if (waiting_) {
+      if (ctx_.paused) return Status::Running;
+      waiting_ = false;
+      return start_work();
+    }
+    if (ctx_.paused && ctx_.command_owner() == this &&
+        ctx_.poll().status == CommandStatus::running) {
+      ctx_.cancel(this);
+      ctx_.stop_work();
+      return hold();
+    }
+    return follow();
+  }
+  void on_halted() override {
+    waiting_ = false;
+    ControllerAction::on_halted();
+  }
+
+ private:
+  Status hold() {
+    Command c;
+    c.kind = CommandKind::hold;
+    c.target = ctx_.sensors().position;
+    waiting_ = true;
+    return begin(c);
+  }
+  bool waiting_ = false;
+};
+
+/// TakeImage(target, duration): one image of the waypoint.
+class TakeImage final : public DiscreteWork {
+ public:
+  using DiscreteWork::DiscreteWork;
   static bt::PortsList ports() {
     return {bt::input_port<Vec3>("target", "the waypoint").optional(),
             bt::input_port<double>("duration", "seconds of work").with_default("0")};
@@ -116,7 +159,7 @@ class TakeImage final : public ControllerAction {
 
  protected:
   CommandKind command_kind() const override { return CommandKind::take_image; }
-  Status on_start() override {
+  Status start_work() override {
     Command c;
     c.kind = CommandKind::take_image;
     c.target = in<Vec3>("target").value_or(ctx_.sensors().position);
@@ -179,6 +222,7 @@ class PickTool final : public ControllerAction {
     c.kind = CommandKind::pick_tool;
     c.tool = tool;
     c.target = s.position;
+    c.duration = ctx_.tool_handling_duration();
     return begin(c);
   }
 };
@@ -203,14 +247,15 @@ class DropTool final : public ControllerAction {
     c.kind = CommandKind::drop_tool;
     c.tool = s.tool;
     c.target = s.position;
+    c.duration = ctx_.tool_handling_duration();
     return begin(c);
   }
 };
 
 /// DeliverTool(tool, worker, duration, target): hand the carried tool over to the worker.
-class DeliverTool final : public ControllerAction {
+class DeliverTool final : public DiscreteWork {
  public:
-  using ControllerAction::ControllerAction;
+  using DiscreteWork::DiscreteWork;
   static bt::PortsList ports() {
     return {bt::input_port<std::string>("tool", "tool id").with_default(""),
             bt::input_port<std::string>("worker", "worker id").with_default(""),
@@ -220,7 +265,7 @@ class DeliverTool final : public ControllerAction {
 
  protected:
   CommandKind command_kind() const override { return CommandKind::hand_over_tool; }
-  Status on_start() override {
+  Status start_work() override {
     const std::string tool = in<std::string>("tool").value_or("");
     const Sensors s = ctx_.sensors();
     if (!s.has_tool || (!tool.empty() && s.tool != tool)) {

@@ -88,6 +88,24 @@ std::optional<std::string> MissionContext::tool_to_drop() const {
   return s.tool;  // no queued step needs it
 }
 
+double MissionContext::tool_handling_duration() const {
+  double d = config.tool_handling_time;
+  if (is_current(model::StepKind::pick_tool) || is_current(model::StepKind::drop_tool)) {
+    d = std::max(d, current()->step.end - current()->step.start);
+  }
+  return std::max(0.0, d);
+}
+
+void MissionContext::choose_refuge() {
+  if (refuge || config.stations.empty()) return;
+  const model::Vec3 at = sensors().position;
+  const auto* best = &config.stations.front();
+  for (const auto& station : config.stations) {
+    if (model::distance(at, station.second) < model::distance(at, best->second)) best = &station;
+  }
+  refuge = *best;
+}
+
 void MissionContext::begin_work() {
   work_started_ = now;
 }
@@ -148,8 +166,10 @@ void MissionContext::publish() {
   const Sensors s = sensors();
   const QueuedStep* step = current();
   auto& bb = *blackboard;
-  bb.set(keys::home, config.home_position);
-  bb.set(keys::home_station, config.home_station);
+  const model::Vec3 home = refuge ? refuge->second : config.home_position;
+  const std::string& home_station = refuge ? refuge->first : config.home_station;
+  bb.set(keys::home, home);
+  bb.set(keys::home_station, home_station);
   bb.set(keys::place, step ? step->place : s.position);
   bb.set(keys::step_start, step ? step->step.start : now);
   bb.set(keys::step_end, step ? step->step.end : now);
@@ -161,8 +181,8 @@ void MissionContext::publish() {
   // Unknown depot: act where the UAV is (the controller reports a failure if it cannot).
   bb.set(keys::tool_depot, depot_of(tool).value_or(s.position));
   const bool recharge = step && step->step.kind == model::StepKind::recharge;
-  bb.set(keys::charging_spot, recharge ? step->place : config.home_position);
-  bb.set(keys::charging_station, recharge ? step->step.station : config.home_station);
+  bb.set(keys::charging_spot, recharge ? step->place : home);
+  bb.set(keys::charging_station, recharge ? step->step.station : home_station);
   if (!bb.contains(keys::drop_tool)) bb.set(keys::drop_tool, std::string());
   if (!bb.contains(keys::drop_depot)) bb.set(keys::drop_depot, s.position);
 }

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "linecrew/agent/agent_config.hpp"
@@ -53,6 +54,10 @@ class MissionContext {
   std::string emergency_reason;
   bool link_ok = true;
   bool low_battery = false;  ///< latched below enough_charge until full
+  /// Planner silence longer than config.pause_after: discrete work waits.
+  bool paused = false;
+  /// The station chosen when the agent last had to land on its own (config.stations).
+  std::optional<std::pair<std::string, model::Vec3>> refuge;
   std::string last_failure;  ///< reason of the last failed action (for ReportStepFailure)
   std::vector<TaskOutcome> outcomes;
 
@@ -85,6 +90,16 @@ class MissionContext {
   TaskOutcome outcome_for(std::size_t i, OutcomeKind kind, double work_done,
                           const std::string& reason) const;
   void reset_work();
+  /// The current step's work is dropped (a pause): its progress goes back to zero.
+  void stop_work() {
+    work_started_.reset();
+    work_base_ = 0.0;
+  }
+  /// Seconds a pick / drop takes now: config.tool_handling_time, at least the planned length
+  /// of a current pick_tool / drop_tool step.
+  double tool_handling_duration() const;
+  /// Picks the refuge (nearest configured station) when none is chosen; no-op without stations.
+  void choose_refuge();
   /// Rebases the progress when a new queue keeps the current step (its offset may differ).
   void rebase_work(double old_offset, double new_offset);
   /// Writes the blackboard keys for the current step (call after any change of step).

@@ -23,6 +23,7 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
     double dt = 0.1;
     std::string output;
     bool summary = false;
+    std::string agent = "bt";
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd =
@@ -31,6 +32,11 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--events", args->events, "event timeline JSON (schemas/events.schema.json)");
   cmd->add_option("--seed", args->seed, "seed of the simulator's randomness");
   cmd->add_option("--dt", args->dt, "world step, seconds")->check(CLI::PositiveNumber);
+  cmd->add_option("--agent", args->agent,
+                  "on-board agent: bt (behavior-tree Agent Behavior Manager) or follower "
+                  "(minimal plan follower)")
+      ->check(CLI::IsMember({"bt", "follower"}))
+      ->capture_default_str();
   cmd->add_option("-o,--output", args->output, "write the JSON-lines trace here");
   cmd->add_flag("--summary", args->summary, "print the summary as JSON on stdout");
   cmd->callback([args, &exit_code] {
@@ -55,6 +61,7 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
     sim::SimConfig config;
     config.seed = args->seed;
     config.dt = args->dt;
+    config.agent = sim::parse_agent_kind(args->agent).value_or(sim::AgentKind::behavior_tree);
     config.control_period = std::max(config.control_period, args->dt);
     std::ofstream trace_file;
     std::unique_ptr<sim::StreamTraceSink> sink;

@@ -2,6 +2,8 @@
 // planner ↔ agent loop with the paper's replan triggers, metrics and traces.
 #include "linecrew/sim/simulator.hpp"
 
+#include "linecrew/sim/behavior_tree_agent.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -144,6 +146,9 @@ class Simulator::Impl {
       link.controller = std::make_unique<SimulatedController>(world_, i, config_.arrival_tolerance);
       if (factory) {
         link.agent = factory(uav, *link.controller, scenario_, config_);
+      } else if (config_.agent == AgentKind::behavior_tree) {
+        link.agent = std::make_unique<BehaviorTreeAgent>(
+            behavior_tree_agent_config(uav, scenario_, config_), *link.controller);
       } else {
         FollowerConfig fc;
         fc.uav = uav.id;

@@ -7,10 +7,12 @@
 namespace linecrew {
 namespace {
 
-TEST(SimBasic, FaultFreeMissionCompletesEveryTask) {
+class SimBasic : public testing::SimAgentTest {};
+
+TEST_P(SimBasic, FaultFreeMissionCompletesEveryTask) {
   const model::Scenario scenario = testing::sim_scenario(3);
   sim::StringTraceSink trace;
-  sim::Simulator simulator(scenario, {}, testing::fast_config(), nullptr, &trace);
+  sim::Simulator simulator(scenario, {}, fast_config(), nullptr, &trace);
   simulator.set_validate_plans(true);
   const sim::Summary& summary = simulator.run();
   std::cerr << sim::format_summary(summary);
@@ -20,6 +22,8 @@ TEST(SimBasic, FaultFreeMissionCompletesEveryTask) {
   EXPECT_EQ(summary.tasks_done + summary.tasks_unassignable,
             static_cast<int>(summary.tasks.size()));
 }
+
+LINECREW_SIM_BOTH_AGENTS(SimBasic);
 
 }  // namespace
 }  // namespace linecrew

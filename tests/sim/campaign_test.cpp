@@ -18,8 +18,9 @@ int trigger_count(const sim::Summary& s, const char* name) {
   return it == s.triggers.end() ? 0 : it->second;
 }
 
-void check_mission(std::uint64_t seed) {
-  SCOPED_TRACE("mission seed " + std::to_string(seed));
+void check_mission(std::uint64_t seed, sim::AgentKind agent) {
+  SCOPED_TRACE("mission seed " + std::to_string(seed) + ", agent " +
+               std::string(sim::to_string(agent)));
   util::Rng rng(seed);
   const int uavs = static_cast<int>(rng.integer(3, 6));
   const int tasks = static_cast<int>(rng.integer(4, 12));
@@ -38,6 +39,7 @@ void check_mission(std::uint64_t seed) {
   const sim::EventTimeline events = sim::generate_faults(scenario, faults);
   sim::SimConfig config = testing::fast_config();
   config.seed = seed;
+  config.agent = agent;
   const sim::Summary s = sim::simulate(scenario, events, config);
 
   // Every requested task is accounted for exactly once.
@@ -131,22 +133,40 @@ void check_mission(std::uint64_t seed) {
   EXPECT_GE(total, s.replans + 1);  // every plan had at least one trigger
 }
 
-void run_campaign(std::uint64_t first, std::uint64_t count) {
+void run_campaign(std::uint64_t first, std::uint64_t count, sim::AgentKind agent) {
   for (std::uint64_t seed = first; seed < first + count; ++seed) {
-    check_mission(seed);
+    check_mission(seed, agent);
     if (::testing::Test::HasFailure()) break;  // one failing mission is enough to look at
   }
 }
 
-TEST(SimCampaign, HundredSeededMissionsKeepTheInvariants) {
-  run_campaign(1, 100);
+// Every campaign runs with both agents: the behavior-tree agent (the default) and the plan
+// follower (the reference executor).
+class SimCampaign : public ::testing::TestWithParam<sim::AgentKind> {};
+class SimCampaignFull : public ::testing::TestWithParam<sim::AgentKind> {};
+
+TEST_P(SimCampaign, HundredSeededMissionsKeepTheInvariants) {
+  run_campaign(1, 100, GetParam());
 }
 
-TEST(SimCampaignFull, ThousandSeededMissionsKeepTheInvariants) {
+TEST_P(SimCampaignFull, ThousandSeededMissionsKeepTheInvariants) {
   const char* full = std::getenv("LINECREW_FULL_PROPERTY_TESTS");
   if (!full || std::string(full) != "1") GTEST_SKIP() << "set LINECREW_FULL_PROPERTY_TESTS=1";
-  run_campaign(1, 1000);
+  run_campaign(1, 1000, GetParam());
 }
+
+std::string agent_name(const ::testing::TestParamInfo<sim::AgentKind>& info) {
+  return std::string(sim::to_string(info.param));
+}
+
+INSTANTIATE_TEST_SUITE_P(Agents, SimCampaign,
+                         ::testing::Values(sim::AgentKind::behavior_tree,
+                                           sim::AgentKind::plan_follower),
+                         agent_name);
+INSTANTIATE_TEST_SUITE_P(Agents, SimCampaignFull,
+                         ::testing::Values(sim::AgentKind::behavior_tree,
+                                           sim::AgentKind::plan_follower),
+                         agent_name);
 
 }  // namespace
 }  // namespace linecrew

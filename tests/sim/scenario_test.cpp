@@ -11,6 +11,9 @@
 
 namespace linecrew {
 namespace {
+
+class SimScenario : public testing::SimAgentTest {};
+class SimReplay : public testing::SimAgentTest {};
 using model::Vec3;
 
 /// Two stations, a worker, four monitor/inspect UAVs, an inspection and a long relay monitor.
@@ -44,8 +47,8 @@ int trigger_count(const sim::Summary& s, const std::string& name) {
 }
 
 /// UAV executing the monitor at time `t` of a fault-free run (first one found).
-std::string monitoring_uav_at(const model::Scenario& scenario, double t) {
-  sim::Simulator simulator(scenario, {}, testing::fast_config());
+std::string monitoring_uav_at(const model::Scenario& scenario, double t, sim::AgentKind agent) {
+  sim::Simulator simulator(scenario, {}, testing::fast_config(agent));
   while (simulator.now() < t && simulator.step()) {
   }
   for (const auto& u : simulator.plan().uavs)
@@ -69,21 +72,21 @@ void expect_all_resolved(const sim::Summary& s) {
   }
 }
 
-TEST(SimScenario, FaultFreeRelayMissionIsDone) {
-  const auto summary = sim::simulate(relay_scenario(), {}, testing::fast_config());
+TEST_P(SimScenario, FaultFreeRelayMissionIsDone) {
+  const auto summary = sim::simulate(relay_scenario(), {}, fast_config());
   EXPECT_EQ(summary.tasks_done, 4);
   EXPECT_EQ(trigger_count(summary, "uav_lost"), 0);
   expect_all_resolved(summary);
 }
 
-TEST(SimScenario, BriefDropoutCausesNoReplan) {
+TEST_P(SimScenario, BriefDropoutCausesNoReplan) {
   const auto scenario = relay_scenario();
-  const auto base = sim::simulate(scenario, {}, testing::fast_config());
-  const std::string uav = monitoring_uav_at(scenario, 100.0);
+  const auto base = sim::simulate(scenario, {}, fast_config());
+  const std::string uav = monitoring_uav_at(scenario, 100.0, GetParam());
   ASSERT_FALSE(uav.empty());
   sim::EventTimeline events;
   events.events.push_back({100.0, sim::CommDropout{uav, 102.5}});
-  const auto summary = sim::simulate(scenario, events, testing::fast_config());
+  const auto summary = sim::simulate(scenario, events, fast_config());
   EXPECT_EQ(summary.replans, base.replans);
   EXPECT_EQ(trigger_count(summary, "uav_lost"), 0);
   EXPECT_EQ(trigger_count(summary, "uav_back"), 0);
@@ -91,14 +94,14 @@ TEST(SimScenario, BriefDropoutCausesNoReplan) {
   EXPECT_EQ(summary.tasks_done, 4);
 }
 
-TEST(SimScenario, LongDropoutReassignsTheLostUavsWork) {
+TEST_P(SimScenario, LongDropoutReassignsTheLostUavsWork) {
   const auto scenario = relay_scenario();
-  const std::string uav = monitoring_uav_at(scenario, 100.0);
+  const std::string uav = monitoring_uav_at(scenario, 100.0, GetParam());
   ASSERT_FALSE(uav.empty());
   sim::EventTimeline events;
   events.events.push_back({100.0, sim::CommDropout{uav, 160.0}});
   sim::StringTraceSink trace;
-  sim::Simulator simulator(scenario, events, testing::fast_config(), nullptr, &trace);
+  sim::Simulator simulator(scenario, events, fast_config(), nullptr, &trace);
   const auto& summary = simulator.run();
   EXPECT_EQ(trigger_count(summary, "uav_lost"), 1);
   EXPECT_EQ(trigger_count(summary, "uav_back"), 1);
@@ -116,14 +119,14 @@ TEST(SimScenario, LongDropoutReassignsTheLostUavsWork) {
   EXPECT_NE(trace.text().find("\"type\":\"uav_lost\",\"uav\":\"" + uav + "\""), std::string::npos);
 }
 
-TEST(SimScenario, BatteryFaultMidMonitorHandsTheRoleOver) {
+TEST_P(SimScenario, BatteryFaultMidMonitorHandsTheRoleOver) {
   const auto scenario = relay_scenario();
-  const std::string uav = monitoring_uav_at(scenario, 150.0);
+  const std::string uav = monitoring_uav_at(scenario, 150.0, GetParam());
   ASSERT_FALSE(uav.empty());
   sim::EventTimeline events;
   events.events.push_back({150.0, sim::BatteryDrop{uav, 300.0}});
   sim::StringTraceSink trace;
-  sim::Simulator simulator(scenario, events, testing::fast_config(), nullptr, &trace);
+  sim::Simulator simulator(scenario, events, fast_config(), nullptr, &trace);
   const auto& summary = simulator.run();
   EXPECT_EQ(trigger_count(summary, "battery_fault"), 1);
   EXPECT_EQ(summary.tasks_done, 4);
@@ -147,14 +150,14 @@ TEST(SimScenario, BatteryFaultMidMonitorHandsTheRoleOver) {
   }
 }
 
-TEST(SimScenario, ControllerFailureIsRetriedThenReported) {
+TEST_P(SimScenario, ControllerFailureIsRetriedThenReported) {
   const auto scenario = relay_scenario();
   sim::EventTimeline events;
   for (int k = 0; k < 4; ++k)
     for (const char* u : {"U1", "U2", "U3", "U4"})
       events.events.push_back({1.0, sim::TaskFailure{u, "I/wp1", "camera"}});
   // Each event arms one failure at I/wp1 on that UAV's controller, whoever gets the retry.
-  sim::SimConfig config = testing::fast_config();
+  sim::SimConfig config = fast_config();
   config.retry_limit = 1;
   const auto summary = sim::simulate(scenario, events, config);
   bool found = false;
@@ -169,30 +172,30 @@ TEST(SimScenario, ControllerFailureIsRetriedThenReported) {
   EXPECT_EQ(trigger_count(summary, "task_failed"), 2);
 }
 
-TEST(SimScenario, CancelledActionIsReportedCancelled) {
+TEST_P(SimScenario, CancelledActionIsReportedCancelled) {
   sim::EventTimeline events;
   events.events.push_back({20.0, sim::CancelAction{"M"}});
-  const auto summary = sim::simulate(relay_scenario(), events, testing::fast_config());
+  const auto summary = sim::simulate(relay_scenario(), events, fast_config());
   EXPECT_EQ(summary.tasks_cancelled, 1);
   EXPECT_EQ(summary.tasks_done, 3);
   EXPECT_EQ(trigger_count(summary, "action_cancelled"), 1);
 }
 
-TEST(SimScenario, NewAndUpdatedActionsArePlanned) {
+TEST_P(SimScenario, NewAndUpdatedActionsArePlanned) {
   sim::EventTimeline events;
   model::Action extra{"X", 1.0, 0.0, std::nullopt, model::InspectRequest{{Vec3(30, 30, 8)}, 5.0}};
   events.events.push_back({30.0, sim::NewAction{extra}});
   model::Action bigger = extra;
   std::get<model::InspectRequest>(bigger.request).waypoints.push_back(Vec3(35, 35, 8));
   events.events.push_back({31.0, sim::UpdateAction{bigger}});
-  const auto summary = sim::simulate(relay_scenario(), events, testing::fast_config());
+  const auto summary = sim::simulate(relay_scenario(), events, fast_config());
   EXPECT_EQ(trigger_count(summary, "new_action"), 1);
   EXPECT_EQ(trigger_count(summary, "action_updated"), 1);
   EXPECT_EQ(summary.tasks_done, 6);
   expect_all_resolved(summary);
 }
 
-TEST(SimReplay, TraceHashIsStableAcrossRuns) {
+TEST_P(SimReplay, TraceHashIsStableAcrossRuns) {
   const auto scenario = testing::sim_scenario(7, 4, 10);
   sim::FaultOptions faults;
   faults.seed = 7;
@@ -201,13 +204,16 @@ TEST(SimReplay, TraceHashIsStableAcrossRuns) {
   std::uint64_t first = 0;
   for (int run = 0; run < 3; ++run) {
     sim::HashTraceSink hash;
-    sim::Simulator simulator(scenario, events, testing::fast_config(), nullptr, &hash);
+    sim::Simulator simulator(scenario, events, fast_config(), nullptr, &hash);
     simulator.run();
     EXPECT_GT(hash.lines(), 100u);
     if (run == 0) first = hash.hash();
     EXPECT_EQ(hash.hash(), first) << "run " << run;
   }
 }
+
+LINECREW_SIM_BOTH_AGENTS(SimScenario);
+LINECREW_SIM_BOTH_AGENTS(SimReplay);
 
 }  // namespace
 }  // namespace linecrew

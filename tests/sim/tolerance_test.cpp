@@ -11,10 +11,12 @@
 namespace linecrew {
 namespace {
 
-TEST(SimTolerance, FaultFreeMissionMatchesPlannedMakespan) {
+class SimTolerance : public testing::SimAgentTest {};
+
+TEST_P(SimTolerance, FaultFreeMissionMatchesPlannedMakespan) {
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     const model::Scenario scenario = testing::sim_scenario(seed, 4, 10);
-    sim::SimConfig config = testing::fast_config();
+    sim::SimConfig config = fast_config();
     config.replan_on_task_finished = false;  // follow the first plan as made
     auto planner = planner::make_planner("greedy");
     const model::Problem problem = model::make_problem(scenario);
@@ -41,6 +43,8 @@ TEST(SimTolerance, FaultFreeMissionMatchesPlannedMakespan) {
     EXPECT_NEAR(summary.mission_time, makespan, tolerance) << "seed " << seed;
   }
 }
+
+LINECREW_SIM_BOTH_AGENTS(SimTolerance);
 
 }  // namespace
 }  // namespace linecrew

@@ -3,6 +3,8 @@
 
 #include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "linecrew/model/geometry.hpp"
 
@@ -29,6 +31,17 @@ struct AgentConfig {
   /// Where each tool is dropped / picked when the agent decides on its own (the queue's
   /// pick/drop steps carry their own places). The simulator fills it from the scenario.
   std::map<std::string, model::Vec3> tool_depots;
+  /// Stations (id, position) the agent may land at on its own. Non-empty: when the queue is
+  /// done (or before the first one), in an emergency and for its own recharges the agent flies
+  /// to the station nearest to where it is at that moment instead of `home_station`.
+  std::vector<std::pair<std::string, model::Vec3>> stations;
+  /// Planner silence (s) after which discrete work (TakeImage, DeliverTool) is not started, and
+  /// is dropped when running: the planner could not hear of it and might give it to another UAV.
+  /// The UAV hovers in place and starts the work afresh once the planner is heard. <= 0: never.
+  double pause_after = 0.0;
+  /// Seconds a pick / drop takes at a depot (a queued pick/drop step lasts at least its planned
+  /// length).
+  double tool_handling_time = 0.0;
   /// BT.CPP v4 XML replacing the default mission tree (same leaves); empty: the default.
   std::string tree_xml;
 };

@@ -2,11 +2,24 @@
 /// \file Settings of one simulation run.
 
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include "linecrew/planner/planner.hpp"
 
 namespace linecrew::sim {
+
+/// Which on-board agent the simulator builds when no AgentFactory is passed.
+enum class AgentKind {
+  behavior_tree,  ///< agent::AgentBehaviorManager (the mission tree) via BehaviorTreeAgent
+  plan_follower   ///< the minimal reference executor PlanFollower
+};
+
+/// "bt" / "follower".
+std::string_view to_string(AgentKind kind);
+/// "bt" / "behavior_tree" / "follower" / "plan_follower"; nullopt for anything else.
+std::optional<AgentKind> parse_agent_kind(std::string_view text);
 
 /// Everything that tunes a run besides the scenario and the events. Times in seconds.
 struct SimConfig {
@@ -28,6 +41,7 @@ struct SimConfig {
   /// A UAV lost while finishing an image or hand-over may have finished it unheard: that task
   /// is held back from replanning this long (or until the UAV is back), so it is not done twice.
   double unconfirmed_hold = 90.0;
+  AgentKind agent = AgentKind::behavior_tree;  ///< the agent when no AgentFactory is given
   double pause_after = 1.5;         ///< agents pause discrete work after this much planner silence
   double trace_state_period = 1.0;  ///< per-UAV state lines in the trace this often (0: every step)
   double arrival_tolerance = 0.05;  ///< metres: go_to is done when this close

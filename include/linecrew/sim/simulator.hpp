@@ -52,7 +52,8 @@ struct ReplanRecord {
   std::size_t violations = 0;  ///< validator findings (when checking is on)
 };
 
-/// Builds the agent of one UAV. The default builds a PlanFollower.
+/// Builds the agent of one UAV. Without one, SimConfig::agent chooses (BehaviorTreeAgent or
+/// PlanFollower).
 using AgentFactory = std::function<std::unique_ptr<AgentPort>(
     const model::Uav& uav, agent::Controller& controller, const model::Scenario& scenario,
     const SimConfig& config)>;
