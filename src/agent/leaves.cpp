@@ -169,15 +169,17 @@ class TakeImage final : public DiscreteWork {
   }
 };
 
-/// MonitorWorker(worker, target, until): hold the viewpoint watching the worker until the
-/// fragment's time is up (or the tree is halted because the planner took it away).
+/// MonitorWorker(worker, target, until, length): hold the viewpoint watching the worker until
+/// the fragment's work (`length` s, when given) is done, else until its time `until` is up (or
+/// the tree is halted because the planner took it away).
 class MonitorWorker final : public ControllerAction {
  public:
   using ControllerAction::ControllerAction;
   static bt::PortsList ports() {
     return {bt::input_port<std::string>("worker", "worker id").with_default(""),
             bt::input_port<Vec3>("target", "the viewpoint").optional(),
-            bt::input_port<double>("until", "end time of the fragment")};
+            bt::input_port<double>("until", "end time of the fragment"),
+            bt::input_port<double>("length", "seconds of work the fragment asks for").optional()};
   }
 
  protected:
@@ -194,9 +196,13 @@ class MonitorWorker final : public ControllerAction {
     return begin(c);
   }
   Status on_running() override {
-    // Read every tick: a new queue keeping this step may move its end.
+    // Read every tick: a new queue keeping this step may move its end. With a length the
+    // fragment's work decides (a late start still monitors the whole fragment), else the time.
+    const auto length = in<double>("length");
     const auto until = in<double>("until");
-    if (until && ctx_.now >= *until) {
+    const bool over =
+        length ? ctx_.progress() >= *length - 1e-6 : (until && ctx_.now >= *until);
+    if (over) {
       ctx_.cancel(this);
       return Status::Success;
     }
@@ -282,17 +288,31 @@ class DeliverTool final : public DiscreteWork {
   }
 };
 
-/// LandAndRecharge(station): land at the station where the UAV is and charge to full.
+/// LandAndRecharge(station, until): land at the station where the UAV is and charge to full;
+/// with `until`, stop (SUCCESS) at that time even if not full (a planned wait at a station).
 class LandAndRecharge final : public ControllerAction {
  public:
   using ControllerAction::ControllerAction;
   static bt::PortsList ports() {
-    return {bt::input_port<std::string>("station", "station id").with_default("")};
+    return {bt::input_port<std::string>("station", "station id").with_default(""),
+            bt::input_port<double>("until", "stop charging at this time (optional)").optional()};
   }
 
  protected:
   CommandKind command_kind() const override { return CommandKind::land_and_charge; }
+  bool time_up() const {
+    const auto until = in<double>("until");
+    return until && ctx_.now >= *until;
+  }
+  Status on_running() override {
+    if (time_up()) {
+      ctx_.cancel(this);
+      return Status::Success;
+    }
+    return follow();
+  }
   Status on_start() override {
+    if (time_up()) return Status::Success;
     Command c;
     c.kind = CommandKind::land_and_charge;
     c.station = in<std::string>("station").value_or("");

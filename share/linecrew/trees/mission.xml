@@ -108,7 +108,8 @@
         <GoTo name="GoToViewpoint" target="{place}" arrive_by="{step_start}"/>
       </Fallback>
       <WaitUntil name="HoverUntilMonitorStart" time="{step_start}"/>
-      <MonitorWorker worker="{worker}" target="{place}" until="{step_end}"/>
+      <MonitorWorker worker="{worker}" target="{place}" until="{step_end}"
+                     length="{step_length}"/>
     </Sequence>
   </BehaviorTree>
 
@@ -158,7 +159,7 @@
           <IsLandedWait/>
         </Inverter>
         <IsLanded name="IsLandedForWait"/>
-        <LandAndRecharge name="LandForWait" station="{station}"/>
+        <LandAndRecharge name="LandForWait" station="{station}" until="{step_end}"/>
       </Fallback>
       <WaitUntil name="WaitUntilStepEnd" time="{step_end}"/>
     </Sequence>
