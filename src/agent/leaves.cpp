@@ -187,7 +187,10 @@ class MonitorWorker final : public ControllerAction {
   Status on_start() override {
     const auto until = in<double>("until");
     if (!until) return fail("monitor: no end time");
-    if (ctx_.now >= *until) return fail("monitor: the fragment's time was over on arrival");
+    const bool full_length = ctx_.config.late_monitor_full_length && in<double>("length");
+    if (ctx_.now >= *until && !full_length) {
+      return fail("monitor: the fragment's time was over on arrival");
+    }
     Command c;
     c.kind = CommandKind::monitor;
     c.worker = in<std::string>("worker").value_or("");

@@ -40,6 +40,7 @@ agent::AgentConfig behavior_tree_agent_config(const model::Uav& uav,
   for (const auto& depot : scenario.world.depots)
     for (const auto& tool : depot.tools) c.tool_depots.emplace(tool, depot.position);
   c.tool_handling_time = scenario.tool_handling_time;
+  c.late_monitor_full_length = true;  // as PlanFollower: the work decides, not the clock
   return c;
 }
 

@@ -42,6 +42,10 @@ struct AgentConfig {
   /// Seconds a pick / drop takes at a depot (a queued pick/drop step lasts at least its planned
   /// length).
   double tool_handling_time = 0.0;
+  /// A monitor fragment reached only after its end time: false → MonitorWorker fails (the
+  /// window is over, the planner replans it); true → it is monitored for its whole length
+  /// anyway (MonitorWorker with a `length`), as the simulator's plan follower does.
+  bool late_monitor_full_length = false;
   /// BT.CPP v4 XML replacing the default mission tree (same leaves); empty: the default.
   std::string tree_xml;
 };
