@@ -203,8 +203,7 @@ class MonitorWorker final : public ControllerAction {
     // fragment's work decides (a late start still monitors the whole fragment), else the time.
     const auto length = in<double>("length");
     const auto until = in<double>("until");
-    const bool over =
-        length ? ctx_.progress() >= *length - 1e-6 : (until && ctx_.now >= *until);
+    const bool over = length ? ctx_.progress() >= *length - 1e-6 : (until && ctx_.now >= *until);
     if (over) {
       ctx_.cancel(this);
       return Status::Success;

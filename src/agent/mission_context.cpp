@@ -143,8 +143,8 @@ void MissionContext::complete_step() {
   if (idle()) return;
   // An image or hand-over the controller reports done is the step's whole work, whatever the
   // tick grid measured (a remainder shorter than one tick would otherwise count as nothing).
-  const bool discrete = is_current(model::StepKind::execute) &&
-                        !is_current_task(model::TaskKind::monitor);
+  const bool discrete =
+      is_current(model::StepKind::execute) && !is_current_task(model::TaskKind::monitor);
   const double work = discrete ? std::max(progress(), current()->step.length) : progress();
   outcomes.push_back(outcome_for(index, OutcomeKind::success, work, {}));
   ++index;

@@ -41,8 +41,8 @@ inline std::string agent_param_name(const ::testing::TestParamInfo<sim::AgentKin
 }  // namespace linecrew::testing
 
 /// Runs every TEST_P of `suite` (derived from SimAgentTest) with both agents.
-#define LINECREW_SIM_BOTH_AGENTS(suite)                                                     \
-  INSTANTIATE_TEST_SUITE_P(Agents, suite,                                                   \
-                           ::testing::Values(::linecrew::sim::AgentKind::behavior_tree,     \
-                                             ::linecrew::sim::AgentKind::plan_follower),    \
+#define LINECREW_SIM_BOTH_AGENTS(suite)                                                  \
+  INSTANTIATE_TEST_SUITE_P(Agents, suite,                                                \
+                           ::testing::Values(::linecrew::sim::AgentKind::behavior_tree,  \
+                                             ::linecrew::sim::AgentKind::plan_follower), \
                            ::linecrew::testing::agent_param_name)
