@@ -105,10 +105,53 @@ class GoTo final : public ControllerAction {
   }
 };
 
-/// TakeImage(target, duration): one image of the waypoint.
-class TakeImage final : public ControllerAction {
+/// Base of the discrete work (an image, a hand-over): while the planner is silent for longer
+/// than config.pause_after it is not started, and a running one is dropped; the UAV hovers
+/// where it is and starts the work afresh once the planner is heard again.
+class DiscreteWork : public ControllerAction {
  public:
   using ControllerAction::ControllerAction;
+
+ protected:
+  virtual Status start_work() = 0;
+  Status on_start() override {
+    if (ctx_.paused) return hold();
+    return start_work();
+  }
+  Status on_running() override {
+    if (waiting_) {
+      if (ctx_.paused) return Status::Running;
+      waiting_ = false;
+      return start_work();
+    }
+    if (ctx_.paused && ctx_.command_owner() == this &&
+        ctx_.poll().status == CommandStatus::running) {
+      ctx_.cancel(this);
+      ctx_.stop_work();
+      return hold();
+    }
+    return follow();
+  }
+  void on_halted() override {
+    waiting_ = false;
+    ControllerAction::on_halted();
+  }
+
+ private:
+  Status hold() {
+    Command c;
+    c.kind = CommandKind::hold;
+    c.target = ctx_.sensors().position;
+    waiting_ = true;
+    return begin(c);
+  }
+  bool waiting_ = false;
+};
+
+/// TakeImage(target, duration): one image of the waypoint.
+class TakeImage final : public DiscreteWork {
+ public:
+  using DiscreteWork::DiscreteWork;
   static bt::PortsList ports() {
     return {bt::input_port<Vec3>("target", "the waypoint").optional(),
             bt::input_port<double>("duration", "seconds of work").with_default("0")};
@@ -116,7 +159,7 @@ class TakeImage final : public ControllerAction {
 
  protected:
   CommandKind command_kind() const override { return CommandKind::take_image; }
-  Status on_start() override {
+  Status start_work() override {
     Command c;
     c.kind = CommandKind::take_image;
     c.target = in<Vec3>("target").value_or(ctx_.sensors().position);
@@ -126,15 +169,17 @@ class TakeImage final : public ControllerAction {
   }
 };
 
-/// MonitorWorker(worker, target, until): hold the viewpoint watching the worker until the
-/// fragment's time is up (or the tree is halted because the planner took it away).
+/// MonitorWorker(worker, target, until, length): hold the viewpoint watching the worker until
+/// the fragment's work (`length` s, when given) is done, else until its time `until` is up (or
+/// the tree is halted because the planner took it away).
 class MonitorWorker final : public ControllerAction {
  public:
   using ControllerAction::ControllerAction;
   static bt::PortsList ports() {
     return {bt::input_port<std::string>("worker", "worker id").with_default(""),
             bt::input_port<Vec3>("target", "the viewpoint").optional(),
-            bt::input_port<double>("until", "end time of the fragment")};
+            bt::input_port<double>("until", "end time of the fragment"),
+            bt::input_port<double>("length", "seconds of work the fragment asks for").optional()};
   }
 
  protected:
@@ -142,7 +187,10 @@ class MonitorWorker final : public ControllerAction {
   Status on_start() override {
     const auto until = in<double>("until");
     if (!until) return fail("monitor: no end time");
-    if (ctx_.now >= *until) return fail("monitor: the fragment's time was over on arrival");
+    const bool full_length = ctx_.config.late_monitor_full_length && in<double>("length");
+    if (ctx_.now >= *until && !full_length) {
+      return fail("monitor: the fragment's time was over on arrival");
+    }
     Command c;
     c.kind = CommandKind::monitor;
     c.worker = in<std::string>("worker").value_or("");
@@ -151,9 +199,12 @@ class MonitorWorker final : public ControllerAction {
     return begin(c);
   }
   Status on_running() override {
-    // Read every tick: a new queue keeping this step may move its end.
+    // Read every tick: a new queue keeping this step may move its end. With a length the
+    // fragment's work decides (a late start still monitors the whole fragment), else the time.
+    const auto length = in<double>("length");
     const auto until = in<double>("until");
-    if (until && ctx_.now >= *until) {
+    const bool over = length ? ctx_.progress() >= *length - 1e-6 : (until && ctx_.now >= *until);
+    if (over) {
       ctx_.cancel(this);
       return Status::Success;
     }
@@ -179,6 +230,7 @@ class PickTool final : public ControllerAction {
     c.kind = CommandKind::pick_tool;
     c.tool = tool;
     c.target = s.position;
+    c.duration = ctx_.tool_handling_duration();
     return begin(c);
   }
 };
@@ -203,14 +255,15 @@ class DropTool final : public ControllerAction {
     c.kind = CommandKind::drop_tool;
     c.tool = s.tool;
     c.target = s.position;
+    c.duration = ctx_.tool_handling_duration();
     return begin(c);
   }
 };
 
 /// DeliverTool(tool, worker, duration, target): hand the carried tool over to the worker.
-class DeliverTool final : public ControllerAction {
+class DeliverTool final : public DiscreteWork {
  public:
-  using ControllerAction::ControllerAction;
+  using DiscreteWork::DiscreteWork;
   static bt::PortsList ports() {
     return {bt::input_port<std::string>("tool", "tool id").with_default(""),
             bt::input_port<std::string>("worker", "worker id").with_default(""),
@@ -220,7 +273,7 @@ class DeliverTool final : public ControllerAction {
 
  protected:
   CommandKind command_kind() const override { return CommandKind::hand_over_tool; }
-  Status on_start() override {
+  Status start_work() override {
     const std::string tool = in<std::string>("tool").value_or("");
     const Sensors s = ctx_.sensors();
     if (!s.has_tool || (!tool.empty() && s.tool != tool)) {
@@ -237,17 +290,31 @@ class DeliverTool final : public ControllerAction {
   }
 };
 
-/// LandAndRecharge(station): land at the station where the UAV is and charge to full.
+/// LandAndRecharge(station, until): land at the station where the UAV is and charge to full;
+/// with `until`, stop (SUCCESS) at that time even if not full (a planned wait at a station).
 class LandAndRecharge final : public ControllerAction {
  public:
   using ControllerAction::ControllerAction;
   static bt::PortsList ports() {
-    return {bt::input_port<std::string>("station", "station id").with_default("")};
+    return {bt::input_port<std::string>("station", "station id").with_default(""),
+            bt::input_port<double>("until", "stop charging at this time (optional)").optional()};
   }
 
  protected:
   CommandKind command_kind() const override { return CommandKind::land_and_charge; }
+  bool time_up() const {
+    const auto until = in<double>("until");
+    return until && ctx_.now >= *until;
+  }
+  Status on_running() override {
+    if (time_up()) {
+      ctx_.cancel(this);
+      return Status::Success;
+    }
+    return follow();
+  }
   Status on_start() override {
+    if (time_up()) return Status::Success;
     Command c;
     c.kind = CommandKind::land_and_charge;
     c.station = in<std::string>("station").value_or("");
