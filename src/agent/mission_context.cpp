@@ -166,6 +166,10 @@ void MissionContext::update_battery() {
   if (battery_full()) low_battery = false;
 }
 
+namespace {
+const std::string kNoString;
+}  // namespace
+
 void MissionContext::publish() {
   // Every key is written every time so that no leaf ever reads a previous step's value.
   const Sensors s = sensors();
@@ -173,21 +177,21 @@ void MissionContext::publish() {
   auto& bb = *blackboard;
   const model::Vec3 home = refuge ? refuge->second : config.home_position;
   const std::string& home_station = refuge ? refuge->first : config.home_station;
-  bb.set(keys::home, home);
-  bb.set(keys::home_station, home_station);
-  bb.set(keys::place, step ? step->place : s.position);
-  bb.set(keys::step_start, step ? step->step.start : now);
-  bb.set(keys::step_end, step ? step->step.end : now);
-  bb.set(keys::step_length, step ? step->step.length : 0.0);
+  put(0, keys::home, home);
+  put(1, keys::home_station, home_station);
+  put(2, keys::place, step ? step->place : s.position);
+  put(3, keys::step_start, step ? step->step.start : now);
+  put(4, keys::step_end, step ? step->step.end : now);
+  put(5, keys::step_length, step ? step->step.length : 0.0);
   const std::string tool = current_tool();
-  bb.set(keys::task_tool, tool);
-  bb.set(keys::worker, step && step->task ? step->task->worker : std::string());
-  bb.set(keys::station, step ? step->step.station : std::string());
+  put(6, keys::task_tool, tool);
+  put(7, keys::worker, step && step->task ? step->task->worker : kNoString);
+  put(8, keys::station, step ? step->step.station : kNoString);
   // Unknown depot: act where the UAV is (the controller reports a failure if it cannot).
-  bb.set(keys::tool_depot, depot_of(tool).value_or(s.position));
+  put(9, keys::tool_depot, depot_of(tool).value_or(s.position));
   const bool recharge = step && step->step.kind == model::StepKind::recharge;
-  bb.set(keys::charging_spot, recharge ? step->place : home);
-  bb.set(keys::charging_station, recharge ? step->step.station : home_station);
+  put(10, keys::charging_spot, recharge ? step->place : home);
+  put(11, keys::charging_station, recharge ? step->step.station : home_station);
   if (!bb.contains(keys::drop_tool)) bb.set(keys::drop_tool, std::string());
   if (!bb.contains(keys::drop_depot)) bb.set(keys::drop_depot, s.position);
 }

@@ -3,7 +3,9 @@
 // mission only through it, so the bookkeeping (current step, outcomes, controller ownership)
 // lives in one place.
 
+#include <array>
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -122,6 +124,17 @@ class MissionContext {
   const bt::TreeNode* owner_ = nullptr;
   std::optional<double> work_started_;
   double work_base_ = 0.0;
+
+ private:
+  /// publish() writes the same keys every tick: keep their entries instead of looking them up.
+  template <class T>
+  void put(std::size_t slot, const char* key, T&& value) {
+    auto& entry = published_[slot];
+    if (!entry) entry = blackboard->get_or_create_entry(key);
+    bt::detail::write_any(entry->value, std::forward<T>(value));
+    ++entry->sequence;
+  }
+  std::array<std::shared_ptr<bt::Blackboard::Entry>, 12> published_{};
 };
 
 /// Registers every mission leaf type in `factory`, bound to `ctx`.
