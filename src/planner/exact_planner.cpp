@@ -4,6 +4,7 @@
 #include "linecrew/planner/greedy_planner.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdio>
@@ -85,26 +86,80 @@ struct TaskInfo {
   std::string detail;
 };
 
-/// One slot's relay chain: members in order, the recharge before each (−1 none) and the cut
-/// kind ending each non-last member's fragment (true: strand at reserve).
-struct Chain {
-  int slot = 0;
-  std::vector<int> members;
-  std::vector<int> stations;
-  std::vector<bool> strand;
+/// One member of a relay chain: the UAV, the recharge before its first piece (−1 none, ≥ 0 a
+/// station; a reappearing member always recharges at the station nearest the viewpoint) and the
+/// cut ending its fragment when it is not the last member (true: strand at reserve).
+struct Member {
+  int uav = -1;
+  int station = -1;
+  bool strand = false;
 };
 
-/// A decided task with everything needed to apply and undo it.
+/// A relay chain in a level's member pool (slot-independent: every slot of a task has the same
+/// capable UAVs, so one list serves all slots).
+struct ChainRef {
+  std::uint32_t first = 0;
+  std::uint32_t count = 0;
+  std::uint32_t mask = 0;  ///< UAVs in the chain
+};
+
+/// One slot of a block: which chain (index into the level's chains) serves which slot.
+struct Pick {
+  int slot = 0;
+  std::uint32_t chain = 0;
+};
+
+/// A decided task: a compact description (its picks and the resulting UAV cursors live in the
+/// level's pools); steps are rebuilt only at improving leaves.
 struct Child {
   int task = -1;
   bool left_out = false;
   std::uint32_t mask = 0;
-  std::vector<std::pair<int, std::vector<model::Step>>> steps;
-  std::vector<std::pair<int, Cursor>> cursors;
   double cost = 0.0;   ///< increment of the non-makespan terms (weighted)
   double end = -kInf;  ///< latest execute end in the block
   double bound = 0.0;
+  std::uint32_t pick_first = 0;
+  std::uint32_t pick_count = 0;
+  std::uint32_t cursor_first = 0;
+  std::uint32_t cursor_count = 0;
 };
+
+/// Per-depth buffers, reused across nodes (no allocation per node once warmed up).
+struct Level {
+  std::vector<Member> members;
+  std::vector<ChainRef> chains;
+  std::vector<Pick> picks;
+  std::vector<std::pair<int, Cursor>> cursors;
+  std::vector<Child> children;
+  std::vector<Cursor> saved;
+  std::size_t index = 0;  ///< child being explored
+  void clear() {
+    members.clear();
+    chains.clear();
+    picks.clear();
+    cursors.clear();
+    children.clear();
+    index = 0;
+  }
+};
+
+/// Result of simulating one block.
+struct SimResult {
+  int count = 0;
+  std::array<int, 32> uav{};
+  std::array<Cursor, 32> cursor{};
+  double cost = 0.0;
+  double end = -kInf;
+  std::uint32_t mask = 0;
+};
+
+std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
+  h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+  h ^= h >> 31;
+  h *= 0xbf58476d1ce4e5b9ULL;
+  h ^= h >> 29;
+  return h;
+}
 
 class Search {
  public:
@@ -140,25 +195,29 @@ class Search {
   }
   bool go(int u, Cursor& c, const Vec3& place, double start, double floor, double& dist,
           double& charge_start, double& arrival) const;
-  bool recharge(int u, Cursor& c, int station, std::vector<model::Step>& out, double& dist) const;
-  bool tool_step(int u, Cursor& c, int tool, bool pick, std::vector<model::Step>& out,
+  bool recharge(int u, Cursor& c, int station, std::vector<model::Step>* out, double& dist) const;
+  bool tool_step(int u, Cursor& c, int tool, bool pick, std::vector<model::Step>* out,
                  double& dist) const;
-  bool simulate(int t, const std::vector<Chain>& chains, Child& out) const;
-  void enumerate_blocks(int t, std::vector<Child>& out) const;
-  void enumerate_chain(int t, int slot, std::vector<int>& members, std::vector<int>& stations,
-                       std::vector<bool>& strand, std::uint32_t blocked,
-                       std::vector<Chain>& out) const;
+  /// Simulates task t with the given picks (chains from `level`); with `record`, appends the
+  /// steps to steps_ (only once the origin has converged).
+  bool simulate(int t, const Pick* picks, int count, const Level& level, SimResult& out,
+                bool record);
+  void enumerate_chains(int t, Level& level) const;
+  void enumerate_chain_rec(int t, std::array<Member, 16>& chain, int size, int cap,
+                           Level& level) const;
+  void enumerate_blocks(int t, std::uint32_t chain_begin, std::uint32_t chain_end, Level& level);
 
   // --- search --------------------------------------------------------------------------------
-  void apply(const Child& c, std::vector<Cursor>& saved);
-  void undo(const Child& c, const std::vector<Cursor>& saved);
-  double bound() const;
-  void dfs();
-  void leaf();
+  void apply(const Child& c, const Level& level, std::vector<Cursor>& saved);
+  void undo(const Child& c, const Level& level, const std::vector<Cursor>& saved);
+  double earliest_arrival(int u, const TaskInfo& info, int slot) const;
+  double bound();
+  void dfs(std::size_t depth);
+  void leaf(std::size_t depth);
   bool out_of_limits();
   double elapsed() const { return options_.clock ? options_.clock() - clock_start_ : 0.0; }
   double cut_threshold() const;
-  std::string state_key() const;
+  std::pair<std::uint64_t, std::uint64_t> state_key() const;
   void report_progress();
   double open_bound() const;
 
@@ -176,9 +235,13 @@ class Search {
   std::vector<std::optional<Vec3>> tool_depot_;
   std::vector<Vec3> stations_;
   std::vector<std::string> station_ids_;
+  std::vector<std::vector<double>> type_cost_;       ///< [uav][task] J1 table value
+  std::vector<int> current_task_;                    ///< task index the UAV is working on, or -1
+  std::vector<std::optional<double>> interruption_;  ///< penalty if its work is displaced
 
   // Mutable search state.
   std::vector<Cursor> cursors_;
+  std::vector<Cursor> initial_cursors_;
   std::vector<std::vector<model::Step>> steps_;
   std::uint64_t decided_ = 0;
   std::vector<int> left_out_;
@@ -200,8 +263,22 @@ class Search {
   std::uint64_t nodes_ = 0;
   double clock_start_ = 0.0;
   double last_report_ = 0.0;
-  std::vector<std::pair<const std::vector<Child>*, std::size_t>> stack_;
-  std::unordered_map<std::string, std::pair<double, double>> table_;
+  std::vector<Level> levels_;
+  std::size_t active_ = 0;  ///< levels on the current path
+  SimResult sim_;
+  static constexpr std::size_t kTableLimit = std::size_t{1} << 22;
+  struct Entry {
+    std::uint64_t check = 0;
+    double cost = 0.0;
+    double ms = 0.0;
+  };
+  std::unordered_map<std::uint64_t, Entry> table_;
+  // Bound scratch.
+  std::vector<double> ready_;
+  struct Job {
+    double ratio, p, w, arr;
+  };
+  std::vector<Job> jobs_;
 };
 
 void Search::setup() {
@@ -310,6 +387,24 @@ void Search::setup() {
       info.slot_min_dist.push_back(best);
     }
   }
+  type_cost_.assign(n, std::vector<double>(tasks_.size(), 0.0));
+  current_task_.assign(n, -1);
+  interruption_.assign(n, std::nullopt);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t t = 0; t < tasks_.size(); ++t) {
+      type_cost_[i][t] =
+          problem_.scenario.type_costs.cost(uavs_[i].uav->type, tasks_[t].task->kind);
+    }
+    const model::UavState* state = uavs_[i].state;
+    if (!state || !state->current_task || problem_.state.finished(*state->current_task)) continue;
+    const model::Task* current = problem_.find_task(*state->current_task);
+    if (!current) continue;
+    interruption_[i] = weights_.interruption * current->priority;
+    for (std::size_t t = 0; t < tasks_.size(); ++t) {
+      if (tasks_[t].task->id == *state->current_task) current_task_[i] = static_cast<int>(t);
+    }
+  }
+  initial_cursors_ = cursors_;
   if (tasks_.size() > 64) throw std::invalid_argument("exact planner: more than 64 tasks");
   if (n > 32) throw std::invalid_argument("exact planner: more than 32 UAVs");
 }
@@ -328,7 +423,7 @@ bool Search::go(int u, Cursor& c, const Vec3& place, double start, double floor,
   return at_arrival >= floor - kEps && charge_start >= floor - kEps;
 }
 
-bool Search::recharge(int u, Cursor& c, int station, std::vector<model::Step>& out,
+bool Search::recharge(int u, Cursor& c, int station, std::vector<model::Step>* out,
                       double& dist) const {
   const model::Uav& uav = *uavs_[u].uav;
   const Vec3& place = stations_[static_cast<std::size_t>(station)];
@@ -338,21 +433,24 @@ bool Search::recharge(int u, Cursor& c, int station, std::vector<model::Step>& o
   double arrival = 0.0;
   const double floor = c.emergency ? 0.0 : uav.battery.reserve;
   if (!go(u, c, place, start, floor, dist, charge, arrival)) return false;
-  model::Step step;
-  step.kind = model::StepKind::recharge;
-  step.station = station_ids_[static_cast<std::size_t>(station)];
-  step.start = start;
-  step.end = start + battery_.recharge_duration(uav, charge);
-  out.push_back(step);
+  const double end = start + battery_.recharge_duration(uav, charge);
+  if (out) {
+    model::Step step;
+    step.kind = model::StepKind::recharge;
+    step.station = station_ids_[static_cast<std::size_t>(station)];
+    step.start = start;
+    step.end = end;
+    out->push_back(std::move(step));
+  }
   c.pos = place;
-  c.time = step.end;
+  c.time = end;
   c.charge = uav.battery.capacity;
   c.landed = true;
   c.emergency = false;
   return true;
 }
 
-bool Search::tool_step(int u, Cursor& c, int tool, bool pick, std::vector<model::Step>& out,
+bool Search::tool_step(int u, Cursor& c, int tool, bool pick, std::vector<model::Step>* out,
                        double& dist) const {
   const model::Uav& uav = *uavs_[u].uav;
   if (!tool_depot_[tool]) return false;
@@ -361,64 +459,83 @@ bool Search::tool_step(int u, Cursor& c, int tool, bool pick, std::vector<model:
   double charge = 0.0;
   double arrival = 0.0;
   if (!go(u, c, place, start, uav.battery.reserve, dist, charge, arrival)) return false;
-  model::Step step;
-  step.kind = pick ? model::StepKind::pick_tool : model::StepKind::drop_tool;
-  step.tool = tools_[static_cast<std::size_t>(tool)];
-  step.start = start;
-  step.end = start + problem_.scenario.tool_handling_time;
-  const double end_charge = charge - battery_.hover_energy(uav, step.end - step.start);
+  const double end = start + problem_.scenario.tool_handling_time;
+  const double end_charge = charge - battery_.hover_energy(uav, end - start);
   if (end_charge < uav.battery.reserve - kEps) return false;
-  out.push_back(step);
+  if (out) {
+    model::Step step;
+    step.kind = pick ? model::StepKind::pick_tool : model::StepKind::drop_tool;
+    step.tool = tools_[static_cast<std::size_t>(tool)];
+    step.start = start;
+    step.end = end;
+    out->push_back(std::move(step));
+  }
   c.pos = place;
-  c.time = step.end;
+  c.time = end;
   c.charge = end_charge;
   c.landed = false;
   c.tool = pick ? tool : -1;
   return true;
 }
 
-bool Search::simulate(int t, const std::vector<Chain>& chains, Child& out) const {
+bool Search::simulate(int t, const Pick* picks, int count, const Level& level, SimResult& out,
+                      bool record) {
   const TaskInfo& info = tasks_[static_cast<std::size_t>(t)];
   const model::Task& task = *info.task;
-  struct Local {
-    int uav;
-    Cursor cursor;
-    std::vector<model::Step> steps;
-  };
-  std::vector<Local> locals;
+  std::array<int, 32> local_of;
+  local_of.fill(-1);
+  std::array<int, 32> first_state{};  // per local: 0 no step yet, 1 continues its task, 2 other
+  out.count = 0;
   double dist = 0.0;
   double type_cost = 0.0;
   double block_end = -kInf;
   bool shape_bad = false;
 
   // Runs the block with origin x; returns the least origin its arrivals allow (or NaN: infeasible).
-  auto run = [&](double x) -> double {
-    locals.clear();
+  auto run = [&](double x, bool rec) -> double {
+    for (int i = 0; i < out.count; ++i) local_of[static_cast<std::size_t>(out.uav[i])] = -1;
+    out.count = 0;
     dist = 0.0;
     type_cost = 0.0;
     block_end = -kInf;
     shape_bad = false;
     double need = x;
-    for (const Chain& chain : chains) {
-      const Vec3& vp = info.slots[static_cast<std::size_t>(chain.slot)];
+    for (int p = 0; p < count; ++p) {
+      const ChainRef& chain = level.chains[picks[p].chain];
+      const int slot = picks[p].slot;
+      const Vec3& vp = info.slots[static_cast<std::size_t>(slot)];
       double off = info.done;
-      for (std::size_t i = 0; i < chain.members.size(); ++i) {
-        const int u = chain.members[i];
+      for (std::uint32_t i = 0; i < chain.count; ++i) {
+        const Member& member = level.members[chain.first + i];
+        const int u = member.uav;
         const model::Uav& uav = *uavs_[u].uav;
-        auto it =
-            std::find_if(locals.begin(), locals.end(), [u](const Local& l) { return l.uav == u; });
-        const bool again = it != locals.end();
+        const bool again = local_of[static_cast<std::size_t>(u)] >= 0;
         if (!again) {
-          locals.push_back({u, cursors_[static_cast<std::size_t>(u)], {}});
-          it = std::prev(locals.end());
+          local_of[static_cast<std::size_t>(u)] = out.count;
+          out.uav[static_cast<std::size_t>(out.count)] = u;
+          out.cursor[static_cast<std::size_t>(out.count)] = cursors_[static_cast<std::size_t>(u)];
+          first_state[static_cast<std::size_t>(out.count)] = 0;
+          ++out.count;
         }
-        Cursor& c = it->cursor;
+        const auto li = static_cast<std::size_t>(local_of[static_cast<std::size_t>(u)]);
+        Cursor& c = out.cursor[li];
+        std::vector<model::Step>* steps = rec ? &steps_[static_cast<std::size_t>(u)] : nullptr;
         const int station =
-            again ? info.slot_station[static_cast<std::size_t>(chain.slot)] : chain.stations[i];
-        if (station >= 0 && !recharge(u, c, station, it->steps, dist)) return std::nan("");
+            again ? info.slot_station[static_cast<std::size_t>(slot)] : member.station;
+        if (station >= 0) {
+          if (first_state[li] == 0) first_state[li] = 2;
+          if (!recharge(u, c, station, steps, dist)) return std::nan("");
+        }
         if (info.tool >= 0 && c.tool != info.tool) {
-          if (c.tool >= 0 && !tool_step(u, c, c.tool, false, it->steps, dist)) return std::nan("");
-          if (!tool_step(u, c, info.tool, true, it->steps, dist)) return std::nan("");
+          if (first_state[li] == 0) first_state[li] = 2;
+          if (c.tool >= 0 && !tool_step(u, c, c.tool, false, steps, dist)) return std::nan("");
+          if (!tool_step(u, c, info.tool, true, steps, dist)) return std::nan("");
+        }
+        if (first_state[li] == 0) {
+          first_state[li] = (current_task_[static_cast<std::size_t>(u)] == t &&
+                             uavs_[u].state->current_slot == slot)
+                                ? 1
+                                : 2;
         }
         const double start = x + off;
         double charge = 0.0;
@@ -427,11 +544,11 @@ bool Search::simulate(int t, const std::vector<Chain>& chains, Child& out) const
         need = std::max(need, arrival - off);
         const double rest = task.duration - off;
         double length = rest;
-        const bool last = i + 1 == chain.members.size();
+        const bool last = i + 1 == chain.count;
         if (!last) {
           double spare = charge - uav.battery.reserve;
-          if (!chain.strand[i]) {
-            const int back = info.slot_station[static_cast<std::size_t>(chain.slot)];
+          if (!member.strand) {
+            const int back = info.slot_station[static_cast<std::size_t>(slot)];
             if (back < 0) return std::nan("");
             spare -=
                 battery_.travel_energy(uav, tt(u, vp, stations_[static_cast<std::size_t>(back)]));
@@ -445,23 +562,28 @@ bool Search::simulate(int t, const std::vector<Chain>& chains, Child& out) const
         }
         const double end_charge = charge - battery_.work_energy(uav, length);
         if (end_charge < uav.battery.reserve - kEps) return std::nan("");
-        model::Step step;
-        step.kind = model::StepKind::execute;
-        step.task = task.id;
-        step.slot = chain.slot;
-        step.offset = off;
-        step.length = length;
-        step.start = start;
-        step.end = step.start + length;
-        it->steps.push_back(step);
-        type_cost += check::fragment_type_cost(problem_, uav, task, length);
-        block_end = std::max(block_end, step.end);
+        if (steps) {
+          model::Step step;
+          step.kind = model::StepKind::execute;
+          step.task = task.id;
+          step.slot = slot;
+          step.offset = off;
+          step.length = length;
+          step.start = start;
+          step.end = step.start + length;
+          steps->push_back(std::move(step));
+        }
+        if (task.duration > 0.0) {
+          type_cost += type_cost_[static_cast<std::size_t>(u)][static_cast<std::size_t>(t)] *
+                       std::min(1.0, length / task.duration);
+        }
+        block_end = std::max(block_end, start + length);
         c.pos = vp;
-        c.time = step.end;
+        c.time = start + length;
         c.charge = end_charge;
         c.landed = false;
         c.used = true;
-        if (!last && chain.strand[i]) c.exhausted = true;
+        if (!last && member.strand) c.exhausted = true;
         if (task.kind == model::TaskKind::deliver && info.tool >= 0 &&
             off + length >= task.duration - check::kTolerance && c.tool == info.tool) {
           c.tool = -1;
@@ -476,7 +598,7 @@ bool Search::simulate(int t, const std::vector<Chain>& chains, Child& out) const
   double x = task.arrival_time - info.done;
   bool converged = false;
   for (int iter = 0; iter < 400; ++iter) {
-    const double need = run(x);
+    const double need = run(x, false);
     if (std::isnan(need)) return false;
     if (need <= x + 1e-9) {
       converged = true;
@@ -485,6 +607,7 @@ bool Search::simulate(int t, const std::vector<Chain>& chains, Child& out) const
     x = need;
   }
   if (!converged || shape_bad) return false;
+  if (record) run(x, true);
 
   // Cost increments, mirroring check::evaluate term by term.
   const double completion = block_end;
@@ -494,147 +617,150 @@ bool Search::simulate(int t, const std::vector<Chain>& chains, Child& out) const
   if (task.deadline)
     cost += weights_.deadline_excess * task.priority * std::max(0.0, completion - *task.deadline);
   if (!task.hard_crew) {
-    const int unfilled = std::max(0, task.crew_size - static_cast<int>(chains.size()));
+    const int unfilled = std::max(0, task.crew_size - count);
     cost += weights_.crew_shortfall * task.priority * unfilled * info.remaining;
   }
-  out.task = t;
-  out.left_out = false;
   out.mask = 0;
-  out.steps.clear();
-  out.cursors.clear();
-  for (auto& l : locals) {
-    const model::UavState& state = *uavs_[l.uav].state;
-    if (!cursors_[static_cast<std::size_t>(l.uav)].used && state.current_task &&
-        !problem_.state.finished(*state.current_task)) {
-      const model::Step& first = l.steps.front();
-      const bool continued = first.kind == model::StepKind::execute &&
-                             first.task == *state.current_task && first.slot == state.current_slot;
-      const model::Task* current = problem_.find_task(*state.current_task);
-      if (current && !continued) cost += weights_.interruption * current->priority;
-    }
-    out.mask |= 1u << l.uav;
-    out.cursors.emplace_back(l.uav, l.cursor);
-    out.steps.emplace_back(l.uav, std::move(l.steps));
+  for (int i = 0; i < out.count; ++i) {
+    const int u = out.uav[static_cast<std::size_t>(i)];
+    if (!cursors_[static_cast<std::size_t>(u)].used && interruption_[static_cast<std::size_t>(u)] &&
+        first_state[static_cast<std::size_t>(i)] != 1)
+      cost += *interruption_[static_cast<std::size_t>(u)];
+    out.mask |= 1u << u;
   }
   out.cost = cost;
   out.end = block_end;
   return true;
 }
 
-void Search::enumerate_chain(int t, int slot, std::vector<int>& members, std::vector<int>& stations,
-                             std::vector<bool>& strand, std::uint32_t blocked,
-                             std::vector<Chain>& out) const {
+void Search::enumerate_chain_rec(int t, std::array<Member, 16>& chain, int size, int cap,
+                                 Level& level) const {
   const TaskInfo& info = tasks_[static_cast<std::size_t>(t)];
-  const int cap =
-      info.task->split == model::SplitPolicy::relay ? std::max(1, exact_.max_relay_fragments) : 1;
-  if (static_cast<int>(members.size()) >= cap) return;
+  if (size >= cap) return;
   for (int u : info.capable) {
-    if (blocked & (1u << u)) continue;
     const Cursor& c = cursors_[static_cast<std::size_t>(u)];
     if (c.exhausted) continue;
-    if (!members.empty() && members.back() == u) continue;
-    const auto seen = std::find(members.begin(), members.end(), u);
-    const bool again = seen != members.end();
-    if (again) {
-      bool stranded = false;
-      for (std::size_t i = 0; i < members.size(); ++i)
-        stranded = stranded || (members[i] == u && strand[i]);
-      if (stranded) continue;
+    if (size > 0 && chain[static_cast<std::size_t>(size - 1)].uav == u) continue;
+    bool again = false;
+    bool stranded = false;
+    for (int i = 0; i < size; ++i) {
+      if (chain[static_cast<std::size_t>(i)].uav == u) {
+        again = true;
+        stranded = stranded || chain[static_cast<std::size_t>(i)].strand;
+      }
     }
-    std::vector<int> options;
+    if (stranded) continue;
+    std::array<int, 34> options{};
+    int n_options = 0;
     if (again) {
-      options.push_back(-2);  // forced recharge at the station nearest the viewpoint
+      options[static_cast<std::size_t>(n_options++)] = -2;  // forced recharge, nearest station
     } else {
-      if (!c.emergency) options.push_back(-1);
+      if (!c.emergency) options[static_cast<std::size_t>(n_options++)] = -1;
       const bool full = c.charge >= uavs_[u].uav->battery.capacity - check::kTolerance;
       if (!full || exact_.recharge_when_full || c.emergency) {
-        for (std::size_t s = 0; s < stations_.size(); ++s) options.push_back(static_cast<int>(s));
+        for (std::size_t s = 0; s < stations_.size() && n_options < 34; ++s)
+          options[static_cast<std::size_t>(n_options++)] = static_cast<int>(s);
       }
     }
-    for (int st : options) {
+    for (int o = 0; o < n_options; ++o) {
       // The previous member's cut: "return" always; "strand" when it never reappears.
-      const int kinds = members.empty() ? 1 : 2;
+      const int kinds = size == 0 ? 1 : 2;
       for (int kind = 0; kind < kinds; ++kind) {
-        if (!members.empty()) strand.back() = kind == 1;
-        members.push_back(u);
-        stations.push_back(st);
-        strand.push_back(false);
+        if (size > 0) chain[static_cast<std::size_t>(size - 1)].strand = kind == 1;
+        // A stranded member never reappears (u is the only candidate to violate it now).
         bool ok = true;
-        for (std::size_t i = 0; i + 1 < members.size() && ok; ++i) {
-          if (!strand[i]) continue;
-          for (std::size_t j = i + 1; j < members.size(); ++j) ok = ok && members[j] != members[i];
-        }
+        for (int i = 0; i < size && ok; ++i)
+          ok = !(chain[static_cast<std::size_t>(i)].strand &&
+                 chain[static_cast<std::size_t>(i)].uav == u);
         if (ok) {
-          out.push_back({slot, members, stations, strand});
-          enumerate_chain(t, slot, members, stations, strand, blocked, out);
+          chain[static_cast<std::size_t>(size)] = {u, options[static_cast<std::size_t>(o)], false};
+          ChainRef ref;
+          ref.first = static_cast<std::uint32_t>(level.members.size());
+          ref.count = static_cast<std::uint32_t>(size + 1);
+          for (int i = 0; i <= size; ++i) {
+            level.members.push_back(chain[static_cast<std::size_t>(i)]);
+            ref.mask |= 1u << chain[static_cast<std::size_t>(i)].uav;
+          }
+          level.chains.push_back(ref);
+          enumerate_chain_rec(t, chain, size + 1, cap, level);
         }
-        members.pop_back();
-        stations.pop_back();
-        strand.pop_back();
       }
-      if (!members.empty()) strand.back() = false;
+      if (size > 0) chain[static_cast<std::size_t>(size - 1)].strand = false;
     }
   }
 }
 
-void Search::enumerate_blocks(int t, std::vector<Child>& out) const {
+void Search::enumerate_chains(int t, Level& level) const {
+  const TaskInfo& info = tasks_[static_cast<std::size_t>(t)];
+  const int cap = info.task->split == model::SplitPolicy::relay
+                      ? std::clamp(exact_.max_relay_fragments, 1, 16)
+                      : 1;
+  std::array<Member, 16> chain{};
+  enumerate_chain_rec(t, chain, 0, cap, level);
+}
+
+void Search::enumerate_blocks(int t, std::uint32_t chain_begin, std::uint32_t chain_end,
+                              Level& level) {
   const TaskInfo& info = tasks_[static_cast<std::size_t>(t)];
   const int crew = info.task->crew_size;
-  std::vector<std::uint32_t> slot_sets;
-  if (info.task->hard_crew) {
-    slot_sets.push_back((1u << crew) - 1);
-  } else {
-    for (std::uint32_t m = 1; m < (1u << crew); ++m) slot_sets.push_back(m);
-  }
-  std::vector<Chain> chosen;
-  // Assign chains slot by slot; a UAV serves one slot per task.
-  auto assign = [&](auto& self, std::uint32_t slots, int next, std::uint32_t used) -> void {
+  const bool must_share = last_task_ > t;  // partial-order reduction
+  std::array<Pick, 32> picks{};
+  auto assign = [&](auto& self, std::uint32_t slots, int next, int count,
+                    std::uint32_t used) -> void {
     while (next < crew && !(slots & (1u << next))) ++next;
     if (next >= crew) {
-      std::uint32_t mask = 0;
-      for (const auto& ch : chosen) {
-        for (int u : ch.members) mask |= 1u << u;
-      }
+      if (must_share && (used & last_mask_) == 0) return;
       // Symmetry: among interchangeable UAVs, use the earlier one first.
       for (std::size_t u = 0; u < uavs_.size(); ++u) {
         const int twin = uavs_[u].twin;
         if (twin < 0) continue;
-        const bool u_used = cursors_[u].used || (mask & (1u << u));
+        const bool u_used = cursors_[u].used || (used & (1u << u));
         const bool twin_used =
-            cursors_[static_cast<std::size_t>(twin)].used || (mask & (1u << twin));
+            cursors_[static_cast<std::size_t>(twin)].used || (used & (1u << twin));
         if (u_used && !twin_used) return;
       }
+      ++stats_.blocks_simulated;
+      if (!simulate(t, picks.data(), count, level, sim_, false)) return;
       Child child;
-      if (simulate(t, chosen, child)) out.push_back(std::move(child));
+      child.task = t;
+      child.left_out = false;
+      child.mask = sim_.mask;
+      child.cost = sim_.cost;
+      child.end = sim_.end;
+      child.pick_first = static_cast<std::uint32_t>(level.picks.size());
+      child.pick_count = static_cast<std::uint32_t>(count);
+      level.picks.insert(level.picks.end(), picks.begin(), picks.begin() + count);
+      child.cursor_first = static_cast<std::uint32_t>(level.cursors.size());
+      child.cursor_count = static_cast<std::uint32_t>(sim_.count);
+      for (int i = 0; i < sim_.count; ++i)
+        level.cursors.emplace_back(sim_.uav[static_cast<std::size_t>(i)],
+                                   sim_.cursor[static_cast<std::size_t>(i)]);
+      level.children.push_back(child);
       return;
     }
-    std::vector<Chain> chains;
-    std::vector<int> members;
-    std::vector<int> stations;
-    std::vector<bool> strand;
-    enumerate_chain(t, next, members, stations, strand, used, chains);
-    for (auto& ch : chains) {
-      std::uint32_t add = 0;
-      for (int u : ch.members) add |= 1u << u;
-      chosen.push_back(std::move(ch));
-      self(self, slots, next + 1, used | add);
-      chosen.pop_back();
+    for (std::uint32_t ch = chain_begin; ch < chain_end; ++ch) {
+      const std::uint32_t mask = level.chains[ch].mask;
+      if (used & mask) continue;
+      picks[static_cast<std::size_t>(count)] = {next, ch};
+      self(self, slots, next + 1, count + 1, used | mask);
     }
   };
-  for (std::uint32_t slots : slot_sets) assign(assign, slots, 0, 0);
+  if (crew <= 0 || crew > 31) return;
+  if (info.task->hard_crew) {
+    assign(assign, (1u << crew) - 1, 0, 0, 0u);
+  } else {
+    for (std::uint32_t m = 1; m < (1u << crew); ++m) assign(assign, m, 0, 0, 0u);
+  }
 }
 
-void Search::apply(const Child& c, std::vector<Cursor>& saved) {
+void Search::apply(const Child& c, const Level& level, std::vector<Cursor>& saved) {
   saved.clear();
   decided_ |= std::uint64_t{1} << c.task;
   if (c.left_out) {
     left_out_.push_back(c.task);
   } else {
-    for (const auto& [u, steps] : c.steps) {
-      auto& list = steps_[static_cast<std::size_t>(u)];
-      list.insert(list.end(), steps.begin(), steps.end());
-    }
-    for (const auto& [u, cur] : c.cursors) {
+    for (std::uint32_t i = 0; i < c.cursor_count; ++i) {
+      const auto& [u, cur] = level.cursors[c.cursor_first + i];
       saved.push_back(cursors_[static_cast<std::size_t>(u)]);
       cursors_[static_cast<std::size_t>(u)] = cur;
     }
@@ -643,60 +769,115 @@ void Search::apply(const Child& c, std::vector<Cursor>& saved) {
   end_ = std::max(end_, c.end);
 }
 
-void Search::undo(const Child& c, const std::vector<Cursor>& saved) {
+void Search::undo(const Child& c, const Level& level, const std::vector<Cursor>& saved) {
   decided_ &= ~(std::uint64_t{1} << c.task);
   if (c.left_out) {
     left_out_.pop_back();
   } else {
-    for (const auto& [u, steps] : c.steps) {
-      auto& list = steps_[static_cast<std::size_t>(u)];
-      list.resize(list.size() - steps.size());
-    }
-    for (std::size_t i = 0; i < c.cursors.size(); ++i) {
-      cursors_[static_cast<std::size_t>(c.cursors[i].first)] = saved[i];
+    for (std::uint32_t i = 0; i < c.cursor_count; ++i) {
+      cursors_[static_cast<std::size_t>(level.cursors[c.cursor_first + i].first)] = saved[i];
     }
   }
   cost_ -= c.cost;
 }
 
-double Search::bound() const {
+double Search::earliest_arrival(int u, const TaskInfo& info, int slot) const {
+  // The first member of a slot's chain reaches the viewpoint exactly as simulate() moves it:
+  // optional recharge, tool drop / pick, then the flight; none of this depends on the origin.
+  const Cursor& c0 = cursors_[static_cast<std::size_t>(u)];
+  if (c0.exhausted) return kInf;
+  const model::Uav& uav = *uavs_[u].uav;
+  const Vec3& vp = info.slots[static_cast<std::size_t>(slot)];
+  double best = kInf;
+  const bool full = c0.charge >= uav.battery.capacity - check::kTolerance;
+  const bool stations = !full || exact_.recharge_when_full || c0.emergency;
+  const int n = stations ? static_cast<int>(stations_.size()) : 0;
+  for (int s = c0.emergency ? 0 : -1; s < n; ++s) {
+    Cursor c = c0;
+    double dist = 0.0;
+    if (s >= 0 && !recharge(u, c, s, nullptr, dist)) continue;
+    if (info.tool >= 0 && c.tool != info.tool) {
+      if (c.tool >= 0 && !tool_step(u, c, c.tool, false, nullptr, dist)) continue;
+      if (!tool_step(u, c, info.tool, true, nullptr, dist)) continue;
+    }
+    const double travel = tt(u, c.pos, vp);
+    if (c.charge - battery_.travel_energy(uav, travel) < uav.battery.reserve - kEps) continue;
+    best = std::min(best, c.time + travel);
+  }
+  return best;
+}
+
+double Search::bound() {
   const double ms_now = end_;
+  const double base = cost_ + weights_.makespan * (ms_now - t0_);
   double sum = 0.0;
   double best_m = 0.0;
   double work = 0.0;
-  bool avg_ok = true;
+  double wc_single = 0.0;  // Σ over must-do tasks of their weighted-completion lower bounds
+  jobs_.clear();
+  std::array<double, 32> arrive_u{};
   for (std::size_t t = 0; t < tasks_.size(); ++t) {
     if (decided_ & (std::uint64_t{1} << t)) continue;
     const TaskInfo& info = tasks_[t];
     const model::Task& task = *info.task;
     const double a = weights_.unassigned * task.priority;
-    double earliest_hard = -kInf;
-    double earliest_soft = kInf;
+    // A task whose omission alone reaches the incumbent is done in every improving completion.
+    const bool must = base + a >= best_;
+    const bool hard = task.hard_crew;
+    const std::size_t nslots = info.slots.size();
+    double earliest = hard ? -kInf : kInf;
     double travel_hard = 0.0;
     double travel_soft = kInf;
-    for (std::size_t k = 0; k < info.slots.size(); ++k) {
+    // arrival[k][i]: earliest arrival of capable UAV i at slot k as a chain's first member.
+    std::array<std::array<double, 8>, 8> arrival{};
+    const std::size_t ncap = info.capable.size();
+    const bool assign = hard && nslots > 1 && nslots <= 4 && ncap <= 8;
+    for (std::size_t k = 0; k < nslots; ++k) {
       double arrive = kInf;
       double dist = info.slot_min_dist[k];
-      for (int u : info.capable) {
+      for (std::size_t i = 0; i < ncap; ++i) {
+        const int u = info.capable[i];
         const Cursor& c = cursors_[static_cast<std::size_t>(u)];
-        if (c.exhausted) continue;
-        arrive = std::min(arrive, c.time + tt(u, c.pos, info.slots[k]));
-        dist = std::min(dist, model::distance(c.pos, info.slots[k]));
+        if (c.exhausted) {
+          arrive_u[i] = kInf;
+        } else {
+          arrive_u[i] = earliest_arrival(u, info, static_cast<int>(k));
+          dist = std::min(dist, model::distance(c.pos, info.slots[k]));
+        }
+        arrive = std::min(arrive, arrive_u[i]);
+        if (assign) arrival[k][i] = arrive_u[i];
       }
-      earliest_hard = std::max(earliest_hard, arrive);
-      earliest_soft = std::min(earliest_soft, arrive);
+      earliest = hard ? std::max(earliest, arrive) : std::min(earliest, arrive);
       travel_hard += dist;
       travel_soft = std::min(travel_soft, dist);
     }
-    const bool hard = task.hard_crew;
-    const double earliest = hard ? earliest_hard : earliest_soft;
+    if (assign && std::isfinite(earliest)) {
+      // Hard crew: distinct first members; the start waits for the slowest of them (bottleneck
+      // assignment, by enumeration: at most 4 slots × 8 UAVs).
+      double best_assign = kInf;
+      auto rec = [&](auto& self, std::size_t k, std::uint32_t used, double worst) -> void {
+        if (worst >= best_assign) return;
+        if (k == nslots) {
+          best_assign = worst;
+          return;
+        }
+        for (std::size_t i = 0; i < ncap; ++i) {
+          if (used & (1u << i)) continue;
+          self(self, k + 1, used | (1u << i), std::max(worst, arrival[k][i]));
+        }
+      };
+      rec(rec, 0, 0u, -kInf);
+      earliest = best_assign;
+    }
     const double fill = hard ? task.crew_size : 1.0;
     double b = kInf;
     double m = 0.0;
+    double wc = 0.0;
     if (std::isfinite(earliest)) {
       const double completion = std::max(task.arrival_time, earliest) + info.remaining;
-      b = weights_.weighted_completion * task.priority *
-              std::max(0.0, completion - task.arrival_time) +
+      wc = weights_.weighted_completion * task.priority *
+           std::max(0.0, completion - task.arrival_time);
+      b = wc +
           weights_.type_cost * fill * info.min_type_cost *
               std::min(1.0, info.remaining / task.duration) +
           weights_.travel_distance * (hard ? travel_hard : travel_soft);
@@ -704,30 +885,71 @@ double Search::bound() const {
         b += weights_.deadline_excess * task.priority * std::max(0.0, completion - *task.deadline);
       m = weights_.makespan * std::max(0.0, completion - ms_now);
     }
-    sum += std::min(a, b);
-    best_m = std::max(best_m, std::min(m, std::max(0.0, a - b)));
-    work += fill * info.remaining;
-    if (!(a - b >= weights_.makespan * fill * info.remaining)) avg_ok = false;
-  }
-  // Averaging bound: the k UAVs that do the remaining work end, on average, after their ready
-  // times plus the work; the last of them ends no earlier.
-  double avg_term = 0.0;
-  if (avg_ok && work > 0.0) {
-    std::vector<double> ready;
-    for (std::size_t u = 0; u < uavs_.size(); ++u) {
-      if (uavs_[u].usable && !cursors_[u].exhausted)
-        ready.push_back(std::max(cursors_[u].time, t0_));
+    if (must) {
+      if (!std::isfinite(b)) return kInf;  // must be done and cannot be
+      sum += b;
+      best_m = std::max(best_m, m);
+      work += fill * info.remaining;
+      wc_single += wc;
+      const double w = weights_.weighted_completion * task.priority / fill;
+      for (int k = 0; k < static_cast<int>(fill); ++k) {
+        jobs_.push_back({info.remaining > 0.0 ? w / info.remaining : kInf, info.remaining, w,
+                         task.arrival_time});
+      }
+    } else {
+      sum += std::min(a, b);
+      best_m = std::max(best_m, std::min(m, std::max(0.0, a - b)));
+      // Tasks that may be left out enter the averaging bound only when leaving them out cannot
+      // pay for the makespan their work adds.
+      if (a - b >= weights_.makespan * fill * info.remaining) work += fill * info.remaining;
     }
-    std::sort(ready.begin(), ready.end());
+  }
+  // Capacity of the fleet: G(W) = earliest instant by which the UAVs, each from its ready time,
+  // can have done W seconds of work (a concave, increasing function of W).
+  ready_.clear();
+  for (std::size_t u = 0; u < uavs_.size(); ++u) {
+    if (uavs_[u].usable && !cursors_[u].exhausted)
+      ready_.push_back(std::max(cursors_[u].time, t0_));
+  }
+  std::sort(ready_.begin(), ready_.end());
+  auto capacity_inverse = [this](double w) {
     double prefix = 0.0;
     double best = kInf;
-    for (std::size_t k = 0; k < ready.size(); ++k) {
-      prefix += ready[k];
-      best = std::min(best, (prefix + work) / static_cast<double>(k + 1));
+    for (std::size_t k = 0; k < ready_.size(); ++k) {
+      prefix += ready_[k];
+      best = std::min(best, (prefix + w) / static_cast<double>(k + 1));
     }
-    if (std::isfinite(best)) avg_term = weights_.makespan * std::max(0.0, best - ms_now);
+    return best;
+  };
+  // Averaging bound: the last of the UAVs doing the remaining work ends no earlier than G(work).
+  double avg_term = 0.0;
+  if (work > 0.0) {
+    const double g = capacity_inverse(work);
+    if (std::isfinite(g)) avg_term = weights_.makespan * std::max(0.0, g - ms_now);
   }
-  return cost_ + weights_.makespan * (ms_now - t0_) + sum + std::max(best_m, avg_term);
+  // Weighted completion of the must-do tasks, as slot jobs (weight shared by the slots of a hard
+  // crew): ordering them by completion, job j completes no earlier than G(work of the jobs
+  // completed by then) ≥ the chord of G over [0, total]; Smith's rule minimises the linearised sum.
+  double wc_extra = 0.0;
+  if (!jobs_.empty() && !ready_.empty()) {
+    double total = 0.0;
+    for (const Job& j : jobs_) total += j.p;
+    const double g0 = ready_.front();
+    const double g1 = capacity_inverse(total);
+    if (total > 0.0 && std::isfinite(g1)) {
+      const double slope = (g1 - g0) / total;
+      std::sort(jobs_.begin(), jobs_.end(),
+                [](const Job& x, const Job& y) { return x.ratio > y.ratio; });
+      double cumulative = 0.0;
+      double wspt = 0.0;
+      for (const Job& j : jobs_) {
+        cumulative += j.p;
+        wspt += j.w * (g0 + slope * cumulative - j.arr);
+      }
+      wc_extra = std::max(0.0, wspt - wc_single);
+    }
+  }
+  return base + sum + wc_extra + std::max(best_m, avg_term);
 }
 
 double Search::cut_threshold() const {
@@ -736,27 +958,33 @@ double Search::cut_threshold() const {
   return best_ - std::max(1e-9 * scale, options_.gap * std::abs(best_));
 }
 
-std::string Search::state_key() const {
-  std::string key;
-  auto put = [&key](const void* p, std::size_t n) { key.append(static_cast<const char*>(p), n); };
-  put(&decided_, sizeof decided_);
-  put(&last_task_, sizeof last_task_);
-  put(&last_mask_, sizeof last_mask_);
+std::pair<std::uint64_t, std::uint64_t> Search::state_key() const {
+  // Two independent 64-bit hashes of the exact state: the first indexes the table, the second
+  // confirms the match (a false match needs both to collide).
+  std::uint64_t h = 0x243f6a8885a308d3ULL;
+  std::uint64_t g = 0x13198a2e03707344ULL;
+  auto put = [&](std::uint64_t v) {
+    h = mix(h, v);
+    g = mix(g ^ 0x5bd1e995ULL, v);
+  };
+  put(decided_);
+  put(static_cast<std::uint64_t>(static_cast<std::int64_t>(last_task_)));
+  put(last_mask_);
   for (const auto& c : cursors_) {
-    put(c.pos.data(), 3 * sizeof(double));
-    put(&c.time, sizeof c.time);
-    put(&c.charge, sizeof c.charge);
-    put(&c.tool, sizeof c.tool);
-    const char flags =
-        static_cast<char>(c.landed | c.used << 1 | c.exhausted << 2 | c.emergency << 3);
-    put(&flags, 1);
+    put(std::bit_cast<std::uint64_t>(c.pos.x()));
+    put(std::bit_cast<std::uint64_t>(c.pos.y()));
+    put(std::bit_cast<std::uint64_t>(c.pos.z()));
+    put(std::bit_cast<std::uint64_t>(c.time));
+    put(std::bit_cast<std::uint64_t>(c.charge));
+    put(static_cast<std::uint64_t>(static_cast<std::int64_t>(c.tool)) << 8 |
+        static_cast<std::uint64_t>(c.landed | c.used << 1 | c.exhausted << 2 | c.emergency << 3));
   }
-  return key;
+  return {h, g};
 }
 
 bool Search::out_of_limits() {
   if (options_.node_limit > 0 && nodes_ >= options_.node_limit) return true;
-  if (options_.clock && options_.time_limit_seconds > 0.0 &&
+  if (options_.clock && options_.time_limit_seconds > 0.0 && (nodes_ & 15) == 0 &&
       elapsed() >= options_.time_limit_seconds)
     return true;
   return false;
@@ -764,8 +992,9 @@ bool Search::out_of_limits() {
 
 double Search::open_bound() const {
   double lb = std::min(best_, gap_bound_);
-  for (const auto& [children, index] : stack_) {
-    if (index < children->size()) lb = std::min(lb, (*children)[index].bound);
+  for (std::size_t d = 0; d < active_; ++d) {
+    const Level& level = levels_[d];
+    if (level.index < level.children.size()) lb = std::min(lb, level.children[level.index].bound);
   }
   return lb;
 }
@@ -780,8 +1009,31 @@ void Search::report_progress() {
   options_.progress(p);
 }
 
-void Search::leaf() {
+void Search::leaf(std::size_t depth) {
   ++stats_.leaves;
+  const double mine = cost_ + weights_.makespan * (end_ - t0_);
+  const double tol = 1e-9 * std::max(1.0, std::abs(best_));
+  // The own cost never exceeds evaluate() (checked below whenever a leaf is evaluated), so a
+  // leaf whose own cost does not beat the incumbent cannot either.
+  if (!exact_.evaluate_every_leaf && mine >= best_ - tol) return;
+  // Rebuild the steps by replaying the blocks on the path (deterministic: same cursors, same
+  // floating-point operations as when the children were generated).
+  const std::vector<Cursor> keep = cursors_;
+  cursors_ = initial_cursors_;
+  for (auto& list : steps_) list.clear();
+  SimResult replay;
+  for (std::size_t d = 0; d < depth; ++d) {
+    const Level& level = levels_[d];
+    const Child& c = level.children[level.index];
+    if (c.left_out) continue;
+    simulate(c.task, level.picks.data() + c.pick_first, static_cast<int>(c.pick_count), level,
+             replay, true);
+    for (std::uint32_t i = 0; i < c.cursor_count; ++i) {
+      const auto& [u, cur] = level.cursors[c.cursor_first + i];
+      cursors_[static_cast<std::size_t>(u)] = cur;
+    }
+  }
+  cursors_ = keep;
   model::Plan plan;
   plan.version = options_.plan_version;
   plan.start_time = t0_;
@@ -799,10 +1051,10 @@ void Search::leaf() {
     }
     plan.unassignable.push_back(std::move(entry));
   }
+  ++stats_.leaves_evaluated;
   const double value = check::evaluate(problem_, plan, weights_, battery_).total;
-  const double mine = cost_ + weights_.makespan * (end_ - t0_);
   if (mine > value + 1e-6 * std::max(1.0, std::abs(value))) ++stats_.bound_violations;
-  if (value >= best_ - 1e-9 * std::max(1.0, std::abs(best_))) return;
+  if (value >= best_ - tol) return;
   if (!check::validate(problem_, plan, battery_).empty()) {
     ++stats_.invalid_leaves;
     return;
@@ -813,7 +1065,7 @@ void Search::leaf() {
   best_full_ = static_cast<int>(left_out_.size()) == forced_out_;
 }
 
-void Search::dfs() {
+void Search::dfs(std::size_t depth) {
   ++nodes_;
   if (out_of_limits()) {
     abort_ = true;
@@ -828,76 +1080,80 @@ void Search::dfs() {
     }
   }
   if (std::popcount(decided_) == static_cast<int>(tasks_.size())) {
-    leaf();
+    leaf(depth);
     return;
   }
-  std::vector<Child> children;
+  Level& level = levels_[depth];
+  level.clear();
   for (std::size_t t = 0; t < tasks_.size(); ++t) {
     if (decided_ & (std::uint64_t{1} << t)) continue;
-    const std::size_t before = children.size();
-    enumerate_blocks(static_cast<int>(t), children);
+    const auto chain_begin = static_cast<std::uint32_t>(level.chains.size());
+    enumerate_chains(static_cast<int>(t), level);
+    enumerate_blocks(static_cast<int>(t), chain_begin,
+                     static_cast<std::uint32_t>(level.chains.size()), level);
+    // Partial-order reduction: blocks on disjoint UAVs commute; keep only ascending task order
+    // (a left-out block shares no UAV).
+    if (last_task_ > static_cast<int>(t)) continue;
     Child out;
     out.task = static_cast<int>(t);
     out.left_out = true;
     out.cost = weights_.unassigned * tasks_[t].task->priority;
-    children.push_back(std::move(out));
-    // Partial-order reduction: blocks on disjoint UAVs commute; keep only ascending task order.
-    if (last_task_ > static_cast<int>(t)) {
-      children.erase(
-          std::remove_if(children.begin() + static_cast<std::ptrdiff_t>(before), children.end(),
-                         [this](const Child& c) { return (c.mask & last_mask_) == 0; }),
-          children.end());
-    }
+    level.children.push_back(out);
   }
-  std::vector<Cursor> saved;
   const double end_at_node = end_;
-  for (auto& c : children) {
-    apply(c, saved);
+  for (auto& c : level.children) {
+    apply(c, level, level.saved);
     c.bound = bound();
-    undo(c, saved);
+    undo(c, level, level.saved);
     end_ = end_at_node;
   }
-  std::stable_sort(children.begin(), children.end(),
+  std::stable_sort(level.children.begin(), level.children.end(),
                    [](const Child& a, const Child& b) { return a.bound < b.bound; });
-  stack_.emplace_back(&children, 0);
-  const double end_before = end_;
+  active_ = depth + 1;
   const int last_task_before = last_task_;
   const std::uint32_t last_mask_before = last_mask_;
-  for (std::size_t i = 0; i < children.size(); ++i) {
-    stack_.back().second = i;
-    const Child& c = children[i];
+  const std::size_t n = level.children.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    level.index = i;
+    const Child& c = level.children[i];
     if (abort_) {
       open_bound_ = std::min(open_bound_, c.bound);
       break;
     }
     const double threshold = cut_threshold();
     if (c.bound >= threshold) {
-      stats_.pruned_bound += children.size() - i;
+      stats_.pruned_bound += n - i;
       if (c.bound < best_ - 1e-9 * std::max(1.0, std::abs(best_)))
         gap_bound_ = std::min(gap_bound_, c.bound);
       if (left_out_.size() == static_cast<std::size_t>(forced_out_)) cover_pruned_ = true;
       break;
     }
-    apply(c, saved);
+    apply(c, level, level.saved);
     last_task_ = c.task;
     last_mask_ = c.mask;
     bool skip = false;
     if (exact_.transposition_table) {
-      const std::string key = state_key();
+      const auto [key, check] = state_key();
       const double ms = end_;
-      auto [it, inserted] = table_.try_emplace(key, cost_, ms);
-      if (!inserted) {
-        if (it->second.first <= cost_ + 1e-12 && it->second.second <= ms + 1e-12) {
-          skip = true;
-          ++stats_.pruned_table;
-        } else if (cost_ <= it->second.first && ms <= it->second.second) {
-          it->second = {cost_, ms};
-        }
+      auto it = table_.find(key);
+      if (it == table_.end()) {
+        if (table_.size() < kTableLimit) table_.emplace(key, Entry{check, cost_, ms});
+      } else if (it->second.check != check) {
+        it->second = {check, cost_, ms};  // a different state with the same index: replace
+      } else if (it->second.cost <= cost_ + 1e-12 && it->second.ms <= ms + 1e-12) {
+        skip = true;
+        ++stats_.pruned_table;
+      } else if (cost_ <= it->second.cost && ms <= it->second.ms) {
+        it->second.cost = cost_;
+        it->second.ms = ms;
       }
     }
-    if (!skip) dfs();
-    undo(c, saved);
-    end_ = end_before;
+    if (!skip) {
+      dfs(depth + 1);
+      active_ = depth + 1;
+    }
+    undo(c, level, level.saved);
+    end_ = end_at_node;
     last_task_ = last_task_before;
     last_mask_ = last_mask_before;
     if (abort_) {
@@ -905,7 +1161,8 @@ void Search::dfs() {
       break;
     }
   }
-  stack_.pop_back();
+  level.index = n;
+  active_ = depth;
 }
 
 PlanResult Search::run() {
@@ -917,12 +1174,9 @@ PlanResult Search::run() {
   // Tasks no UAV can do are decided once, before the search.
   for (std::size_t t = 0; t < tasks_.size(); ++t) {
     if (!tasks_[t].forced_out) continue;
-    Child c;
-    c.task = static_cast<int>(t);
-    c.left_out = true;
-    c.cost = weights_.unassigned * tasks_[t].task->priority;
-    std::vector<Cursor> saved;
-    apply(c, saved);
+    decided_ |= std::uint64_t{1} << t;
+    left_out_.push_back(static_cast<int>(t));
+    cost_ += weights_.unassigned * tasks_[t].task->priority;
     ++forced_out_;
   }
   if (exact_.incumbent) {
@@ -942,8 +1196,9 @@ PlanResult Search::run() {
       best_full_ = static_cast<int>(given.unassignable.size()) == forced_listed;
     }
   }
+  levels_.resize(tasks_.size() + 1);
   stats_.root_bound = bound();
-  dfs();
+  dfs(0);
 
   PlanResult result;
   if (!have_plan_) {

@@ -35,6 +35,7 @@ void expect_same_optimum(const model::Problem& problem, const std::string& label
   // (landed waits, late starts) and beat it, so compare the unseeded search.
   planner::ExactOptions space_only;
   space_only.seed_with_greedy = false;
+  space_only.evaluate_every_leaf = true;  // checks the own cost against evaluate() everywhere
   planner::ExactPlanner exact(space_only);
   const auto result = exact.plan(problem, {});
   const auto brute = testing::brute_force(problem);

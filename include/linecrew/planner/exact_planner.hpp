@@ -37,11 +37,16 @@ struct ExactOptions {
   bool recharge_when_full = false;
   /// Prune partial schedules that reach an identical state with a worse cost.
   bool transposition_table = true;
+  /// Evaluate every complete schedule with check::evaluate (tests: checks the solver's own cost
+  /// at every leaf). Off: a leaf is evaluated only when its own cost beats the incumbent.
+  bool evaluate_every_leaf = false;
 };
 
 /// Counters beyond PlannerStats, for tests and benchmarks.
 struct ExactStats {
-  std::uint64_t leaves = 0;            ///< complete schedules evaluated
+  std::uint64_t leaves = 0;            ///< complete schedules reached
+  std::uint64_t leaves_evaluated = 0;  ///< leaves rebuilt as plans and evaluated
+  std::uint64_t blocks_simulated = 0;  ///< candidate blocks simulated (children generated)
   std::uint64_t pruned_bound = 0;      ///< children cut by the lower bound
   std::uint64_t pruned_table = 0;      ///< children cut by the transposition table
   std::uint64_t invalid_leaves = 0;    ///< leaves the validator rejected (a solver bug if > 0)
