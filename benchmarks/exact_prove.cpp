@@ -1,5 +1,6 @@
 // Time for the exact planner to prove optimality on generated instances (2×4, 3×6, 4×8).
-// Usage: exact_prove [instances_per_size=20] [time_limit_s=60] [max_uavs=4]
+// Usage: exact_prove [instances_per_size=20] [time_limit_s=60] [max_uavs=4] [min_uavs=2]
+//                    [verbose=0]  (verbose: one line per instance on stderr)
 // Prints one table row per size: instances, proven, median / p90 / max seconds, median nodes.
 #include <algorithm>
 #include <chrono>
@@ -28,9 +29,11 @@ int main(int argc, char** argv) {
   const int count = argc > 1 ? std::atoi(argv[1]) : 20;
   const double limit = argc > 2 ? std::atof(argv[2]) : 60.0;
   const int max_uavs = argc > 3 ? std::atoi(argv[3]) : 4;
+  const int min_uavs = argc > 4 ? std::atoi(argv[4]) : 2;
+  const bool verbose = argc > 5 && std::atoi(argv[5]) != 0;
   std::printf("| size | instances | proven optimal | median s | p90 s | max s | median nodes |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
-  for (int uavs = 2; uavs <= max_uavs; ++uavs) {
+  for (int uavs = min_uavs; uavs <= max_uavs; ++uavs) {
     const int tasks = 2 * uavs;
     std::vector<double> seconds;
     std::vector<double> nodes;
@@ -51,6 +54,18 @@ int main(int argc, char** argv) {
       const bool done = result.stats.status == planner::PlanStatus::optimal ||
                         result.stats.status == planner::PlanStatus::infeasible;
       proven += done ? 1 : 0;
+      if (verbose) {
+        const auto& st = exact.last_stats();
+        std::fprintf(stderr,
+                     "%dx%d seed %d: %s %.3f s nodes %llu objective %.2f root bound %.2f "
+                     "blocks %llu leaves %llu/%llu table %llu\n",
+                     uavs, tasks, i + 1, done ? "proven" : "open", result.stats.elapsed_seconds,
+                     static_cast<unsigned long long>(result.stats.nodes), result.stats.objective,
+                     st.root_bound, static_cast<unsigned long long>(st.blocks_simulated),
+                     static_cast<unsigned long long>(st.leaves_evaluated),
+                     static_cast<unsigned long long>(st.leaves),
+                     static_cast<unsigned long long>(st.pruned_table));
+      }
       seconds.push_back(result.stats.elapsed_seconds);
       nodes.push_back(static_cast<double>(result.stats.nodes));
     }

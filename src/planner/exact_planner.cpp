@@ -266,6 +266,10 @@ class Search {
   std::vector<Level> levels_;
   std::size_t active_ = 0;  ///< levels on the current path
   SimResult sim_;
+  struct Group {
+    std::uint32_t mask, begin, end;
+  };
+  std::vector<Group> groups_;
   static constexpr std::size_t kTableLimit = std::size_t{1} << 22;
   struct Entry {
     std::uint64_t check = 0;
@@ -704,6 +708,16 @@ void Search::enumerate_blocks(int t, std::uint32_t chain_begin, std::uint32_t ch
   const TaskInfo& info = tasks_[static_cast<std::size_t>(t)];
   const int crew = info.task->crew_size;
   const bool must_share = last_task_ > t;  // partial-order reduction
+  // Chains grouped by their UAV set, so each slot only visits groups disjoint from the UAVs
+  // already chosen (the order of chains within a group is kept).
+  std::stable_sort(level.chains.begin() + chain_begin, level.chains.begin() + chain_end,
+                   [](const ChainRef& a, const ChainRef& b) { return a.mask < b.mask; });
+  groups_.clear();
+  for (std::uint32_t ch = chain_begin; ch < chain_end; ++ch) {
+    if (groups_.empty() || groups_.back().mask != level.chains[ch].mask)
+      groups_.push_back({level.chains[ch].mask, ch, ch});
+    groups_.back().end = ch + 1;
+  }
   std::array<Pick, 32> picks{};
   auto assign = [&](auto& self, std::uint32_t slots, int next, int count,
                     std::uint32_t used) -> void {
@@ -738,11 +752,12 @@ void Search::enumerate_blocks(int t, std::uint32_t chain_begin, std::uint32_t ch
       level.children.push_back(child);
       return;
     }
-    for (std::uint32_t ch = chain_begin; ch < chain_end; ++ch) {
-      const std::uint32_t mask = level.chains[ch].mask;
-      if (used & mask) continue;
-      picks[static_cast<std::size_t>(count)] = {next, ch};
-      self(self, slots, next + 1, count + 1, used | mask);
+    for (const Group& group : groups_) {
+      if (used & group.mask) continue;
+      for (std::uint32_t ch = group.begin; ch < group.end; ++ch) {
+        picks[static_cast<std::size_t>(count)] = {next, ch};
+        self(self, slots, next + 1, count + 1, used | group.mask);
+      }
     }
   };
   if (crew <= 0 || crew > 31) return;
