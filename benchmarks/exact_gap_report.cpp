@@ -1,6 +1,6 @@
 // The greedy planner's gap to the exact optimum: mean and 90th percentile over generated
 // instances per size. Prints "greedy unavailable" when no greedy planner is registered.
-// Usage: exact_gap_report [instances_per_size=100] [time_limit_s=10]
+// Usage: exact_gap_report [instances_per_size=100] [time_limit_s=10] [instances_4x8=same]
 // Only instances the exact planner proves (optimal / infeasible) enter the statistics.
 #include <algorithm>
 #include <chrono>
@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   using namespace linecrew;
   const int count = argc > 1 ? std::atoi(argv[1]) : 100;
   const double limit = argc > 2 ? std::atof(argv[2]) : 10.0;
+  const int count_4x8 = argc > 3 ? std::atoi(argv[3]) : count;
   auto greedy = planner::make_planner("greedy");
   if (!greedy) {
     std::printf("greedy unavailable\n");
@@ -28,7 +29,8 @@ int main(int argc, char** argv) {
   for (auto [uavs, tasks] : {std::pair{2, 4}, std::pair{3, 6}, std::pair{4, 8}}) {
     std::vector<double> gaps;
     int invalid = 0;
-    for (int i = 0; i < count; ++i) {
+    const int n = uavs == 4 ? count_4x8 : count;
+    for (int i = 0; i < n; ++i) {
       const auto problem = model::make_problem(planner::generate_scenario(
           {.uavs = uavs, .tasks = tasks, .seed = static_cast<std::uint64_t>(i + 1)}));
       planner::PlannerOptions options;
@@ -62,7 +64,7 @@ int main(int argc, char** argv) {
             ? 0.0
             : gaps[static_cast<std::size_t>(0.9 * static_cast<double>(gaps.size() - 1) + 0.5)];
     std::printf("| %dx%d | %zu / %d | %.2f%% | %.2f%% | %.2f%% | %d |\n", uavs, tasks, gaps.size(),
-                count, 100 * mean, 100 * p90, gaps.empty() ? 0.0 : 100 * gaps.back(), invalid);
+                n, 100 * mean, 100 * p90, gaps.empty() ? 0.0 : 100 * gaps.back(), invalid);
     std::fflush(stdout);
   }
   return 0;

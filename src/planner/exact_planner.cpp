@@ -270,6 +270,11 @@ class Search {
     std::uint32_t mask, begin, end;
   };
   std::vector<Group> groups_;
+  bool constant_rate_ = false;
+  struct EnergyLimits {
+    bool valid = false;
+    double min_work_rate = kInf, max_capacity = 0.0, min_fixed = kInf, max_rate = 0.0;
+  } energy_;
   static constexpr std::size_t kTableLimit = std::size_t{1} << 22;
   struct Entry {
     std::uint64_t check = 0;
@@ -409,6 +414,18 @@ void Search::setup() {
     }
   }
   initial_cursors_ = cursors_;
+  constant_rate_ = dynamic_cast<const battery::ConstantRateBattery*>(&battery_) != nullptr;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!uavs_[i].usable) continue;
+    const auto& b = uavs_[i].uav->battery;
+    energy_.min_work_rate = std::min(energy_.min_work_rate, b.work_rate);
+    energy_.max_capacity = std::max(energy_.max_capacity, b.capacity);
+    energy_.min_fixed = std::min(energy_.min_fixed, b.recharge_fixed_time);
+    energy_.max_rate = std::max(energy_.max_rate, b.recharge_rate);
+  }
+  energy_.valid = energy_.max_capacity > 0.0 && energy_.max_rate > 0.0 &&
+                  energy_.min_work_rate >= 0.0 && energy_.min_fixed >= 0.0 &&
+                  std::isfinite(energy_.min_work_rate);
   if (tasks_.size() > 64) throw std::invalid_argument("exact planner: more than 64 tasks");
   if (n > 32) throw std::invalid_argument("exact planner: more than 32 UAVs");
 }
@@ -829,6 +846,7 @@ double Search::bound() {
   double best_m = 0.0;
   double work = 0.0;
   double wc_single = 0.0;  // Σ over must-do tasks of their weighted-completion lower bounds
+  double must_work = 0.0;
   jobs_.clear();
   std::array<double, 32> arrive_u{};
   for (std::size_t t = 0; t < tasks_.size(); ++t) {
@@ -905,6 +923,7 @@ double Search::bound() {
       sum += b;
       best_m = std::max(best_m, m);
       work += fill * info.remaining;
+      must_work += fill * info.remaining;
       wc_single += wc;
       const double w = weights_.weighted_completion * task.priority / fill;
       for (int k = 0; k < static_cast<int>(fill); ++k) {
@@ -936,10 +955,26 @@ double Search::bound() {
     }
     return best;
   };
+  // Energy: work the fleet's charge above reserve cannot pay for needs recharges, and recharge
+  // time occupies UAVs before that work ends (constant-rate batteries: each recharge takes at
+  // least the fixed time, and the missing energy at the fastest rate).
+  double recharge_time = 0.0;
+  if (constant_rate_ && must_work > 0.0 && energy_.valid) {
+    double avail = 0.0;
+    for (std::size_t u = 0; u < uavs_.size(); ++u) {
+      if (!uavs_[u].usable || cursors_[u].exhausted) continue;
+      avail += std::max(0.0, cursors_[u].charge - uavs_[u].uav->battery.reserve);
+    }
+    const double deficit = must_work * energy_.min_work_rate - avail;
+    if (deficit > 1e-9) {
+      const double recharges = std::ceil(deficit / energy_.max_capacity - 1e-12);
+      recharge_time = std::max(1.0, recharges) * energy_.min_fixed + deficit / energy_.max_rate;
+    }
+  }
   // Averaging bound: the last of the UAVs doing the remaining work ends no earlier than G(work).
   double avg_term = 0.0;
   if (work > 0.0) {
-    const double g = capacity_inverse(work);
+    const double g = capacity_inverse(work + recharge_time);
     if (std::isfinite(g)) avg_term = weights_.makespan * std::max(0.0, g - ms_now);
   }
   // Weighted completion of the must-do tasks, as slot jobs (weight shared by the slots of a hard
