@@ -187,6 +187,15 @@ class Search {
     return static_cast<int>(tools_.size()) - 1;
   }
   void setup();
+  int fragment_cap(const TaskInfo& info) const {
+    return info.task->split == model::SplitPolicy::relay
+               ? std::clamp(exact_.max_relay_fragments, 1, 16)
+               : 1;
+  }
+  /// State-independent necessary condition: some `needed` disjoint groups of capable UAVs can
+  /// each hold the remaining work in a relay chain, every fragment at most what a full battery
+  /// gives above reserve (travel ignored). A task failing it is in no plan of the space.
+  bool crew_can_cover(const TaskInfo& info, int needed) const;
 
   // --- block simulation --------------------------------------------------------------------
   double tt(int u, const Vec3& a, const Vec3& b) const {
@@ -295,6 +304,7 @@ void Search::setup() {
     stations_.push_back(st.position);
     station_ids_.push_back(st.id);
   }
+  constant_rate_ = dynamic_cast<const battery::ConstantRateBattery*>(&battery_) != nullptr;
   const auto n = problem_.scenario.uavs.size();
   uavs_.resize(n);
   cursors_.resize(n);
@@ -370,6 +380,12 @@ void Search::setup() {
       info.forced_out = true;
       info.reason = model::UnassignableReason::crew_unavailable;
       info.detail = "needs " + std::to_string(needed) + " capable UAVs";
+    } else if (!crew_can_cover(info, needed)) {
+      info.forced_out = true;
+      info.reason = model::UnassignableReason::out_of_range;
+      info.detail = "exact: no crew of capable UAVs, even on full batteries, holds the " +
+                    std::to_string(info.remaining) + " s of work within " +
+                    std::to_string(fragment_cap(info)) + " fragment(s) per slot";
     } else if (info.remaining <= check::kTolerance) {
       info.forced_out = true;  // nothing left to do but not marked finished: cannot be planned
       info.detail = "no work left but not finished";
@@ -414,7 +430,6 @@ void Search::setup() {
     }
   }
   initial_cursors_ = cursors_;
-  constant_rate_ = dynamic_cast<const battery::ConstantRateBattery*>(&battery_) != nullptr;
   for (std::size_t i = 0; i < n; ++i) {
     if (!uavs_[i].usable) continue;
     const auto& b = uavs_[i].uav->battery;
@@ -428,6 +443,73 @@ void Search::setup() {
                   std::isfinite(energy_.min_work_rate);
   if (tasks_.size() > 64) throw std::invalid_argument("exact planner: more than 64 tasks");
   if (n > 32) throw std::invalid_argument("exact planner: more than 32 UAVs");
+}
+
+bool Search::crew_can_cover(const TaskInfo& info, int needed) const {
+  const std::size_t k = info.capable.size();
+  const std::size_t slots = info.slots.size();
+  if (needed <= 0 || static_cast<std::size_t>(needed) > slots) return true;
+  double leaves = 1.0;
+  for (std::size_t i = 0; i < k; ++i) leaves *= static_cast<double>(slots + 1);
+  if (leaves > 2e5) return true;  // not worth it: assume coverable
+  const int cap = fragment_cap(info);
+  // most[i][s]: longest fragment UAV i can work at slot s. Its charge at the viewpoint is at most
+  // its initial charge less the direct flight from its start, or (after any recharge) a full
+  // battery less the flight from the nearest station (constant-rate travel energy: any detour
+  // costs more). Other batteries: the full battery, travel ignored.
+  std::vector<std::vector<double>> most(k, std::vector<double>(slots));
+  for (std::size_t i = 0; i < k; ++i) {
+    const int u = info.capable[i];
+    const model::Uav& uav = *uavs_[u].uav;
+    const model::UavState& state = *uavs_[u].state;
+    for (std::size_t sl = 0; sl < slots; ++sl) {
+      const Vec3& vp = info.slots[sl];
+      double charge = std::max(uav.battery.capacity, state.charge);
+      if (constant_rate_) {
+        double from_station = -kInf;
+        for (const auto& st : stations_) {
+          from_station = std::max(
+              from_station, uav.battery.capacity - battery_.travel_energy(uav, tt(u, st, vp)));
+        }
+        charge = std::max(state.charge - battery_.travel_energy(uav, tt(u, state.position, vp)),
+                          from_station);
+      }
+      most[i][sl] =
+          battery_.work_seconds_for(uav, std::max(0.0, charge - uav.battery.reserve) + 1e-6);
+    }
+  }
+  const double need = info.remaining - 1e-6;
+  // Per slot, the best two fragment lengths of its group; a chain alternates them.
+  std::vector<std::array<double, 2>> top(slots, {-1.0, -1.0});
+  auto holds = [&](const std::array<double, 2>& t) {
+    if (t[0] < 0.0) return false;
+    if (t[1] < 0.0) return t[0] >= need;
+    return (cap + 1) / 2 * t[0] + cap / 2 * t[1] >= need;
+  };
+  auto rec = [&](auto& self, std::size_t i) -> bool {
+    if (i == k) {
+      int covered = 0;
+      for (const auto& t : top) covered += holds(t) ? 1 : 0;
+      return covered >= needed;
+    }
+    if (self(self, i + 1)) return true;  // UAV i serves no slot
+    for (std::size_t sl = 0; sl < slots; ++sl) {
+      auto& t = top[sl];
+      const auto before = t;
+      const double w = most[i][sl];
+      if (w > t[0]) {
+        t[1] = t[0];
+        t[0] = w;
+      } else if (w > t[1]) {
+        t[1] = w;
+      }
+      const bool ok = self(self, i + 1);
+      t = before;
+      if (ok) return true;
+    }
+    return false;
+  };
+  return rec(rec, 0);
 }
 
 bool Search::go(int u, Cursor& c, const Vec3& place, double start, double floor, double& dist,
