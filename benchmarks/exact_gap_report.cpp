@@ -24,11 +24,13 @@ int main(int argc, char** argv) {
     return 0;
   }
   std::printf(
-      "| size | instances proven | mean gap | p90 gap | max gap | greedy invalid "
-      "|\n|---|---|---|---|---|---|\n");
+      "| size | instances proven | mean gap | p90 gap | max gap | greedy invalid | greedy leaves "
+      "out more | same coverage: n, mean gap, p90 gap |\n|---|---|---|---|---|---|---|---|\n");
   for (auto [uavs, tasks] : {std::pair{2, 4}, std::pair{3, 6}, std::pair{4, 8}}) {
     std::vector<double> gaps;
+    std::vector<double> same;  // instances where greedy leaves out no more tasks than exact
     int invalid = 0;
+    int coverage = 0;
     const int n = uavs == 4 ? count_4x8 : count;
     for (int i = 0; i < n; ++i) {
       const auto problem = model::make_problem(planner::generate_scenario(
@@ -52,19 +54,32 @@ int main(int argc, char** argv) {
       if (e.stats.status != planner::PlanStatus::optimal &&
           e.stats.status != planner::PlanStatus::infeasible)
         continue;
-      gaps.push_back((greedy_value - e.stats.objective) /
-                     std::max(1e-9, std::abs(e.stats.objective)));
+      const double gap =
+          (greedy_value - e.stats.objective) / std::max(1e-9, std::abs(e.stats.objective));
+      gaps.push_back(gap);
+      if (g.plan.unassignable.size() > e.plan.unassignable.size()) {
+        ++coverage;
+      } else {
+        same.push_back(gap);
+      }
     }
+    auto mean_of = [](const std::vector<double>& v) {
+      double m = 0.0;
+      for (double x : v) m += x;
+      return v.empty() ? 0.0 : m / static_cast<double>(v.size());
+    };
+    auto p90_of = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      return v.empty() ? 0.0
+                       : v[static_cast<std::size_t>(0.9 * static_cast<double>(v.size() - 1) + 0.5)];
+    };
     std::sort(gaps.begin(), gaps.end());
-    double mean = 0.0;
-    for (double x : gaps) mean += x;
-    mean = gaps.empty() ? 0.0 : mean / static_cast<double>(gaps.size());
-    const double p90 =
-        gaps.empty()
-            ? 0.0
-            : gaps[static_cast<std::size_t>(0.9 * static_cast<double>(gaps.size() - 1) + 0.5)];
-    std::printf("| %dx%d | %zu / %d | %.2f%% | %.2f%% | %.2f%% | %d |\n", uavs, tasks, gaps.size(),
-                n, 100 * mean, 100 * p90, gaps.empty() ? 0.0 : 100 * gaps.back(), invalid);
+    const double mean = mean_of(gaps);
+    const double p90 = p90_of(gaps);
+    std::printf("| %dx%d | %zu / %d | %.2f%% | %.2f%% | %.2f%% | %d | %d | %zu, %.2f%%, %.2f%% |\n",
+                uavs, tasks, gaps.size(), n, 100 * mean, 100 * p90,
+                gaps.empty() ? 0.0 : 100 * gaps.back(), invalid, coverage, same.size(),
+                100 * mean_of(same), 100 * p90_of(same));
     std::fflush(stdout);
   }
   return 0;
