@@ -275,6 +275,15 @@ class Search {
   std::vector<Level> levels_;
   std::size_t active_ = 0;  ///< levels on the current path
   SimResult sim_;
+  struct Prefix {
+    std::uint64_t generation = 0;
+    bool ok = false;
+    bool steps = false;
+    Cursor cursor;
+    double dist = 0.0;
+  };
+  std::vector<Prefix> prefix_;  ///< [uav][station + 1][tool + 1]
+  std::uint64_t generation_ = 0;
   struct Group {
     std::uint32_t mask, begin, end;
   };
@@ -625,14 +634,36 @@ bool Search::simulate(int t, const Pick* picks, int count, const Level& level, S
         std::vector<model::Step>* steps = rec ? &steps_[static_cast<std::size_t>(u)] : nullptr;
         const int station =
             again ? info.slot_station[static_cast<std::size_t>(slot)] : member.station;
-        if (station >= 0) {
-          if (first_state[li] == 0) first_state[li] = 2;
-          if (!recharge(u, c, station, steps, dist)) return std::nan("");
+        // A first member's steps before the viewpoint do not depend on the origin: cached per
+        // node (cursors_ are fixed while a node's children are generated).
+        Prefix* cached = nullptr;
+        if (!again && !rec && station >= -1) {
+          cached = &prefix_[(static_cast<std::size_t>(u) * (stations_.size() + 1) +
+                             static_cast<std::size_t>(station + 1)) *
+                                (tools_.size() + 1) +
+                            static_cast<std::size_t>(info.tool + 1)];
         }
-        if (info.tool >= 0 && c.tool != info.tool) {
-          if (first_state[li] == 0) first_state[li] = 2;
-          if (c.tool >= 0 && !tool_step(u, c, c.tool, false, steps, dist)) return std::nan("");
-          if (!tool_step(u, c, info.tool, true, steps, dist)) return std::nan("");
+        if (cached && cached->generation == generation_) {
+          if (!cached->ok) return std::nan("");
+          c = cached->cursor;
+          dist += cached->dist;
+          if (cached->steps) first_state[li] = 2;
+        } else {
+          const double dist_before = dist;
+          bool ok = true;
+          bool any = false;
+          if (station >= 0) {
+            any = true;
+            ok = recharge(u, c, station, steps, dist);
+          }
+          if (ok && info.tool >= 0 && c.tool != info.tool) {
+            any = true;
+            if (c.tool >= 0) ok = tool_step(u, c, c.tool, false, steps, dist);
+            if (ok) ok = tool_step(u, c, info.tool, true, steps, dist);
+          }
+          if (cached) *cached = {generation_, ok, any, c, dist - dist_before};
+          if (!ok) return std::nan("");
+          if (any && first_state[li] == 0) first_state[li] = 2;
         }
         if (first_state[li] == 0) {
           first_state[li] = (current_task_[static_cast<std::size_t>(u)] == t &&
@@ -1158,6 +1189,7 @@ void Search::leaf(std::size_t depth) {
     const Level& level = levels_[d];
     const Child& c = level.children[level.index];
     if (c.left_out) continue;
+    ++generation_;  // replayed cursors differ from the node's: no cached prefixes
     simulate(c.task, level.picks.data() + c.pick_first, static_cast<int>(c.pick_count), level,
              replay, true);
     for (std::uint32_t i = 0; i < c.cursor_count; ++i) {
@@ -1166,6 +1198,7 @@ void Search::leaf(std::size_t depth) {
     }
   }
   cursors_ = keep;
+  ++generation_;
   model::Plan plan;
   plan.version = options_.plan_version;
   plan.start_time = t0_;
@@ -1217,6 +1250,7 @@ void Search::dfs(std::size_t depth) {
   }
   Level& level = levels_[depth];
   level.clear();
+  ++generation_;  // the prefix cache is valid for this node's cursors only
   for (std::size_t t = 0; t < tasks_.size(); ++t) {
     if (decided_ & (std::uint64_t{1} << t)) continue;
     const auto chain_begin = static_cast<std::uint32_t>(level.chains.size());
@@ -1329,6 +1363,7 @@ PlanResult Search::run() {
     }
   }
   levels_.resize(tasks_.size() + 1);
+  prefix_.assign(uavs_.size() * (stations_.size() + 1) * (tools_.size() + 1), Prefix{});
   stats_.root_bound = bound();
   dfs(0);
 
