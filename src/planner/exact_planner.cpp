@@ -649,20 +649,21 @@ bool Search::simulate(int t, const Pick* picks, int count, const Level& level, S
           dist += cached->dist;
           if (cached->steps) first_state[li] = 2;
         } else {
-          const double dist_before = dist;
+          double pre = 0.0;  // from zero, so a cached and a fresh prefix add the same value
           bool ok = true;
           bool any = false;
           if (station >= 0) {
             any = true;
-            ok = recharge(u, c, station, steps, dist);
+            ok = recharge(u, c, station, steps, pre);
           }
           if (ok && info.tool >= 0 && c.tool != info.tool) {
             any = true;
-            if (c.tool >= 0) ok = tool_step(u, c, c.tool, false, steps, dist);
-            if (ok) ok = tool_step(u, c, info.tool, true, steps, dist);
+            if (c.tool >= 0) ok = tool_step(u, c, c.tool, false, steps, pre);
+            if (ok) ok = tool_step(u, c, info.tool, true, steps, pre);
           }
-          if (cached) *cached = {generation_, ok, any, c, dist - dist_before};
+          if (cached) *cached = {generation_, ok, any, c, pre};
           if (!ok) return std::nan("");
+          dist += pre;
           if (any && first_state[li] == 0) first_state[li] = 2;
         }
         if (first_state[li] == 0) {
