@@ -22,15 +22,21 @@ using namespace linecrew;
 namespace {
 
 // A UAV with a small battery: 200 units, 20 reserve; travel 1/s, hover 0.8/s, work 1.2/s.
-model::Uav make_uav(const std::string& id, const std::string& type, std::vector<std::string> capabilities) {
+model::Uav make_uav(const std::string& id, const std::string& type,
+                    std::vector<std::string> capabilities) {
   model::Uav uav;
   uav.id = id;
   uav.type = type;
   uav.capabilities = std::move(capabilities);
   uav.speed = 5.0;
   uav.home_station = "S1";
-  uav.battery = {.capacity = 200, .reserve = 20, .travel_rate = 1.0, .hover_rate = 0.8, .work_rate = 1.2,
-                 .recharge_fixed_time = 30, .recharge_rate = 2.0};
+  uav.battery = {.capacity = 200,
+                 .reserve = 20,
+                 .travel_rate = 1.0,
+                 .hover_rate = 0.8,
+                 .work_rate = 1.2,
+                 .recharge_fixed_time = 30,
+                 .recharge_rate = 2.0};
   return uav;
 }
 
@@ -44,9 +50,11 @@ model::Scenario fig3_scenario() {
             make_uav("UAV-2", "SafetyACW", {"monitor", "inspect"})};
   s.actions = {
       {"A1-deliver", 1.0, 0.0, std::nullopt, model::DeliverRequest{"clamp", "W1", 5.0}},
-      {"A2-inspect", 1.0, 0.0, std::nullopt, model::InspectRequest{{{60, 30, 10}, {70, 30, 10}}, 5.0}},
+      {"A2-inspect", 1.0, 0.0, std::nullopt,
+       model::InspectRequest{{{60, 30, 10}, {70, 30, 10}}, 5.0}},
       {"A3-monitor", 1.0, 0.0, std::nullopt, model::MonitorRequest{"W1", 1, 5.0, 3.0, 250.0}},
-      {"A4-inspect", 1.0, 0.0, std::nullopt, model::InspectRequest{{{40, -30, 10}, {50, -30, 10}}, 5.0}},
+      {"A4-inspect", 1.0, 0.0, std::nullopt,
+       model::InspectRequest{{{40, -30, 10}, {50, -30, 10}}, 5.0}},
   };
   return s;
 }
@@ -73,15 +81,16 @@ int main() {
       const auto& step = uav_plan.steps[i];
       const auto& t = timelines[u].steps[i];
       const std::string what = step.kind == model::StepKind::execute ? step.task
-                               : !step.station.empty()                ? step.station
-                                                                      : step.tool;
+                               : !step.station.empty()               ? step.station
+                                                                     : step.tool;
       std::printf("  %-9s %-22s %7.1f → %7.1f s   charge %6.1f → %6.1f\n",
-                  std::string(model::to_string(step.kind)).c_str(), what.c_str(), step.start, step.end,
-                  t.charge_at_start, t.charge_at_end);
+                  std::string(model::to_string(step.kind)).c_str(), what.c_str(), step.start,
+                  step.end, t.charge_at_start, t.charge_at_end);
     }
   }
-  std::printf("\nmakespan %.1f s, objective %.1f, %zu unassignable, %s\n\n", objective.makespan, objective.total,
-              result.plan.unassignable.size(), violations.empty() ? "valid" : "INVALID");
+  std::printf("\nmakespan %.1f s, objective %.1f, %zu unassignable, %s\n\n", objective.makespan,
+              objective.total, result.plan.unassignable.size(),
+              violations.empty() ? "valid" : "INVALID");
   for (const auto& v : violations) std::printf("  %s\n", check::describe(v).c_str());
 
   const viz::GanttChart chart = viz::gantt_from_plan(problem, result.plan);

@@ -26,8 +26,8 @@ using namespace linecrew;
 
 namespace {
 
-model::Uav make_uav(std::string id, std::string type, std::vector<std::string> capabilities, double speed,
-                    const model::Station& home) {
+model::Uav make_uav(std::string id, std::string type, std::vector<std::string> capabilities,
+                    double speed, const model::Station& home) {
   model::Uav uav;
   uav.id = std::move(id);
   uav.type = std::move(type);
@@ -36,8 +36,13 @@ model::Uav make_uav(std::string id, std::string type, std::vector<std::string> c
   uav.home_station = home.id;
   uav.start_position = home.position;
   // Small batteries (roughly ten minutes of flight): recharges and relays are unavoidable.
-  uav.battery = {.capacity = 600, .reserve = 60, .travel_rate = 1.0, .hover_rate = 0.9, .work_rate = 1.1,
-                 .recharge_fixed_time = 20, .recharge_rate = 3.0};
+  uav.battery = {.capacity = 600,
+                 .reserve = 60,
+                 .travel_rate = 1.0,
+                 .hover_rate = 0.9,
+                 .work_rate = 1.1,
+                 .recharge_fixed_time = 20,
+                 .recharge_rate = 3.0};
   return uav;
 }
 
@@ -71,7 +76,8 @@ model::Scenario site() {
   const auto& t = s.world.towers;
   // What the crew asks for at the start: inspect the first span, watch the worker on T1.
   s.actions = {
-      {"inspect-span-1", 1.0, 0.0, std::nullopt, model::InspectRequest{along_wire(t[0], t[1], 6), 8.0}},
+      {"inspect-span-1", 1.0, 0.0, std::nullopt,
+       model::InspectRequest{along_wire(t[0], t[1], 6), 8.0}},
       {"watch-W1", 3.0, 0.0, std::nullopt, model::MonitorRequest{"W1", 2, 6.0, 3.0, 900.0}},
   };
   return s;
@@ -82,9 +88,12 @@ sim::EventTimeline crew_and_faults(const model::Scenario& s) {
   const auto& t = s.world.towers;
   auto add = [&](double time, auto body) { timeline.events.push_back({time, body}); };
   // The crew's gestures over time.
-  add(60.0, sim::NewAction{{"insulator-to-W2", 2.0, 60.0, std::nullopt, model::DeliverRequest{"insulator", "W2", 10.0}}});
-  add(120.0, sim::NewAction{{"inspect-span-2", 1.0, 120.0, std::nullopt, model::InspectRequest{along_wire(t[1], t[2], 6), 8.0}}});
-  add(240.0, sim::NewAction{{"watch-W3", 2.0, 240.0, std::nullopt, model::MonitorRequest{"W3", 1, 6.0, 3.0, 400.0}}});
+  add(60.0, sim::NewAction{{"insulator-to-W2", 2.0, 60.0, std::nullopt,
+                            model::DeliverRequest{"insulator", "W2", 10.0}}});
+  add(120.0, sim::NewAction{{"inspect-span-2", 1.0, 120.0, std::nullopt,
+                             model::InspectRequest{along_wire(t[1], t[2], 6), 8.0}}});
+  add(240.0, sim::NewAction{{"watch-W3", 2.0, 240.0, std::nullopt,
+                             model::MonitorRequest{"W3", 1, 6.0, 3.0, 400.0}}});
   // Faults: a brief link drop (absorbed by the watchdog), a battery fault mid-monitor, a long
   // drop-out (the UAV is declared lost, then comes back).
   add(150.0, sim::CommDropout{"UAV-3", 152.0});
@@ -103,7 +112,7 @@ int main() {
   io::write_json_file("powerline_events.json", sim::to_json(events));
 
   sim::StringTraceSink trace;  // kept in memory for the execution chart, written out below
-  sim::SimConfig config;  // dt 0.1 s, agents at 10 Hz, watchdog 5 s
+  sim::SimConfig config;       // dt 0.1 s, agents at 10 Hz, watchdog 5 s
   sim::Simulator simulator(scenario, events, config, nullptr, &trace);
 
   simulator.step();  // the first step makes the initial plan
@@ -114,7 +123,8 @@ int main() {
   std::cout << "replans:\n";
   for (const auto& r : simulator.replans()) {
     std::printf("  t=%7.1f  v%-3llu", r.time, static_cast<unsigned long long>(r.version));
-    for (auto trigger : r.triggers) std::printf(" %s", std::string(sim::to_string(trigger)).c_str());
+    for (auto trigger : r.triggers)
+      std::printf(" %s", std::string(sim::to_string(trigger)).c_str());
     std::printf("\n");
   }
 
@@ -122,7 +132,8 @@ int main() {
 
   // Pictures: the first plan, what was actually flown, and the site with the flown paths.
   const model::Problem problem = model::make_problem(scenario);
-  std::ofstream("powerline_plan_gantt.svg") << viz::render_gantt_svg(viz::gantt_from_plan(problem, first_plan));
+  std::ofstream("powerline_plan_gantt.svg")
+      << viz::render_gantt_svg(viz::gantt_from_plan(problem, first_plan));
   std::istringstream trace_stream(trace.text());
   const viz::TraceData flown = viz::parse_trace(trace_stream);
   viz::GanttChart execution = viz::gantt_from_trace(scenario, flown);
@@ -131,10 +142,11 @@ int main() {
   viz::MapOverlay overlay = viz::paths_from_trace(scenario, flown);
   overlay.title = scenario.name + " - flown paths";
   std::ofstream("powerline_map.svg") << viz::render_map_svg(scenario, overlay);
-  std::printf("\nwrote powerline_scenario.json, powerline_events.json, powerline_trace.jsonl,\n"
-              "      powerline_plan_gantt.svg, powerline_execution_gantt.svg, powerline_map.svg\n");
-  const bool all_accounted = summary.tasks_done + summary.tasks_failed + summary.tasks_unassignable +
-                                 summary.tasks_cancelled ==
+  std::printf(
+      "\nwrote powerline_scenario.json, powerline_events.json, powerline_trace.jsonl,\n"
+      "      powerline_plan_gantt.svg, powerline_execution_gantt.svg, powerline_map.svg\n");
+  const bool all_accounted = summary.tasks_done + summary.tasks_failed +
+                                 summary.tasks_unassignable + summary.tasks_cancelled ==
                              static_cast<int>(summary.tasks.size());
   return all_accounted && !summary.timed_out ? 0 : 1;
 }

@@ -18,7 +18,8 @@ int main() {
 
   const auto violations = check::validate(problem, result.plan);
   const auto objective = check::evaluate(problem, result.plan);
-  std::cout << "tasks: " << problem.tasks.size() << ", unassignable: " << result.plan.unassignable.size()
+  std::cout << "tasks: " << problem.tasks.size()
+            << ", unassignable: " << result.plan.unassignable.size()
             << ", makespan: " << objective.makespan << " s, objective: " << objective.total
             << ", violations: " << violations.size() << "\n";
   return violations.empty() ? 0 : 1;

@@ -12,18 +12,21 @@ namespace linecrew::check {
 
 double weighted_total(const ObjectiveBreakdown& t, const model::ObjectiveWeights& w) {
   return w.makespan * t.makespan + w.weighted_completion * t.weighted_completion +
-         w.travel_distance * t.travel_distance + w.type_cost * t.type_cost + w.interruption * t.interruption +
-         w.deadline_excess * t.deadline_excess + w.unassigned * t.unassigned + w.crew_shortfall * t.crew_shortfall;
+         w.travel_distance * t.travel_distance + w.type_cost * t.type_cost +
+         w.interruption * t.interruption + w.deadline_excess * t.deadline_excess +
+         w.unassigned * t.unassigned + w.crew_shortfall * t.crew_shortfall;
 }
 
-double fragment_type_cost(const model::Problem& problem, const model::Uav& uav, const model::Task& task,
-                          double length) {
+double fragment_type_cost(const model::Problem& problem, const model::Uav& uav,
+                          const model::Task& task, double length) {
   if (task.duration <= 0.0) return 0.0;
-  return problem.scenario.type_costs.cost(uav.type, task.kind) * std::min(1.0, length / task.duration);
+  return problem.scenario.type_costs.cost(uav.type, task.kind) *
+         std::min(1.0, length / task.duration);
 }
 
 ObjectiveBreakdown evaluate(const model::Problem& problem, const model::Plan& plan,
-                            const model::ObjectiveWeights& weights, const battery::BatteryModel& battery) {
+                            const model::ObjectiveWeights& weights,
+                            const battery::BatteryModel& battery) {
   const ProblemIndex index(problem);
   ObjectiveBreakdown terms;
   const double origin = problem.state.time;
@@ -53,7 +56,8 @@ ObjectiveBreakdown evaluate(const model::Problem& problem, const model::Plan& pl
     // J3: work in progress that this UAV does not simply continue.
     if (state->available && state->current_task && !index.finished(*state->current_task)) {
       const model::Task* current = index.task(*state->current_task);
-      const bool continued = !uav_plan.steps.empty() && uav_plan.steps.front().kind == model::StepKind::execute &&
+      const bool continued = !uav_plan.steps.empty() &&
+                             uav_plan.steps.front().kind == model::StepKind::execute &&
                              uav_plan.steps.front().task == *state->current_task &&
                              uav_plan.steps.front().slot == state->current_slot;
       if (current && !continued) terms.interruption += current->priority;
@@ -63,7 +67,8 @@ ObjectiveBreakdown evaluate(const model::Problem& problem, const model::Plan& pl
   for (const auto& state : problem.state.uavs) {
     if (!state.available || !state.current_task || index.finished(*state.current_task)) continue;
     if (plan.find(state.uav)) continue;
-    if (const model::Task* current = index.task(*state.current_task)) terms.interruption += current->priority;
+    if (const model::Task* current = index.task(*state.current_task))
+      terms.interruption += current->priority;
   }
 
   std::set<std::string> counted;
@@ -76,7 +81,8 @@ ObjectiveBreakdown evaluate(const model::Problem& problem, const model::Plan& pl
     }
     const double completion = it->second.completion;
     terms.weighted_completion += task.priority * std::max(0.0, completion - task.arrival_time);
-    if (task.deadline) terms.deadline_excess += task.priority * std::max(0.0, completion - *task.deadline);
+    if (task.deadline)
+      terms.deadline_excess += task.priority * std::max(0.0, completion - *task.deadline);
     if (!task.hard_crew) {
       const int unfilled = std::max(0, task.crew_size - static_cast<int>(it->second.slots.size()));
       terms.crew_shortfall += task.priority * unfilled * (task.duration - index.done(task.id));

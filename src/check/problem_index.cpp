@@ -7,7 +7,8 @@ ProblemIndex::ProblemIndex(const model::Problem& problem) : problem_(&problem) {
   for (const auto& task : problem.tasks) tasks_.emplace(task.id, &task);
   for (const auto& uav : problem.scenario.uavs) uavs_.emplace(uav.id, &uav);
   for (const auto& state : problem.state.uavs) states_.emplace(state.uav, &state);
-  for (const auto& station : problem.scenario.world.stations) stations_.emplace(station.id, &station);
+  for (const auto& station : problem.scenario.world.stations)
+    stations_.emplace(station.id, &station);
   for (const auto& depot : problem.scenario.world.depots) {
     for (const auto& tool : depot.tools) depots_.emplace(tool, &depot);
   }

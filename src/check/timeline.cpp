@@ -12,7 +12,8 @@ std::optional<model::Vec3> step_place(const ProblemIndex& index, const model::St
     case StepKind::execute: {
       const model::Task* task = index.task(step.task);
       if (!task || step.slot < 0) return std::nullopt;
-      if (!task->viewpoints.empty() && step.slot >= static_cast<int>(task->viewpoints.size())) return std::nullopt;
+      if (!task->viewpoints.empty() && step.slot >= static_cast<int>(task->viewpoints.size()))
+        return std::nullopt;
       return task->slot_position(step.slot);
     }
     case StepKind::recharge: {
@@ -36,40 +37,51 @@ std::optional<model::Vec3> step_place(const ProblemIndex& index, const model::St
   return std::nullopt;
 }
 
-double step_duration(const ProblemIndex& index, const model::Uav& uav, const model::Step& step, double charge,
-                     const battery::BatteryModel& battery) {
+double step_duration(const ProblemIndex& index, const model::Uav& uav, const model::Step& step,
+                     double charge, const battery::BatteryModel& battery) {
   using model::StepKind;
   switch (step.kind) {
-    case StepKind::execute: return step.length;
-    case StepKind::recharge: return battery.recharge_duration(uav, charge);
+    case StepKind::execute:
+      return step.length;
+    case StepKind::recharge:
+      return battery.recharge_duration(uav, charge);
     case StepKind::pick_tool:
-    case StepKind::drop_tool: return index.problem().scenario.tool_handling_time;
-    case StepKind::wait: return 0.0;
+    case StepKind::drop_tool:
+      return index.problem().scenario.tool_handling_time;
+    case StepKind::wait:
+      return 0.0;
   }
   return 0.0;
 }
 
 bool completes_task(const model::Task& task, double offset, double length, double done) {
-  const bool later_fragment = task.split == model::SplitPolicy::fragment && offset > done + kTolerance;
+  const bool later_fragment =
+      task.split == model::SplitPolicy::fragment && offset > done + kTolerance;
   const double work = length - (later_fragment ? task.fragment_overhead : 0.0);
   return offset + work >= task.duration - kTolerance;
 }
 
-double step_energy(const model::Uav& uav, const model::Step& step, const battery::BatteryModel& battery) {
+double step_energy(const model::Uav& uav, const model::Step& step,
+                   const battery::BatteryModel& battery) {
   using model::StepKind;
   const double span = std::max(0.0, step.end - step.start);
   switch (step.kind) {
-    case StepKind::execute: return battery.work_energy(uav, step.length);
-    case StepKind::recharge: return 0.0;  // ends full; see derive_uav_timeline
+    case StepKind::execute:
+      return battery.work_energy(uav, step.length);
+    case StepKind::recharge:
+      return 0.0;  // ends full; see derive_uav_timeline
     case StepKind::pick_tool:
-    case StepKind::drop_tool: return battery.hover_energy(uav, span);
-    case StepKind::wait: return step.station.empty() ? battery.hover_energy(uav, span) : 0.0;
+    case StepKind::drop_tool:
+      return battery.hover_energy(uav, span);
+    case StepKind::wait:
+      return step.station.empty() ? battery.hover_energy(uav, span) : 0.0;
   }
   return 0.0;
 }
 
-UavTimeline derive_uav_timeline(const ProblemIndex& index, const model::Uav& uav, const model::UavState& state,
-                                const std::vector<model::Step>& steps, const battery::BatteryModel& battery) {
+UavTimeline derive_uav_timeline(const ProblemIndex& index, const model::Uav& uav,
+                                const model::UavState& state, const std::vector<model::Step>& steps,
+                                const battery::BatteryModel& battery) {
   UavTimeline out;
   out.uav = uav.id;
   out.steps.reserve(steps.size());
@@ -97,7 +109,8 @@ UavTimeline derive_uav_timeline(const ProblemIndex& index, const model::Uav& uav
     st.charge_at_arrival = charge - battery.travel_energy(uav, st.travel_time);
     const bool hover_on_ground = landed && st.travel_distance <= kTolerance;
     st.charge_at_start =
-        st.charge_at_arrival - (hover_on_ground ? 0.0 : battery.hover_energy(uav, std::max(0.0, st.hover)));
+        st.charge_at_arrival -
+        (hover_on_ground ? 0.0 : battery.hover_energy(uav, std::max(0.0, st.hover)));
     st.tool_before = tool;
     st.expected_end = step.start + step_duration(index, uav, step, st.charge_at_start, battery);
     if (step.kind == model::StepKind::recharge) {
@@ -106,8 +119,12 @@ UavTimeline derive_uav_timeline(const ProblemIndex& index, const model::Uav& uav
       st.charge_at_end = st.charge_at_start - step_energy(uav, step, battery);
     }
     switch (step.kind) {
-      case model::StepKind::pick_tool: tool = step.tool; break;
-      case model::StepKind::drop_tool: tool.reset(); break;
+      case model::StepKind::pick_tool:
+        tool = step.tool;
+        break;
+      case model::StepKind::drop_tool:
+        tool.reset();
+        break;
       case model::StepKind::execute: {
         // A deliver task hands its tool over when its last piece of work ends.
         const model::Task* task = index.task(step.task);
@@ -117,7 +134,8 @@ UavTimeline derive_uav_timeline(const ProblemIndex& index, const model::Uav& uav
         }
         break;
       }
-      default: break;
+      default:
+        break;
     }
     st.tool_after = tool;
     st.landed_after = step.kind == model::StepKind::recharge ||

@@ -15,18 +15,30 @@ namespace linecrew::check {
 
 std::string_view to_string(Rule rule) {
   switch (rule) {
-    case Rule::reference: return "reference";
-    case Rule::availability: return "availability";
-    case Rule::capability: return "capability";
-    case Rule::crew_size: return "crew_size";
-    case Rule::coverage: return "coverage";
-    case Rule::split: return "split";
-    case Rule::relay_continuity: return "relay_continuity";
-    case Rule::timing: return "timing";
-    case Rule::overlap: return "overlap";
-    case Rule::battery: return "battery";
-    case Rule::tool: return "tool";
-    case Rule::unassignable: return "unassignable";
+    case Rule::reference:
+      return "reference";
+    case Rule::availability:
+      return "availability";
+    case Rule::capability:
+      return "capability";
+    case Rule::crew_size:
+      return "crew_size";
+    case Rule::coverage:
+      return "coverage";
+    case Rule::split:
+      return "split";
+    case Rule::relay_continuity:
+      return "relay_continuity";
+    case Rule::timing:
+      return "timing";
+    case Rule::overlap:
+      return "overlap";
+    case Rule::battery:
+      return "battery";
+    case Rule::tool:
+      return "tool";
+    case Rule::unassignable:
+      return "unassignable";
   }
   return "?";
 }
@@ -35,8 +47,9 @@ std::string describe(const Violation& v) {
   std::ostringstream out;
   if (!v.uav.empty()) out << "uav " << v.uav;
   if (v.step >= 0) out << (v.uav.empty() ? "" : " ") << "step " << v.step;
-  if (!v.task.empty()) out << ((v.uav.empty() && v.step < 0) ? "task " : " (task ") << v.task
-                           << ((v.uav.empty() && v.step < 0) ? "" : ")");
+  if (!v.task.empty())
+    out << ((v.uav.empty() && v.step < 0) ? "task " : " (task ") << v.task
+        << ((v.uav.empty() && v.step < 0) ? "" : ")");
   if (out.tellp() > 0) out << ": ";
   out << to_string(v.rule) << ": " << v.message;
   return out.str();
@@ -61,11 +74,14 @@ std::string num(double x) {
   return out.str();
 }
 
-bool near(double a, double b) { return std::abs(a - b) <= kTolerance * std::max(1.0, std::abs(a) + std::abs(b)); }
+bool near(double a, double b) {
+  return std::abs(a - b) <= kTolerance * std::max(1.0, std::abs(a) + std::abs(b));
+}
 
 class Validator {
  public:
-  Validator(const model::Problem& problem, const model::Plan& plan, const battery::BatteryModel& battery)
+  Validator(const model::Problem& problem, const model::Plan& plan,
+            const battery::BatteryModel& battery)
       : problem_(problem), plan_(plan), battery_(battery), index_(problem) {}
 
   std::vector<Violation> run() {
@@ -98,13 +114,15 @@ class Validator {
         continue;
       }
       if (!state->available && !uav_plan.steps.empty()) {
-        add(Rule::availability, uav->id, 0, "", "UAV is unavailable (lost or failed) but has steps");
+        add(Rule::availability, uav->id, 0, "",
+            "UAV is unavailable (lost or failed) but has steps");
       }
       check_steps(*uav, *state, uav_plan);
     }
   }
 
-  void check_steps(const model::Uav& uav, const model::UavState& state, const model::UavPlan& uav_plan) {
+  void check_steps(const model::Uav& uav, const model::UavState& state,
+                   const model::UavPlan& uav_plan) {
     const UavTimeline timeline = derive_uav_timeline(index_, uav, state, uav_plan.steps, battery_);
     const double reserve = uav.battery.reserve;
     double previous_end = std::max(state.ready_time, problem_.state.time);
@@ -121,8 +139,9 @@ class Validator {
         switch (step.kind) {
           case model::StepKind::execute:
             add(index_.task(step.task) ? Rule::crew_size : Rule::reference, uav.id, k, step.task,
-                index_.task(step.task) ? "slot " + std::to_string(step.slot) + " is outside the crew"
-                                       : "unknown task \"" + step.task + "\"");
+                index_.task(step.task)
+                    ? "slot " + std::to_string(step.slot) + " is outside the crew"
+                    : "unknown task \"" + step.task + "\"");
             break;
           case model::StepKind::recharge:
           case model::StepKind::wait:
@@ -140,18 +159,20 @@ class Validator {
       // Timing and overlap.
       if (step.start < previous_end - kTolerance) {
         add(Rule::overlap, uav.id, k, task_id,
-            "starts at " + num(step.start) + " before the previous step ends at " + num(previous_end));
+            "starts at " + num(step.start) + " before the previous step ends at " +
+                num(previous_end));
       } else if (t.hover < -kTolerance) {
         add(Rule::timing, uav.id, k, task_id,
             "starts at " + num(step.start) + " but cannot arrive before " + num(t.arrival) + " (" +
                 num(t.travel_distance) + " m at " + num(uav.speed) + " m/s)");
       }
       if (step.kind == model::StepKind::wait) {
-        if (step.end < step.start - kTolerance) add(Rule::timing, uav.id, k, "", "wait ends before it starts");
+        if (step.end < step.start - kTolerance)
+          add(Rule::timing, uav.id, k, "", "wait ends before it starts");
       } else if (!near(step.end, t.expected_end)) {
         add(Rule::timing, uav.id, k, task_id,
-            "ends at " + num(step.end) + " but a " + std::string(model::to_string(step.kind)) + " started at " +
-                num(step.start) + " ends at " + num(t.expected_end));
+            "ends at " + num(step.end) + " but a " + std::string(model::to_string(step.kind)) +
+                " started at " + num(step.start) + " ends at " + num(t.expected_end));
       }
       previous_end = std::max(previous_end, step.end);
 
@@ -161,19 +182,21 @@ class Validator {
       if (step.kind == model::StepKind::recharge) {
         if (std::min(t.charge_at_arrival, t.charge_at_start) < floor - kTolerance) {
           add(Rule::battery, uav.id, k, "",
-              "charge " + num(std::min(t.charge_at_arrival, t.charge_at_start)) + " below reserve " + num(floor) +
-                  " on the way to recharge");
+              "charge " + num(std::min(t.charge_at_arrival, t.charge_at_start)) +
+                  " below reserve " + num(floor) + " on the way to recharge");
         }
         emergency = false;
       } else if (lowest < reserve - kTolerance) {
-        add(Rule::battery, uav.id, k, task_id, "charge " + num(lowest) + " below reserve " + num(reserve));
+        add(Rule::battery, uav.id, k, task_id,
+            "charge " + num(lowest) + " below reserve " + num(reserve));
       }
 
       // Tools.
       if (step.kind == model::StepKind::pick_tool) {
         if (t.tool_before) {
           add(Rule::tool, uav.id, k, "",
-              "picks \"" + step.tool + "\" while carrying \"" + *t.tool_before + "\" (at most one tool)");
+              "picks \"" + step.tool + "\" while carrying \"" + *t.tool_before +
+                  "\" (at most one tool)");
         }
       } else if (step.kind == model::StepKind::drop_tool) {
         if (t.tool_before != step.tool) {
@@ -189,22 +212,26 @@ class Validator {
     const model::Task* task = index_.task(step.task);
     if (!task) return;  // reported as a reference
     if (!uav.has_capability(task->capability)) {
-      add(Rule::capability, uav.id, k, task->id, "UAV lacks capability \"" + task->capability + "\"");
+      add(Rule::capability, uav.id, k, task->id,
+          "UAV lacks capability \"" + task->capability + "\"");
     }
     if (step.slot < 0 || step.slot >= task->crew_size) {
       if (t.place_known) {
         add(Rule::crew_size, uav.id, k, task->id,
-            "slot " + std::to_string(step.slot) + " outside crew of " + std::to_string(task->crew_size));
+            "slot " + std::to_string(step.slot) + " outside crew of " +
+                std::to_string(task->crew_size));
       }
       return;
     }
     if (task->tool && t.tool_before != task->tool) {
       add(Rule::tool, uav.id, k, task->id,
-          "needs tool \"" + *task->tool + "\" but carries " + (t.tool_before ? "\"" + *t.tool_before + "\"" : "none"));
+          "needs tool \"" + *task->tool + "\" but carries " +
+              (t.tool_before ? "\"" + *t.tool_before + "\"" : "none"));
     }
     if (step.start < task->arrival_time - kTolerance) {
       add(Rule::timing, uav.id, k, task->id,
-          "starts at " + num(step.start) + " before the task arrives at " + num(task->arrival_time));
+          "starts at " + num(step.start) + " before the task arrives at " +
+              num(task->arrival_time));
     }
     if (!(step.length > kTolerance)) {
       add(Rule::coverage, uav.id, k, task->id, "fragment length must be > 0");
@@ -222,7 +249,8 @@ class Validator {
       const bool finished = index_.finished(task.id);
       if (it == pieces_.end()) {
         if (!finished && !listed.count(task.id)) {
-          add(Rule::coverage, "", -1, task.id, "task is neither planned nor listed as unassignable");
+          add(Rule::coverage, "", -1, task.id,
+              "task is neither planned nor listed as unassignable");
         }
         continue;
       }
@@ -239,43 +267,48 @@ class Validator {
     std::map<int, std::vector<Piece*>> by_slot;
     for (auto& p : pieces) by_slot[p.slot].push_back(&p);
     for (auto& [slot, list] : by_slot) {
-      std::sort(list.begin(), list.end(), [](const Piece* a, const Piece* b) { return a->offset < b->offset; });
+      std::sort(list.begin(), list.end(),
+                [](const Piece* a, const Piece* b) { return a->offset < b->offset; });
     }
     // Crew.
     const int filled = static_cast<int>(by_slot.size());
     if (task.hard_crew && filled != task.crew_size) {
       add(Rule::crew_size, "", -1, task.id,
-          "hard crew of " + std::to_string(task.crew_size) + " but " + std::to_string(filled) + " slot(s) filled");
+          "hard crew of " + std::to_string(task.crew_size) + " but " + std::to_string(filled) +
+              " slot(s) filled");
     }
     // Coverage per slot.
     for (auto& [slot, list] : by_slot) {
       if (task.split == model::SplitPolicy::none && list.size() > 1) {
         add(Rule::split, list[1]->uav, list[1]->step, task.id,
-            "task may not be split but slot " + std::to_string(slot) + " has " + std::to_string(list.size()) +
-                " fragments");
+            "task may not be split but slot " + std::to_string(slot) + " has " +
+                std::to_string(list.size()) + " fragments");
       }
       double cursor = done;
       for (std::size_t i = 0; i < list.size(); ++i) {
         const Piece& p = *list[i];
-        const double overhead = (task.split == model::SplitPolicy::fragment && i > 0) ? task.fragment_overhead : 0.0;
+        const double overhead =
+            (task.split == model::SplitPolicy::fragment && i > 0) ? task.fragment_overhead : 0.0;
         const double work = p.length - overhead;
         if (!near(p.offset, cursor)) {
           add(Rule::coverage, p.uav, p.step, task.id,
-              "slot " + std::to_string(slot) + " fragment starts at work offset " + num(p.offset) + ", expected " +
-                  num(cursor) + (p.offset < cursor ? " (overlaps earlier work)" : " (gap in the work)"));
+              "slot " + std::to_string(slot) + " fragment starts at work offset " + num(p.offset) +
+                  ", expected " + num(cursor) +
+                  (p.offset < cursor ? " (overlaps earlier work)" : " (gap in the work)"));
         }
         const bool last_piece = p.offset + work >= task.duration - kTolerance;
-        if (task.split != model::SplitPolicy::none && task.min_fragment > 0.0 && work < task.min_fragment - kTolerance &&
-            !last_piece) {
+        if (task.split != model::SplitPolicy::none && task.min_fragment > 0.0 &&
+            work < task.min_fragment - kTolerance && !last_piece) {
           add(Rule::split, p.uav, p.step, task.id,
-              "fragment of " + num(work) + " s is shorter than the minimum " + num(task.min_fragment) + " s");
+              "fragment of " + num(work) + " s is shorter than the minimum " +
+                  num(task.min_fragment) + " s");
         }
         cursor = p.offset + work;
       }
       if (!near(cursor, task.duration)) {
         add(Rule::coverage, list.back()->uav, list.back()->step, task.id,
-            "slot " + std::to_string(slot) + " work ends at offset " + num(cursor) + ", task needs " +
-                num(task.duration) + " (done before: " + num(done) + ")");
+            "slot " + std::to_string(slot) + " work ends at offset " + num(cursor) +
+                ", task needs " + num(task.duration) + " (done before: " + num(done) + ")");
       }
     }
     // Synchronisation: none/relay tasks run as one block (start - offset constant); fragment
@@ -285,10 +318,12 @@ class Validator {
       for (const auto& p : pieces) {
         const long long key = std::llround(p.offset * 1e6);
         const auto [it, inserted] = first_at_offset.emplace(key, &p);
-        if (!inserted && (!near(it->second->start, p.start) || !near(it->second->length, p.length))) {
+        if (!inserted &&
+            (!near(it->second->start, p.start) || !near(it->second->length, p.length))) {
           add(Rule::relay_continuity, p.uav, p.step, task.id,
-              "crew members of the fragment at offset " + num(p.offset) + " do not work together (start " +
-                  num(p.start) + " vs " + num(it->second->start) + ")");
+              "crew members of the fragment at offset " + num(p.offset) +
+                  " do not work together (start " + num(p.start) + " vs " + num(it->second->start) +
+                  ")");
         }
       }
       if (task.crew_size > 1) {
@@ -310,9 +345,11 @@ class Validator {
         if (!near(p.start - p.offset, origin)) {
           const bool relay = task.split == model::SplitPolicy::relay;
           add(Rule::relay_continuity, p.uav, p.step, task.id,
-              std::string(relay ? "relay fragment" : "crew member") + " at offset " + num(p.offset) + " starts at " +
-                  num(p.start) + ", expected " + num(origin + p.offset) +
-                  (relay ? " (fragments must be back to back, crew together)" : " (crew must start together)"));
+              std::string(relay ? "relay fragment" : "crew member") + " at offset " +
+                  num(p.offset) + " starts at " + num(p.start) + ", expected " +
+                  num(origin + p.offset) +
+                  (relay ? " (fragments must be back to back, crew together)"
+                         : " (crew must start together)"));
         }
       }
     }
@@ -343,7 +380,8 @@ class Validator {
         }
       } else if (u.reason == model::UnassignableReason::tool_missing && task->tool) {
         if (index_.depot_of_tool(*task->tool)) {
-          add(Rule::unassignable, "", -1, u.task, "claimed tool missing, but a depot keeps \"" + *task->tool + "\"");
+          add(Rule::unassignable, "", -1, u.task,
+              "claimed tool missing, but a depot keeps \"" + *task->tool + "\"");
         }
       }
     }
@@ -364,7 +402,8 @@ std::vector<Violation> validate(const model::Problem& problem, const model::Plan
   return Validator(problem, plan, battery).run();
 }
 
-bool is_feasible(const model::Problem& problem, const model::Plan& plan, const battery::BatteryModel& battery) {
+bool is_feasible(const model::Problem& problem, const model::Plan& plan,
+                 const battery::BatteryModel& battery) {
   return validate(problem, plan, battery).empty();
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 /// \file Subcommands of the `linecrew` tool. Each lives in its own file and registers itself
-/// on the app; the callback it installs sets `exit_code` (0 ok, 1 infeasible / failed, 2 bad input).
+/// on the app; the callback it installs sets `exit_code` (0 ok, 1 infeasible / failed, 2 bad
+/// input).
 // Subcommands of the `linecrew` tool. Each lives in its own file and registers itself on the
 // app; the callback it installs sets `exit_code` (0 ok, 1 infeasible / failed, 2 bad input).
 
@@ -19,7 +20,8 @@ void add_bt_command(CLI::App& app, int& exit_code);
 void add_gantt_command(CLI::App& app, int& exit_code);
 /// `linecrew map SCENARIO [--plan PLAN] [-o FILE.svg]`: top-down SVG map.
 void add_map_command(CLI::App& app, int& exit_code);
-/// `linecrew plan SCENARIO [--planner greedy] [--objective makespan|default] [--time-limit S] [-o PLAN]`
+/// `linecrew plan SCENARIO [--planner greedy] [--objective makespan|default] [--time-limit S] [-o
+/// PLAN]`
 void add_plan_command(CLI::App& app, int& exit_code);
 /// `linecrew generate --uavs N --tasks M --seed S [-o FILE]`
 void add_generate_command(CLI::App& app, int& exit_code);

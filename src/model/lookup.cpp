@@ -21,8 +21,12 @@ auto find_by(const Range& range, const Id& id, auto member) -> decltype(&*std::b
 }
 }  // namespace
 
-const Station* World::find_station(const std::string& id) const { return find_by(stations, id, &Station::id); }
-const Worker* World::find_worker(const std::string& id) const { return find_by(workers, id, &Worker::id); }
+const Station* World::find_station(const std::string& id) const {
+  return find_by(stations, id, &Station::id);
+}
+const Worker* World::find_worker(const std::string& id) const {
+  return find_by(workers, id, &Worker::id);
+}
 
 const ToolDepot* World::depot_of_tool(const std::string& tool) const {
   for (const auto& depot : depots) {
@@ -48,11 +52,21 @@ bool Uav::has_capability(std::string_view capability) const {
   return std::find(capabilities.begin(), capabilities.end(), capability) != capabilities.end();
 }
 
-const Uav* Scenario::find_uav(const std::string& id) const { return find_by(uavs, id, &Uav::id); }
-const Action* Scenario::find_action(const std::string& id) const { return find_by(actions, id, &Action::id); }
-const Task* Problem::find_task(const std::string& id) const { return find_by(tasks, id, &Task::id); }
-const UavPlan* Plan::find(const std::string& uav) const { return find_by(uavs, uav, &UavPlan::uav); }
-const UavState* FleetState::find(const std::string& uav) const { return find_by(uavs, uav, &UavState::uav); }
+const Uav* Scenario::find_uav(const std::string& id) const {
+  return find_by(uavs, id, &Uav::id);
+}
+const Action* Scenario::find_action(const std::string& id) const {
+  return find_by(actions, id, &Action::id);
+}
+const Task* Problem::find_task(const std::string& id) const {
+  return find_by(tasks, id, &Task::id);
+}
+const UavPlan* Plan::find(const std::string& uav) const {
+  return find_by(uavs, uav, &UavPlan::uav);
+}
+const UavState* FleetState::find(const std::string& uav) const {
+  return find_by(uavs, uav, &UavState::uav);
+}
 const TaskProgress* FleetState::progress_of(const std::string& task) const {
   return find_by(progress, task, &TaskProgress::task);
 }

@@ -25,7 +25,8 @@ Task base_task(const Action& action, std::string id, TaskKind kind) {
 
 const Worker& require_worker(const World& world, const std::string& worker, const Action& action) {
   const Worker* found = world.find_worker(worker);
-  if (!found) throw std::invalid_argument("action " + action.id + " names unknown worker " + worker);
+  if (!found)
+    throw std::invalid_argument("action " + action.id + " names unknown worker " + worker);
   return *found;
 }
 
@@ -54,9 +55,9 @@ std::vector<Task> lower(const Action& action, const World& world) {
     // Viewpoints evenly spaced on a circle around the worker, starting due east.
     for (int k = 0; k < monitor->crew_size; ++k) {
       const double angle = 2.0 * std::numbers::pi * k / monitor->crew_size;
-      task.viewpoints.push_back(worker.position +
-                                Vec3(monitor->standoff * std::cos(angle), monitor->standoff * std::sin(angle),
-                                     monitor->height));
+      task.viewpoints.push_back(worker.position + Vec3(monitor->standoff * std::cos(angle),
+                                                       monitor->standoff * std::sin(angle),
+                                                       monitor->height));
     }
     tasks.push_back(std::move(task));
   } else if (const auto* deliver = std::get_if<DeliverRequest>(&action.request)) {
@@ -75,7 +76,8 @@ std::vector<Task> lower_tasks(const Scenario& scenario) {
   std::vector<Task> tasks;
   for (const auto& action : scenario.actions) {
     auto lowered = lower(action, scenario.world);
-    tasks.insert(tasks.end(), std::make_move_iterator(lowered.begin()), std::make_move_iterator(lowered.end()));
+    tasks.insert(tasks.end(), std::make_move_iterator(lowered.begin()),
+                 std::make_move_iterator(lowered.end()));
   }
   tasks.insert(tasks.end(), scenario.tasks.begin(), scenario.tasks.end());
   return tasks;

@@ -25,9 +25,12 @@ double TypeCostTable::cost(const std::string& type, TaskKind kind) const {
 TypeCostTable TypeCostTable::paper_defaults() {
   TypeCostTable table;
   // 0 = the type's purpose; 1 = it can, but it is the wrong tool for the job.
-  table.costs["PhysicalACW"] = {{TaskKind::deliver, 0.0}, {TaskKind::inspect, 1.0}, {TaskKind::monitor, 1.0}};
-  table.costs["InspectionACW"] = {{TaskKind::inspect, 0.0}, {TaskKind::monitor, 0.5}, {TaskKind::deliver, 1.0}};
-  table.costs["SafetyACW"] = {{TaskKind::monitor, 0.0}, {TaskKind::inspect, 0.5}, {TaskKind::deliver, 1.0}};
+  table.costs["PhysicalACW"] = {
+      {TaskKind::deliver, 0.0}, {TaskKind::inspect, 1.0}, {TaskKind::monitor, 1.0}};
+  table.costs["InspectionACW"] = {
+      {TaskKind::inspect, 0.0}, {TaskKind::monitor, 0.5}, {TaskKind::deliver, 1.0}};
+  table.costs["SafetyACW"] = {
+      {TaskKind::monitor, 0.0}, {TaskKind::inspect, 0.5}, {TaskKind::deliver, 1.0}};
   table.default_cost = 0.0;
   return table;
 }

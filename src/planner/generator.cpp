@@ -11,7 +11,8 @@ namespace linecrew::planner {
 namespace {
 
 model::Vec3 random_point(util::Rng& rng, double size, double z_lo, double z_hi) {
-  return {std::round(rng.uniform(0.0, size)), std::round(rng.uniform(0.0, size)), std::round(rng.uniform(z_lo, z_hi))};
+  return {std::round(rng.uniform(0.0, size)), std::round(rng.uniform(0.0, size)),
+          std::round(rng.uniform(z_lo, z_hi))};
 }
 
 }  // namespace
@@ -19,8 +20,8 @@ model::Vec3 random_point(util::Rng& rng, double size, double z_lo, double z_hi) 
 model::Scenario generate_scenario(const GeneratorOptions& options) {
   util::Rng rng(options.seed);
   model::Scenario s;
-  s.name = "generated-u" + std::to_string(options.uavs) + "-t" + std::to_string(options.tasks) + "-s" +
-           std::to_string(options.seed);
+  s.name = "generated-u" + std::to_string(options.uavs) + "-t" + std::to_string(options.tasks) +
+           "-s" + std::to_string(options.seed);
   const double size = options.site_size;
 
   const int stations = std::max(1, (options.uavs + 3) / 4);
@@ -28,13 +29,15 @@ model::Scenario generate_scenario(const GeneratorOptions& options) {
     s.world.stations.push_back({"S" + std::to_string(i + 1), random_point(rng, size, 0.0, 0.0)});
   }
   s.world.depots.push_back({"D1", random_point(rng, size, 0.0, 0.0), {"wrench", "insulator"}});
-  if (options.uavs > 4) s.world.depots.push_back({"D2", random_point(rng, size, 0.0, 0.0), {"clamp"}});
+  if (options.uavs > 4)
+    s.world.depots.push_back({"D2", random_point(rng, size, 0.0, 0.0), {"clamp"}});
   const int workers = std::clamp(options.tasks / 8 + 1, 1, 12);
   for (int i = 0; i < workers; ++i) {
     s.world.workers.push_back({"W" + std::to_string(i + 1), random_point(rng, size, 0.0, 20.0)});
   }
   std::vector<std::string> tools;
-  for (const auto& depot : s.world.depots) tools.insert(tools.end(), depot.tools.begin(), depot.tools.end());
+  for (const auto& depot : s.world.depots)
+    tools.insert(tools.end(), depot.tools.begin(), depot.tools.end());
 
   static const char* kTypes[] = {"PhysicalACW", "InspectionACW", "SafetyACW"};
   int monitor_capable = 0;
@@ -45,9 +48,15 @@ model::Scenario generate_scenario(const GeneratorOptions& options) {
     const int type = i % 3;
     uav.type = kTypes[type];
     switch (type) {
-      case 0: uav.capabilities = {"deliver", "inspect"}; break;
-      case 1: uav.capabilities = {"inspect", "monitor"}; break;
-      default: uav.capabilities = {"monitor", "inspect"}; break;
+      case 0:
+        uav.capabilities = {"deliver", "inspect"};
+        break;
+      case 1:
+        uav.capabilities = {"inspect", "monitor"};
+        break;
+      default:
+        uav.capabilities = {"monitor", "inspect"};
+        break;
     }
     if (type == 0 && rng.chance(0.5)) uav.capabilities.push_back("monitor");
     monitor_capable += uav.has_capability("monitor") ? 1 : 0;
@@ -56,7 +65,8 @@ model::Scenario generate_scenario(const GeneratorOptions& options) {
     const auto& home = s.world.stations[static_cast<std::size_t>(i % stations)];
     uav.home_station = home.id;
     uav.start_position = home.position;
-    const double capacity = options.tight_batteries ? std::round(rng.uniform(250.0, 500.0)) : 3000.0;
+    const double capacity =
+        options.tight_batteries ? std::round(rng.uniform(250.0, 500.0)) : 3000.0;
     uav.battery.capacity = capacity;
     uav.battery.reserve = std::round(capacity * 0.1);
     uav.battery.travel_rate = 1.0;
@@ -73,12 +83,14 @@ model::Scenario generate_scenario(const GeneratorOptions& options) {
     model::Action action;
     action.id = "A" + std::to_string(++action_number);
     action.priority = static_cast<double>(rng.integer(1, 3));
-    action.arrival_time = options.arrival_spread > 0.0 ? std::round(rng.uniform(0.0, options.arrival_spread)) : 0.0;
+    action.arrival_time =
+        options.arrival_spread > 0.0 ? std::round(rng.uniform(0.0, options.arrival_spread)) : 0.0;
     const double roll = rng.uniform();
     const int left = options.tasks - produced;
     if (options.tools && any_deliver && roll < 0.2) {
       model::DeliverRequest d;
-      d.tool = tools[static_cast<std::size_t>(rng.integer(0, static_cast<std::int64_t>(tools.size()) - 1))];
+      d.tool = tools[static_cast<std::size_t>(
+          rng.integer(0, static_cast<std::int64_t>(tools.size()) - 1))];
       d.worker = s.world.workers[static_cast<std::size_t>(rng.integer(0, workers - 1))].id;
       d.handover_time = std::round(rng.uniform(5.0, 15.0));
       action.request = d;

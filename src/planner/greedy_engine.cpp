@@ -284,7 +284,8 @@ bool Engine::advance(const UavSched& u, Cursor& c, Item& it) const {
   if (it.kind == StepKind::pick_tool) c.tool = it.tool;
   if (it.kind == StepKind::drop_tool) c.tool = -1;
   if (it.kind == StepKind::execute && task->kind == model::TaskKind::deliver && task->tool &&
-      check::completes_task(*task, it.offset, it.length, tasks_[static_cast<std::size_t>(it.task)].done)) {
+      check::completes_task(*task, it.offset, it.length,
+                            tasks_[static_cast<std::size_t>(it.task)].done)) {
     c.tool = -1;  // handed over
   }
   it.tool_after = c.tool;

@@ -23,11 +23,13 @@ TEST_F(ObjectiveTest, TravelDistanceSumsEveryLeg) {
   double expected = 0;
   for (const auto& t : check::derive_timeline(problem, plan)) expected += t.distance;
   EXPECT_DOUBLE_EQ(terms.travel_distance, expected);
-  EXPECT_NEAR(expected, 50 + 10 + 40 + std::sqrt(100.0 * 100 * 2) + 5 + std::sqrt(25.0 + 100 * 100), 1e-9);
+  EXPECT_NEAR(expected, 50 + 10 + 40 + std::sqrt(100.0 * 100 * 2) + 5 + std::sqrt(25.0 + 100 * 100),
+              1e-9);
 }
 
 TEST_F(ObjectiveTest, TypeCostFollowsTheTable) {
-  // U1 (PhysicalACW): two inspections (1 each) + delivery (0) + monitor (1); U2 (SafetyACW) monitor (0).
+  // U1 (PhysicalACW): two inspections (1 each) + delivery (0) + monitor (1); U2 (SafetyACW) monitor
+  // (0).
   EXPECT_DOUBLE_EQ(check::evaluate(problem, plan).type_cost, 3.0);
   problem.scenario.type_costs.costs["PhysicalACW"][model::TaskKind::monitor] = 0.25;
   EXPECT_DOUBLE_EQ(check::evaluate(problem, plan).type_cost, 2.25);
@@ -43,7 +45,8 @@ TEST_F(ObjectiveTest, DeadlineExcess) {
   for (auto& t : problem.tasks) {
     if (t.id == "A3/deliver") t.deadline = 50.0;
   }
-  EXPECT_NEAR(check::evaluate(problem, plan).deadline_excess, plan.uavs[0].steps[3].end - 50.0, 1e-9);
+  EXPECT_NEAR(check::evaluate(problem, plan).deadline_excess, plan.uavs[0].steps[3].end - 50.0,
+              1e-9);
 }
 
 TEST_F(ObjectiveTest, UnassignedCostsItsPriority) {

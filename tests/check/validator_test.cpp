@@ -206,7 +206,8 @@ class RelayTest : public ::testing::Test {
   }();
   model::Plan plan = [this] {
     model::Plan p;
-    p.uavs.push_back({"U1", {testing::exec("A2/monitor", 0, 0, 50), testing::simple(StepKind::recharge, "S1")}});
+    p.uavs.push_back(
+        {"U1", {testing::exec("A2/monitor", 0, 0, 50), testing::simple(StepKind::recharge, "S1")}});
     p.uavs.push_back({"U2", {testing::exec("A2/monitor", 0, 50, 50)}});
     testing::schedule_earliest(problem, p.uavs[0]);
     auto& take_over = p.uavs[1].steps[0];

@@ -10,6 +10,7 @@ int main() {
   const auto scenario = linecrew::planner::generate_scenario({.uavs = 2, .tasks = 4, .seed = 7});
   const auto problem = linecrew::model::make_problem(scenario);
   const auto violations = linecrew::check::validate(problem, linecrew::model::Plan{});
-  std::printf("%zu tasks, %zu violations for an empty plan\n", problem.tasks.size(), violations.size());
+  std::printf("%zu tasks, %zu violations for an empty plan\n", problem.tasks.size(),
+              violations.size());
   return violations.size() == problem.tasks.size() ? 0 : 1;
 }

@@ -52,29 +52,35 @@ inline model::Step exec(std::string task, int slot, double offset, double length
 inline model::Step simple(model::StepKind kind, std::string what) {
   model::Step step;
   step.kind = kind;
-  if (kind == model::StepKind::recharge || kind == model::StepKind::wait) step.station = what;
-  else step.tool = std::move(what);
+  if (kind == model::StepKind::recharge || kind == model::StepKind::wait)
+    step.station = what;
+  else
+    step.tool = std::move(what);
   return step;
 }
 
 /// Give each step its earliest start (arrival) and the end its kind implies; waits keep
 /// `wait_length` seconds. Uses the library's timeline, one step at a time.
-inline void schedule_earliest(const model::Problem& problem, model::UavPlan& plan, double wait_length = 10.0) {
+inline void schedule_earliest(const model::Problem& problem, model::UavPlan& plan,
+                              double wait_length = 10.0) {
   const check::ProblemIndex index(problem);
   const model::Uav& uav = *index.uav(plan.uav);
   const model::UavState& state = *index.state(plan.uav);
   for (std::size_t i = 0; i < plan.steps.size(); ++i) {
-    std::vector<model::Step> prefix(plan.steps.begin(), plan.steps.begin() + static_cast<long>(i) + 1);
+    std::vector<model::Step> prefix(plan.steps.begin(),
+                                    plan.steps.begin() + static_cast<long>(i) + 1);
     prefix.back().start = -1e9;  // so the derived arrival is not clamped by the step's own start
     prefix.back().end = -1e9;
     auto timeline = check::derive_uav_timeline(index, uav, state, prefix);
     double arrival = timeline.steps.back().arrival;
-    if (i == 0 && state.landed) arrival = std::max(problem.state.time, state.ready_time) + timeline.steps.back().travel_time;
+    if (i == 0 && state.landed)
+      arrival = std::max(problem.state.time, state.ready_time) + timeline.steps.back().travel_time;
     plan.steps[i].start = arrival;
     prefix.back().start = arrival;
     timeline = check::derive_uav_timeline(index, uav, state, prefix);
-    plan.steps[i].end = plan.steps[i].kind == model::StepKind::wait ? arrival + wait_length
-                                                                   : timeline.steps.back().expected_end;
+    plan.steps[i].end = plan.steps[i].kind == model::StepKind::wait
+                            ? arrival + wait_length
+                            : timeline.steps.back().expected_end;
   }
 }
 
@@ -83,9 +89,10 @@ inline void schedule_earliest(const model::Problem& problem, model::UavPlan& pla
 inline model::Plan small_plan(const model::Problem& problem) {
   using model::StepKind;
   model::Plan plan;
-  plan.uavs.push_back({"U1",
-                       {exec("A1/wp0", 0, 0, 10), exec("A1/wp1", 0, 0, 10), simple(StepKind::pick_tool, "wrench"),
-                        exec("A3/deliver", 0, 0, 5), exec("A2/monitor", 0, 0, 100)}});
+  plan.uavs.push_back(
+      {"U1",
+       {exec("A1/wp0", 0, 0, 10), exec("A1/wp1", 0, 0, 10), simple(StepKind::pick_tool, "wrench"),
+        exec("A3/deliver", 0, 0, 5), exec("A2/monitor", 0, 0, 100)}});
   plan.uavs.push_back({"U2", {exec("A2/monitor", 1, 0, 100)}});
   schedule_earliest(problem, plan.uavs[0]);
   schedule_earliest(problem, plan.uavs[1]);

@@ -16,7 +16,7 @@ namespace linecrew::agent {
 
 /// One step of a UAV's queue, self-contained: the agent needs no world model.
 struct QueuedStep {
-  model::Step step;                 ///< as planned (kind, task id, slot, offset, length, times)
+  model::Step step;  ///< as planned (kind, task id, slot, offset, length, times)
   model::Vec3 place = model::Vec3::Zero();  ///< where it happens (slot viewpoint, station, depot)
   std::optional<model::Task> task;  ///< execute steps: the task (kind, waypoint, worker, tool)
   bool operator==(const QueuedStep&) const = default;
@@ -44,17 +44,17 @@ struct Beacon {
   std::string uav;
   double time = 0.0;
   std::uint64_t plan_version = 0;
-  int current_step = -1;         ///< index into the queue, -1 when idle
-  std::string current_task;      ///< task id of the current execute step, or empty
-  std::string current_kind;      ///< step kind of the current step, or "idle"
-  double progress = 0.0;         ///< seconds of work done on the current step
-  std::string bt_status;         ///< root status of the mission tree
+  int current_step = -1;     ///< index into the queue, -1 when idle
+  std::string current_task;  ///< task id of the current execute step, or empty
+  std::string current_kind;  ///< step kind of the current step, or "idle"
+  double progress = 0.0;     ///< seconds of work done on the current step
+  std::string bt_status;     ///< root status of the mission tree
   double charge = 0.0;
   model::Vec3 position = model::Vec3::Zero();
-  std::string tool;              ///< empty when none
+  std::string tool;  ///< empty when none
   bool landed = false;
-  bool emergency = false;        ///< the emergency protocol is active
-  bool awaiting_plan = false;    ///< link back after an emergency: waiting for a new plan
+  bool emergency = false;      ///< the emergency protocol is active
+  bool awaiting_plan = false;  ///< link back after an emergency: waiting for a new plan
   bool operator==(const Beacon&) const = default;
 };
 
@@ -70,12 +70,12 @@ struct TaskOutcome {
   std::uint64_t plan_version = 0;
   int step_index = -1;
   model::StepKind step_kind = model::StepKind::execute;
-  std::string task;              ///< task id for execute steps
+  std::string task;  ///< task id for execute steps
   int slot = 0;
-  double offset = 0.0;           ///< work offset at which the step began
-  double work_done = 0.0;        ///< seconds of work this step completed
+  double offset = 0.0;     ///< work offset at which the step began
+  double work_done = 0.0;  ///< seconds of work this step completed
   OutcomeKind outcome = OutcomeKind::success;
-  std::string reason;            ///< failure / halt reason
+  std::string reason;  ///< failure / halt reason
   bool operator==(const TaskOutcome&) const = default;
 };
 

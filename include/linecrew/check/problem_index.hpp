@@ -19,14 +19,17 @@ class ProblemIndex {
   const model::Uav* uav(const std::string& id) const { return find(uavs_, id); }
   const model::UavState* state(const std::string& uav) const { return find(states_, uav); }
   const model::Station* station(const std::string& id) const { return find(stations_, id); }
-  const model::ToolDepot* depot_of_tool(const std::string& tool) const { return find(depots_, tool); }
+  const model::ToolDepot* depot_of_tool(const std::string& tool) const {
+    return find(depots_, tool);
+  }
   /// Seconds of work already done on a task (0 when none recorded).
   double done(const std::string& task) const;
   bool finished(const std::string& task) const;
 
  private:
   template <typename T>
-  static const T* find(const std::unordered_map<std::string, const T*>& map, const std::string& id) {
+  static const T* find(const std::unordered_map<std::string, const T*>& map,
+                       const std::string& id) {
     const auto it = map.find(id);
     return it == map.end() ? nullptr : it->second;
   }

@@ -22,39 +22,41 @@ struct StepTiming {
   double departure = 0.0;                  ///< travel start
   double travel_time = 0.0;                ///< seconds
   double arrival = 0.0;                    ///< departure + travel_time
-  double hover = 0.0;                      ///< airborne wait before the step: start - arrival (>= 0 when feasible)
-  double start = 0.0;                      ///< = step.start
-  double end = 0.0;                        ///< = step.end
-  double expected_end = 0.0;               ///< end implied by the step's kind (recharge / tool / execute length)
+  double hover = 0.0;  ///< airborne wait before the step: start - arrival (>= 0 when feasible)
+  double start = 0.0;  ///< = step.start
+  double end = 0.0;    ///< = step.end
+  double expected_end = 0.0;  ///< end implied by the step's kind (recharge / tool / execute length)
   double charge_at_departure = 0.0;
   double charge_at_arrival = 0.0;
-  double charge_at_start = 0.0;            ///< after hovering
+  double charge_at_start = 0.0;  ///< after hovering
   double charge_at_end = 0.0;
   std::optional<std::string> tool_before;  ///< carried during travel and the step
   std::optional<std::string> tool_after;
-  bool landed_after = false;               ///< recharge or landed wait: leaves just in time
-  bool place_known = true;                 ///< false when the step names an unknown task/station/tool
+  bool landed_after = false;  ///< recharge or landed wait: leaves just in time
+  bool place_known = true;    ///< false when the step names an unknown task/station/tool
 };
 
 /// The derived timeline of one UAV's plan.
 struct UavTimeline {
   std::string uav;
   std::vector<StepTiming> steps;
-  double end_time = 0.0;      ///< end of its last step (state ready time when it has none)
+  double end_time = 0.0;  ///< end of its last step (state ready time when it has none)
   double final_charge = 0.0;
-  double distance = 0.0;      ///< metres flown
+  double distance = 0.0;  ///< metres flown
   bool uav_known = true;
 };
 
 /// Derived timelines for every UAV plan of `plan`, in plan order. Unknown references are
 /// marked (place_known / uav_known) rather than thrown, so the validator can report them.
-std::vector<UavTimeline> derive_timeline(const model::Problem& problem, const model::Plan& plan,
-                                         const battery::BatteryModel& battery = battery::default_battery_model());
+std::vector<UavTimeline> derive_timeline(
+    const model::Problem& problem, const model::Plan& plan,
+    const battery::BatteryModel& battery = battery::default_battery_model());
 
 /// One UAV's timeline from a given state (used by planners to evaluate candidate sequences).
-UavTimeline derive_uav_timeline(const ProblemIndex& index, const model::Uav& uav,
-                                const model::UavState& state, const std::vector<model::Step>& steps,
-                                const battery::BatteryModel& battery = battery::default_battery_model());
+UavTimeline derive_uav_timeline(
+    const ProblemIndex& index, const model::Uav& uav, const model::UavState& state,
+    const std::vector<model::Step>& steps,
+    const battery::BatteryModel& battery = battery::default_battery_model());
 
 /// Where a step happens (task slot position, station, depot; `current` for an unnamed wait).
 /// nullopt when it names something unknown.
@@ -64,10 +66,12 @@ std::optional<model::Vec3> step_place(const ProblemIndex& index, const model::St
 /// Duration a step of this kind needs once started at `charge` (execute: length; recharge:
 /// recharge_duration; pick/drop: tool_handling_time; wait: none → 0).
 double step_duration(const ProblemIndex& index, const model::Uav& uav, const model::Step& step,
-                     double charge, const battery::BatteryModel& battery = battery::default_battery_model());
+                     double charge,
+                     const battery::BatteryModel& battery = battery::default_battery_model());
 
 /// Energy a step uses between its start and end (work, tool hover, airborne wait).
-double step_energy(const model::Uav& uav, const model::Step& step, const battery::BatteryModel& battery);
+double step_energy(const model::Uav& uav, const model::Step& step,
+                   const battery::BatteryModel& battery);
 
 /// Whether an execute fragment [offset, offset + length) of `task` finishes its work, given
 /// `done` seconds done before the plan: later fragments of fragment-policy tasks carry

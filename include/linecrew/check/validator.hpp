@@ -20,11 +20,11 @@ enum class Rule {
   coverage,      ///< fragments do not add up to the task's remaining duration / overlap / missing
   split,         ///< a cut in a task whose policy forbids it, or a fragment shorter than allowed
   relay_continuity,  ///< relay fragments not back to back / crew members not synchronised
-  timing,        ///< start before arrival, end inconsistent with the step, before task arrival
-  overlap,       ///< a step starts before the previous one ended
-  battery,       ///< charge below reserve at some instant
-  tool,          ///< missing / wrong tool, pick while carrying, drop of a tool not carried
-  unassignable,  ///< a listed unassignable task that is also planned, or a claim that is false
+  timing,            ///< start before arrival, end inconsistent with the step, before task arrival
+  overlap,           ///< a step starts before the previous one ended
+  battery,           ///< charge below reserve at some instant
+  tool,              ///< missing / wrong tool, pick while carrying, drop of a tool not carried
+  unassignable,      ///< a listed unassignable task that is also planned, or a claim that is false
 };
 
 std::string_view to_string(Rule rule);
@@ -40,8 +40,9 @@ struct Violation {
 };
 
 /// Every violation of `plan` against `problem` (empty: feasible). Never stops at the first.
-std::vector<Violation> validate(const model::Problem& problem, const model::Plan& plan,
-                                const battery::BatteryModel& battery = battery::default_battery_model());
+std::vector<Violation> validate(
+    const model::Problem& problem, const model::Plan& plan,
+    const battery::BatteryModel& battery = battery::default_battery_model());
 
 /// Convenience: true when validate() finds nothing.
 bool is_feasible(const model::Problem& problem, const model::Plan& plan,

@@ -27,10 +27,10 @@ struct InspectRequest {
 /// for `duration` seconds. Members may be relayed.
 struct MonitorRequest {
   std::string worker;
-  int crew_size = 1;        ///< >= 1
-  double standoff = 5.0;    ///< metres, > 0
-  double height = 3.0;      ///< viewpoints sit this far above the worker, metres
-  double duration = 60.0;   ///< seconds, > 0
+  int crew_size = 1;       ///< >= 1
+  double standoff = 5.0;   ///< metres, > 0
+  double height = 3.0;     ///< viewpoints sit this far above the worker, metres
+  double duration = 60.0;  ///< seconds, > 0
   bool operator==(const MonitorRequest&) const = default;
 };
 
@@ -46,9 +46,9 @@ struct DeliverRequest {
 /// objective. Among equal priorities, earlier `arrival_time` first, then declaration order.
 struct Action {
   std::string id;
-  double priority = 1.0;                ///< > 0; higher is more important
-  double arrival_time = 0.0;            ///< seconds; no work for it may start earlier
-  std::optional<double> deadline;       ///< soft deadline, absolute seconds
+  double priority = 1.0;           ///< > 0; higher is more important
+  double arrival_time = 0.0;       ///< seconds; no work for it may start earlier
+  std::optional<double> deadline;  ///< soft deadline, absolute seconds
   std::variant<InspectRequest, MonitorRequest, DeliverRequest> request;
   bool operator==(const Action&) const = default;
 

@@ -14,12 +14,12 @@ struct UavState {
   std::string uav;
   Vec3 position = Vec3::Zero();
   double charge = 0.0;
-  std::optional<std::string> tool;      ///< carried tool
-  bool available = true;                ///< false: lost or failed; planners give it nothing
-  bool landed = false;                  ///< landed at a station (leaves just in time, waits for free)
-  double ready_time = 0.0;              ///< earliest time it can start travelling (>= state time)
+  std::optional<std::string> tool;  ///< carried tool
+  bool available = true;            ///< false: lost or failed; planners give it nothing
+  bool landed = false;              ///< landed at a station (leaves just in time, waits for free)
+  double ready_time = 0.0;          ///< earliest time it can start travelling (>= state time)
   std::optional<std::string> current_task;  ///< task it is executing now (work in progress)
-  int current_slot = 0;                      ///< crew slot of `current_task`
+  int current_slot = 0;                     ///< crew slot of `current_task`
   bool operator==(const UavState&) const = default;
 };
 

@@ -9,6 +9,8 @@ namespace linecrew::model {
 using Vec3 = Eigen::Vector3d;
 
 /// Straight-line distance between two points, metres.
-inline double distance(const Vec3& a, const Vec3& b) { return (a - b).norm(); }
+inline double distance(const Vec3& a, const Vec3& b) {
+  return (a - b).norm();
+}
 
 }  // namespace linecrew::model

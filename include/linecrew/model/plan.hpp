@@ -22,14 +22,14 @@ std::string_view to_string(StepKind kind);
 /// then the UAV stays landed and leaves just in time (see docs/model.md).
 struct Step {
   StepKind kind = StepKind::wait;
-  std::string task;       ///< execute: task id
-  int slot = 0;           ///< execute: crew slot (viewpoint index)
-  double offset = 0.0;    ///< execute: seconds of the task's work done before this fragment
-  double length = 0.0;    ///< execute: seconds of this fragment (work, plus overhead if any)
-  std::string station;    ///< recharge: station id; wait: station to wait landed at (optional)
-  std::string tool;       ///< pick_tool / drop_tool: tool id
-  double start = 0.0;     ///< absolute time the step itself begins (after travel and hover)
-  double end = 0.0;       ///< absolute time it ends
+  std::string task;     ///< execute: task id
+  int slot = 0;         ///< execute: crew slot (viewpoint index)
+  double offset = 0.0;  ///< execute: seconds of the task's work done before this fragment
+  double length = 0.0;  ///< execute: seconds of this fragment (work, plus overhead if any)
+  std::string station;  ///< recharge: station id; wait: station to wait landed at (optional)
+  std::string tool;     ///< pick_tool / drop_tool: tool id
+  double start = 0.0;   ///< absolute time the step itself begins (after travel and hover)
+  double end = 0.0;     ///< absolute time it ends
   bool operator==(const Step&) const = default;
 };
 
@@ -41,7 +41,14 @@ struct UavPlan {
 };
 
 /// Why a task is not in a plan.
-enum class UnassignableReason { no_capable_uav, out_of_range, tool_missing, crew_unavailable, cancelled, other };
+enum class UnassignableReason {
+  no_capable_uav,
+  out_of_range,
+  tool_missing,
+  crew_unavailable,
+  cancelled,
+  other
+};
 
 std::string_view to_string(UnassignableReason reason);
 
@@ -56,8 +63,8 @@ struct Unassignable {
 /// A whole plan. `version` increases with every replan so agents can ignore stale queues.
 struct Plan {
   std::uint64_t version = 1;
-  double start_time = 0.0;              ///< time of the fleet state it was planned from
-  std::vector<UavPlan> uavs;            ///< at most one entry per UAV; UAVs absent do nothing
+  double start_time = 0.0;    ///< time of the fleet state it was planned from
+  std::vector<UavPlan> uavs;  ///< at most one entry per UAV; UAVs absent do nothing
   std::vector<Unassignable> unassignable;
   bool operator==(const Plan&) const = default;
 

@@ -14,14 +14,14 @@ namespace linecrew::model {
 
 /// Weights of the objective's terms (see check/objective.hpp and docs/model.md for units).
 struct ObjectiveWeights {
-  double makespan = 1.0;             ///< per second of the time the last task ends (from plan start)
+  double makespan = 1.0;  ///< per second of the time the last task ends (from plan start)
   double weighted_completion = 0.1;  ///< per priority-second of (completion - arrival)
   double travel_distance = 0.01;     ///< per metre flown
-  double type_cost = 10.0;           ///< per unit of J1 table cost (table value × share of the task)
-  double interruption = 50.0;        ///< per priority unit of work in progress displaced (J3)
-  double deadline_excess = 1.0;      ///< per priority-second past a soft deadline
-  double unassigned = 10000.0;       ///< per priority unit of a task left out
-  double crew_shortfall = 1.0;       ///< per priority-second of an unfilled slot of a soft-crew task
+  double type_cost = 10.0;       ///< per unit of J1 table cost (table value × share of the task)
+  double interruption = 50.0;    ///< per priority unit of work in progress displaced (J3)
+  double deadline_excess = 1.0;  ///< per priority-second past a soft deadline
+  double unassigned = 10000.0;   ///< per priority unit of a task left out
+  double crew_shortfall = 1.0;   ///< per priority-second of an unfilled slot of a soft-crew task
   bool operator==(const ObjectiveWeights&) const = default;
 
   /// Makespan only (plus the unassigned penalty so leaving work out never pays).
@@ -48,7 +48,8 @@ struct Scenario {
   World world;
   std::vector<Uav> uavs;
   std::vector<Action> actions;
-  std::vector<Task> tasks;  ///< bare tasks (besides those lowered from actions), e.g. fragment-policy work
+  std::vector<Task>
+      tasks;  ///< bare tasks (besides those lowered from actions), e.g. fragment-policy work
   ObjectiveWeights weights;
   TypeCostTable type_costs = TypeCostTable::paper_defaults();
   double tool_handling_time = 5.0;  ///< seconds to pick or drop a tool at a depot (hovering)

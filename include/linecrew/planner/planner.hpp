@@ -17,11 +17,11 @@ namespace linecrew::planner {
 
 /// How a planner run ended.
 enum class PlanStatus {
-  heuristic,           ///< a feasible plan, no optimality claim (greedy)
-  optimal,             ///< proven optimal over the documented plan space
-  feasible_time_limit, ///< stopped by a limit with a feasible plan (see lower_bound / gap)
-  infeasible,          ///< proven that no plan covers every task
-  no_solution_in_time, ///< stopped by a limit without any plan
+  heuristic,            ///< a feasible plan, no optimality claim (greedy)
+  optimal,              ///< proven optimal over the documented plan space
+  feasible_time_limit,  ///< stopped by a limit with a feasible plan (see lower_bound / gap)
+  infeasible,           ///< proven that no plan covers every task
+  no_solution_in_time,  ///< stopped by a limit without any plan
 };
 
 std::string_view to_string(PlanStatus status);
@@ -39,13 +39,13 @@ struct Progress {
 struct PlannerOptions {
   std::optional<model::ObjectiveWeights> weights;  ///< overrides the scenario's weights
   double time_limit_seconds = 10.0;
-  std::uint64_t node_limit = 0;            ///< 0: none
-  double gap = 0.0;                        ///< relative optimality gap at which to stop (exact)
-  bool improve = true;                     ///< greedy: run the local-search improvement pass
+  std::uint64_t node_limit = 0;  ///< 0: none
+  double gap = 0.0;              ///< relative optimality gap at which to stop (exact)
+  bool improve = true;           ///< greedy: run the local-search improvement pass
   std::uint64_t improvement_iterations = 2000;
-  std::uint64_t plan_version = 1;          ///< version stamped on the plan
-  std::function<double()> clock;           ///< injected time source for limits and statistics
-  std::function<void(const Progress&)> progress;  ///< called now and then by long searches
+  std::uint64_t plan_version = 1;  ///< version stamped on the plan
+  std::function<double()> clock;   ///< injected time source for limits and statistics
+  std::function<void(const Progress&)> progress;   ///< called now and then by long searches
   const battery::BatteryModel* battery = nullptr;  ///< nullptr: the constant-rate default
 
   const battery::BatteryModel& battery_model() const {
@@ -56,12 +56,12 @@ struct PlannerOptions {
 /// Counters of one planner run.
 struct PlannerStats {
   PlanStatus status = PlanStatus::heuristic;
-  double objective = 0.0;          ///< evaluate(problem, plan).total with the weights used
-  double lower_bound = 0.0;        ///< best proven bound (exact); 0 for heuristics
-  std::uint64_t nodes = 0;         ///< search nodes / insertions tried
+  double objective = 0.0;    ///< evaluate(problem, plan).total with the weights used
+  double lower_bound = 0.0;  ///< best proven bound (exact); 0 for heuristics
+  std::uint64_t nodes = 0;   ///< search nodes / insertions tried
   std::uint64_t improvement_moves = 0;
-  double elapsed_seconds = 0.0;    ///< measured with options.clock (0 without one)
-  bool repaired = false;           ///< incremental repair succeeded (no full replan)
+  double elapsed_seconds = 0.0;  ///< measured with options.clock (0 without one)
+  bool repaired = false;         ///< incremental repair succeeded (no full replan)
 };
 
 /// A plan and how it was found. Unassignable tasks are in plan.unassignable.
