@@ -11,6 +11,7 @@
 #include <sys/wait.h>
 
 #include "linecrew/io/json.hpp"
+#include "viz/cli_runner.hpp"
 #include "viz/viz_fixtures.hpp"
 
 namespace linecrew {
@@ -18,41 +19,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class VizCli : public ::testing::Test {
+class VizCli : public testing::CliTest {
  protected:
+  VizCli() : CliTest("linecrew_viz_cli_") {}
   void SetUp() override {
-    if (std::string(LINECREW_CLI_PATH).empty()) GTEST_SKIP() << "CLI not built";
-    dir = fs::path(::testing::TempDir()) /
-          ("linecrew_viz_cli_" +
-           std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::create_directories(dir);
+    CliTest::SetUp();
+    if (IsSkipped()) return;
     const auto problem = model::make_problem(testing::fig3_scenario());
     io::write_json_file(dir / "scenario.json", io::to_json(problem.scenario));
     io::write_json_file(dir / "plan.json", io::to_json(testing::fig3_plan(problem)));
   }
-
-  /// Runs the CLI with `args`; returns the exit code, stdout in `out`, stderr in `err`.
-  int run(const std::string& args) {
-    const std::string cmd = std::string(LINECREW_CLI_PATH) + " " + args + " >'" +
-                            (dir / "out").string() + "' 2>'" + (dir / "err").string() + "'";
-    const int status = std::system(cmd.c_str());
-    out = slurp(dir / "out");
-    err = slurp(dir / "err");
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-
-  static std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
-
-  std::string file(const char* name) const { return "'" + (dir / name).string() + "'"; }
-
-  fs::path dir;
-  std::string out, err;
 };
+
+using testing::slurp;
 
 TEST_F(VizCli, GanttWritesAWellFormedSvg) {
   ASSERT_EQ(

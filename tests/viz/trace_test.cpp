@@ -21,6 +21,7 @@
 #include "linecrew/viz/svg_map.hpp"
 #include "linecrew/viz/text_gantt.hpp"
 #include "linecrew/viz/trace_chart.hpp"
+#include "viz/cli_runner.hpp"
 
 namespace linecrew {
 namespace {
@@ -225,41 +226,18 @@ TEST(TraceChart, PathsFromTraceAreDecimated) {
   EXPECT_NE(svg.find("class=\"path\""), std::string::npos);
 }
 
-class TraceCli : public ::testing::Test {
+class TraceCli : public testing::CliTest {
  protected:
+  TraceCli() : CliTest("linecrew_trace_cli_") {}
   void SetUp() override {
-    if (std::string(LINECREW_CLI_PATH).empty()) GTEST_SKIP() << "CLI not built";
-    dir = fs::path(::testing::TempDir()) /
-          ("linecrew_trace_cli_" +
-           std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::create_directories(dir);
+    CliTest::SetUp();
+    if (IsSkipped()) return;
     io::write_json_file(dir / "scenario.json", io::to_json(small_scenario()));
     std::ofstream(dir / "trace.jsonl", std::ios::binary) << small_trace();
   }
-  int run(const std::string& args) {
-    const std::string cmd = std::string(LINECREW_CLI_PATH) + " " + args + " >'" +
-                            (dir / "out").string() + "' 2>'" + (dir / "err").string() + "'";
-    const int status = std::system(cmd.c_str());
-    out = slurp(dir / "out");
-    err = slurp(dir / "err");
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-  static std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
-  std::string file(const char* name) const {
-    // Appended piece by piece: g++ 12 warns falsely (-Wrestrict) on "lit" + std::string here.
-    std::string quoted(1, '\'');
-    quoted += (dir / name).string();
-    quoted += '\'';
-    return quoted;
-  }
-  fs::path dir;
-  std::string out, err;
 };
+
+using testing::slurp;
 
 TEST_F(TraceCli, GanttAndMapFromATrace) {
   ASSERT_EQ(
