@@ -119,6 +119,14 @@ class Validator {
       }
       check_steps(*uav, *state, uav_plan);
     }
+    // UAVs the plan does not mention have an empty plan: they too may not be left stranded.
+    for (const auto& uav : problem_.scenario.uavs) {
+      const model::UavState* state = index_.state(uav.id);
+      if (seen.count(uav.id) || !state) continue;
+      model::UavPlan empty;
+      empty.uav = uav.id;
+      check_steps(uav, *state, empty);
+    }
   }
 
   void check_steps(const model::Uav& uav, const model::UavState& state,
@@ -126,8 +134,11 @@ class Validator {
     const UavTimeline timeline = derive_uav_timeline(index_, uav, state, uav_plan.steps, battery_);
     const double reserve = uav.battery.reserve;
     double previous_end = std::max(state.ready_time, problem_.state.time);
-    // A UAV that starts below reserve (battery fault) may fly straight to a recharge.
-    bool emergency = state.charge < reserve - kTolerance;
+    // A UAV that starts below reserve (battery fault), or airborne too far from every station to
+    // land above it, may fly straight to a recharge as its first step.
+    const double start_home = home_energy(uav, state.position);
+    const bool start_stranded = !state.landed && state.charge < reserve + start_home - kTolerance;
+    const bool emergency = state.charge < reserve - kTolerance || start_stranded;
     for (std::size_t i = 0; i < uav_plan.steps.size(); ++i) {
       const model::Step& step = uav_plan.steps[i];
       const StepTiming& t = timeline.steps[i];
@@ -177,7 +188,7 @@ class Validator {
       previous_end = std::max(previous_end, step.end);
 
       // Battery: the lowest charge of a step is at one of its segment ends (monotone model).
-      const double floor = emergency ? 0.0 : reserve;
+      const double floor = emergency && i == 0 ? 0.0 : reserve;
       const double lowest = std::min({t.charge_at_arrival, t.charge_at_start, t.charge_at_end});
       if (step.kind == model::StepKind::recharge) {
         if (std::min(t.charge_at_arrival, t.charge_at_start) < floor - kTolerance) {
@@ -185,7 +196,6 @@ class Validator {
               "charge " + num(std::min(t.charge_at_arrival, t.charge_at_start)) +
                   " below reserve " + num(floor) + " on the way to recharge");
         }
-        emergency = false;
       } else if (lowest < reserve - kTolerance) {
         add(Rule::battery, uav.id, k, task_id,
             "charge " + num(lowest) + " below reserve " + num(reserve));
@@ -205,6 +215,45 @@ class Validator {
       }
 
       if (step.kind == model::StepKind::execute) check_execute(uav, step, t, k);
+    }
+    check_plan_end(uav, state, uav_plan, timeline, start_stranded);
+  }
+
+  /// Energy to fly from `at` straight to the nearest station (0 without stations: nowhere to go).
+  double home_energy(const model::Uav& uav, const model::Vec3& at) const {
+    double nearest = -1.0;
+    for (const auto& station : problem_.scenario.world.stations) {
+      const double d = model::distance(at, station.position);
+      if (nearest < 0.0 || d < nearest) nearest = d;
+    }
+    if (nearest <= 0.0 || uav.speed <= 0.0) return 0.0;
+    return battery_.travel_energy(uav, nearest / uav.speed);
+  }
+
+  /// A plan may not strand a UAV: after its last step an airborne UAV keeps the charge to land
+  /// at the nearest station above reserve. A UAV that starts stranded but can still reach a
+  /// station must be sent there; one that cannot is beyond any plan and is not blamed on it.
+  void check_plan_end(const model::Uav& uav, const model::UavState& state,
+                      const model::UavPlan& uav_plan, const UavTimeline& timeline,
+                      bool start_stranded) {
+    if (!state.available) return;
+    const double reserve = uav.battery.reserve;
+    if (uav_plan.steps.empty()) {
+      if (start_stranded && state.charge >= home_energy(uav, state.position) - kTolerance) {
+        add(Rule::battery, uav.id, -1, "",
+            "charge " + num(state.charge) + " is too low to land above reserve " + num(reserve) +
+                " unless the plan sends it to a station now, but it has no steps");
+      }
+      return;
+    }
+    const StepTiming& last = timeline.steps.back();
+    if (last.landed_after || !last.place_known) return;
+    const double need = reserve + home_energy(uav, last.at);
+    if (timeline.final_charge < need - kTolerance) {
+      add(Rule::battery, uav.id, static_cast<int>(uav_plan.steps.size()) - 1, "",
+          "ends its plan airborne with charge " + num(timeline.final_charge) +
+              "; landing at the nearest station needs " + num(need) + " (reserve " + num(reserve) +
+              " + the flight)");
     }
   }
 

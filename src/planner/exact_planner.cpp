@@ -60,8 +60,7 @@ struct Cursor {
   int tool = -1;
   bool landed = false;
   bool used = false;
-  bool exhausted = false;  ///< ended a relay fragment at its reserve: no further steps
-  bool emergency = false;  ///< below reserve at the start: must recharge first
+  bool emergency = false;  ///< below reserve, or unable to land above it: must recharge first
 };
 
 struct UavInfo {
@@ -86,13 +85,13 @@ struct TaskInfo {
   std::string detail;
 };
 
-/// One member of a relay chain: the UAV, the recharge before its first piece (−1 none, ≥ 0 a
-/// station; a reappearing member always recharges at the station nearest the viewpoint) and the
-/// cut ending its fragment when it is not the last member (true: strand at reserve).
+/// One member of a relay chain: the UAV and the recharge before its first piece (−1 none, ≥ 0 a
+/// station; a reappearing member always recharges at the station nearest the viewpoint). A
+/// member that is not the last works until it has just the charge to land at that station
+/// above reserve.
 struct Member {
   int uav = -1;
   int station = -1;
-  bool strand = false;
 };
 
 /// A relay chain in a level's member pool (slot-independent: every slot of a task has the same
@@ -202,6 +201,21 @@ class Search {
     const double speed = uavs_[u].uav->speed;
     return speed > 0.0 ? model::distance(a, b) / speed : 0.0;
   }
+  /// Energy to fly from `at` to the nearest station (0 without stations). A step that ends
+  /// below reserve + this strands the UAV: with constant rates no continuation can land it.
+  double home_energy(int u, const Vec3& at) const {
+    double nearest = -1.0;
+    for (const auto& st : stations_) {
+      const double d = model::distance(at, st);
+      if (nearest < 0.0 || d < nearest) nearest = d;
+    }
+    const double speed = uavs_[u].uav->speed;
+    if (nearest <= 0.0 || speed <= 0.0) return 0.0;
+    return battery_.travel_energy(*uavs_[u].uav, nearest / speed);
+  }
+  /// Unused UAVs that start in an emergency fly to their nearest station (the validator asks
+  /// it of every plan); appended to steps_.
+  void add_forced_recharges();
   bool go(int u, Cursor& c, const Vec3& place, double start, double floor, double& dist,
           double& charge_start, double& arrival) const;
   bool recharge(int u, Cursor& c, int station, std::vector<model::Step>* out, double& dist) const;
@@ -330,7 +344,10 @@ void Search::setup() {
     c.charge = info.state->charge;
     c.tool = info.state->tool ? tool_index(*info.state->tool) : -1;
     c.landed = info.state->landed;
-    c.emergency = c.charge < info.uav->battery.reserve - check::kTolerance;
+    c.emergency =
+        c.charge < info.uav->battery.reserve - check::kTolerance ||
+        (!c.landed && c.charge < info.uav->battery.reserve +
+                                     home_energy(static_cast<int>(i), c.pos) - check::kTolerance);
   }
   // Interchangeable UAVs: same description apart from the id, same state, no work in progress.
   for (std::size_t j = 0; j < n; ++j) {
@@ -573,7 +590,7 @@ bool Search::tool_step(int u, Cursor& c, int tool, bool pick, std::vector<model:
   if (!go(u, c, place, start, uav.battery.reserve, dist, charge, arrival)) return false;
   const double end = start + problem_.scenario.tool_handling_time;
   const double end_charge = charge - battery_.hover_energy(uav, end - start);
-  if (end_charge < uav.battery.reserve - kEps) return false;
+  if (end_charge < uav.battery.reserve + home_energy(u, place) - kEps) return false;
   if (out) {
     model::Step step;
     step.kind = pick ? model::StepKind::pick_tool : model::StepKind::drop_tool;
@@ -682,12 +699,8 @@ bool Search::simulate(int t, const Pick* picks, int count, const Level& level, S
         const bool last = i + 1 == chain.count;
         if (!last) {
           double spare = charge - uav.battery.reserve;
-          if (!member.strand) {
-            const int back = info.slot_station[static_cast<std::size_t>(slot)];
-            if (back < 0) return std::nan("");
-            spare -=
-                battery_.travel_energy(uav, tt(u, vp, stations_[static_cast<std::size_t>(back)]));
-          }
+          if (info.slot_station[static_cast<std::size_t>(slot)] < 0) return std::nan("");
+          spare -= home_energy(u, vp);
           length = spare > 0.0 ? battery_.work_seconds_for(uav, spare) : 0.0;
           if (length <= check::kTolerance || length < task.min_fragment - kEps) return std::nan("");
           if (length >= rest - kEps) {
@@ -696,7 +709,7 @@ bool Search::simulate(int t, const Pick* picks, int count, const Level& level, S
           }
         }
         const double end_charge = charge - battery_.work_energy(uav, length);
-        if (end_charge < uav.battery.reserve - kEps) return std::nan("");
+        if (end_charge < uav.battery.reserve + home_energy(u, vp) - kEps) return std::nan("");
         if (steps) {
           model::Step step;
           step.kind = model::StepKind::execute;
@@ -718,7 +731,6 @@ bool Search::simulate(int t, const Pick* picks, int count, const Level& level, S
         c.charge = end_charge;
         c.landed = false;
         c.used = true;
-        if (!last && member.strand) c.exhausted = true;
         if (task.kind == model::TaskKind::deliver && info.tool >= 0 &&
             off + length >= task.duration - check::kTolerance && c.tool == info.tool) {
           c.tool = -1;
@@ -774,17 +786,9 @@ void Search::enumerate_chain_rec(int t, std::array<Member, 16>& chain, int size,
   if (size >= cap) return;
   for (int u : info.capable) {
     const Cursor& c = cursors_[static_cast<std::size_t>(u)];
-    if (c.exhausted) continue;
     if (size > 0 && chain[static_cast<std::size_t>(size - 1)].uav == u) continue;
     bool again = false;
-    bool stranded = false;
-    for (int i = 0; i < size; ++i) {
-      if (chain[static_cast<std::size_t>(i)].uav == u) {
-        again = true;
-        stranded = stranded || chain[static_cast<std::size_t>(i)].strand;
-      }
-    }
-    if (stranded) continue;
+    for (int i = 0; i < size; ++i) again = again || chain[static_cast<std::size_t>(i)].uav == u;
     std::array<int, 34> options{};
     int n_options = 0;
     if (again) {
@@ -798,29 +802,16 @@ void Search::enumerate_chain_rec(int t, std::array<Member, 16>& chain, int size,
       }
     }
     for (int o = 0; o < n_options; ++o) {
-      // The previous member's cut: "return" always; "strand" when it never reappears.
-      const int kinds = size == 0 ? 1 : 2;
-      for (int kind = 0; kind < kinds; ++kind) {
-        if (size > 0) chain[static_cast<std::size_t>(size - 1)].strand = kind == 1;
-        // A stranded member never reappears (u is the only candidate to violate it now).
-        bool ok = true;
-        for (int i = 0; i < size && ok; ++i)
-          ok = !(chain[static_cast<std::size_t>(i)].strand &&
-                 chain[static_cast<std::size_t>(i)].uav == u);
-        if (ok) {
-          chain[static_cast<std::size_t>(size)] = {u, options[static_cast<std::size_t>(o)], false};
-          ChainRef ref;
-          ref.first = static_cast<std::uint32_t>(level.members.size());
-          ref.count = static_cast<std::uint32_t>(size + 1);
-          for (int i = 0; i <= size; ++i) {
-            level.members.push_back(chain[static_cast<std::size_t>(i)]);
-            ref.mask |= 1u << chain[static_cast<std::size_t>(i)].uav;
-          }
-          level.chains.push_back(ref);
-          enumerate_chain_rec(t, chain, size + 1, cap, level);
-        }
+      chain[static_cast<std::size_t>(size)] = {u, options[static_cast<std::size_t>(o)]};
+      ChainRef ref;
+      ref.first = static_cast<std::uint32_t>(level.members.size());
+      ref.count = static_cast<std::uint32_t>(size + 1);
+      for (int i = 0; i <= size; ++i) {
+        level.members.push_back(chain[static_cast<std::size_t>(i)]);
+        ref.mask |= 1u << chain[static_cast<std::size_t>(i)].uav;
       }
-      if (size > 0) chain[static_cast<std::size_t>(size - 1)].strand = false;
+      level.chains.push_back(ref);
+      enumerate_chain_rec(t, chain, size + 1, cap, level);
     }
   }
 }
@@ -931,7 +922,6 @@ double Search::earliest_arrival(int u, const TaskInfo& info, int slot) const {
   // The first member of a slot's chain reaches the viewpoint exactly as simulate() moves it:
   // optional recharge, tool drop / pick, then the flight; none of this depends on the origin.
   const Cursor& c0 = cursors_[static_cast<std::size_t>(u)];
-  if (c0.exhausted) return kInf;
   const model::Uav& uav = *uavs_[u].uav;
   const Vec3& vp = info.slots[static_cast<std::size_t>(slot)];
   double best = kInf;
@@ -985,12 +975,8 @@ double Search::bound() {
       for (std::size_t i = 0; i < ncap; ++i) {
         const int u = info.capable[i];
         const Cursor& c = cursors_[static_cast<std::size_t>(u)];
-        if (c.exhausted) {
-          arrive_u[i] = kInf;
-        } else {
-          arrive_u[i] = earliest_arrival(u, info, static_cast<int>(k));
-          dist = std::min(dist, model::distance(c.pos, info.slots[k]));
-        }
+        arrive_u[i] = earliest_arrival(u, info, static_cast<int>(k));
+        dist = std::min(dist, model::distance(c.pos, info.slots[k]));
         arrive = std::min(arrive, arrive_u[i]);
         if (assign) arrival[k][i] = arrive_u[i];
       }
@@ -1056,8 +1042,7 @@ double Search::bound() {
   // can have done W seconds of work (a concave, increasing function of W).
   ready_.clear();
   for (std::size_t u = 0; u < uavs_.size(); ++u) {
-    if (uavs_[u].usable && !cursors_[u].exhausted)
-      ready_.push_back(std::max(cursors_[u].time, t0_));
+    if (uavs_[u].usable) ready_.push_back(std::max(cursors_[u].time, t0_));
   }
   std::sort(ready_.begin(), ready_.end());
   auto capacity_inverse = [this](double w) {
@@ -1076,7 +1061,7 @@ double Search::bound() {
   if (constant_rate_ && must_work > 0.0 && energy_.valid) {
     double avail = 0.0;
     for (std::size_t u = 0; u < uavs_.size(); ++u) {
-      if (!uavs_[u].usable || cursors_[u].exhausted) continue;
+      if (!uavs_[u].usable) continue;
       avail += std::max(0.0, cursors_[u].charge - uavs_[u].uav->battery.reserve);
     }
     const double deficit = must_work * energy_.min_work_rate - avail;
@@ -1141,7 +1126,7 @@ std::pair<std::uint64_t, std::uint64_t> Search::state_key() const {
     put(std::bit_cast<std::uint64_t>(c.time));
     put(std::bit_cast<std::uint64_t>(c.charge));
     put(static_cast<std::uint64_t>(static_cast<std::int64_t>(c.tool)) << 8 |
-        static_cast<std::uint64_t>(c.landed | c.used << 1 | c.exhausted << 2 | c.emergency << 3));
+        static_cast<std::uint64_t>(c.landed | c.used << 1 | c.emergency << 2));
   }
   return {h, g};
 }
@@ -1173,6 +1158,22 @@ void Search::report_progress() {
   options_.progress(p);
 }
 
+void Search::add_forced_recharges() {
+  for (std::size_t u = 0; u < uavs_.size(); ++u) {
+    if (!uavs_[u].usable || !steps_[u].empty() || !initial_cursors_[u].emergency) continue;
+    const int ui = static_cast<int>(u);
+    Cursor c = initial_cursors_[u];
+    int nearest = -1;
+    for (std::size_t s = 0; s < stations_.size(); ++s) {
+      if (nearest < 0 || model::distance(c.pos, stations_[s]) <
+                             model::distance(c.pos, stations_[static_cast<std::size_t>(nearest)]))
+        nearest = static_cast<int>(s);
+    }
+    double dist = 0.0;
+    if (nearest >= 0) recharge(ui, c, nearest, &steps_[u], dist);  // fails only when doomed
+  }
+}
+
 void Search::leaf(std::size_t depth) {
   ++stats_.leaves;
   const double mine = cost_ + weights_.makespan * (end_ - t0_);
@@ -1200,6 +1201,7 @@ void Search::leaf(std::size_t depth) {
   }
   cursors_ = keep;
   ++generation_;
+  add_forced_recharges();
   model::Plan plan;
   plan.version = options_.plan_version;
   plan.start_time = t0_;
@@ -1374,6 +1376,11 @@ PlanResult Search::run() {
     model::Plan plan;
     plan.version = options_.plan_version;
     plan.start_time = t0_;
+    for (auto& list : steps_) list.clear();
+    add_forced_recharges();
+    for (std::size_t u = 0; u < uavs_.size(); ++u) {
+      if (!steps_[u].empty()) plan.uavs.push_back({uavs_[u].uav->id, steps_[u]});
+    }
     for (const auto& info : tasks_) {
       plan.unassignable.push_back(
           {info.task->id, info.forced_out ? info.reason : model::UnassignableReason::other,

@@ -343,6 +343,9 @@ void Engine::seed_state() {
     const bool low = u.initial.charge < v.battery.reserve + home_energy(u, home) + kEps;
     if (low) {
       // Battery fault or low charge: recharge first; work in progress is interrupted (J3).
+      // Airborne and unable to land above reserve, it may use the reserve on the way (as the
+      // validator allows for a first step).
+      if (!u.initial.landed) u.initial.emergency = true;
       if (station < 0) {
         u.usable = false;
         continue;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "linecrew/check/timeline.hpp"
 #include "linecrew/check/validator.hpp"
 #include "support/fixtures.hpp"
 
@@ -148,6 +149,22 @@ TEST_F(ValidatorTest, BatteryBelowReserve) {
   expect_only(Rule::battery);
 }
 
+TEST_F(ValidatorTest, PlanMayNotStrandAUav) {
+  // Lower U1's start charge so that it ends the monitor just short of the charge to fly the
+  // ~95 m (9.5 energy at 1/s, 10 m/s) home above reserve: above reserve at every instant, but
+  // it could not land.
+  const auto timeline = check::derive_timeline(problem, plan);
+  const double home = model::distance(timeline[0].steps.back().at, model::Vec3(0, 0, 0)) / 10.0;
+  ASSERT_GT(home, 5.0);
+  const double spare = timeline[0].final_charge - problem.scenario.uavs[0].battery.reserve;
+  const double full = problem.state.uavs[0].charge;
+  problem.state.uavs[0].charge = full - spare + home - 0.01;
+  expect_only(Rule::battery);
+  EXPECT_EQ(violations()[0].step, 4);
+  problem.state.uavs[0].charge = full - spare + home + 0.01;
+  EXPECT_TRUE(violations().empty());
+}
+
 TEST_F(ValidatorTest, DeliverWithoutTool) {
   plan.uavs[0].steps.erase(plan.uavs[0].steps.begin() + 2);  // no pick
   testing::schedule_earliest(problem, plan.uavs[0]);
@@ -285,6 +302,31 @@ TEST(Emergency, UavBelowReserveMayFlyStraightToRecharge) {
   const auto v = check::validate(problem2, plan);
   ASSERT_FALSE(v.empty());
   EXPECT_EQ(v[0].rule, Rule::battery);
+}
+
+TEST(Emergency, StrandedUavMustBeSentToAStation) {
+  auto s = testing::small_scenario();
+  s.actions.clear();
+  s.uavs[0].start_position = model::Vec3(0, 500, 0);  // 50 s = 50 energy from S1
+  s.uavs[0].initial_charge = 140;                     // reserve 100: above it, but stranded
+  auto problem = model::make_problem(s);
+  model::Plan plan;  // U1 not mentioned: an empty plan
+  auto v = check::validate(problem, plan);
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_EQ(v[0].rule, Rule::battery);
+  EXPECT_EQ(v[0].uav, "U1");
+  // Flying straight to the station may use the reserve (it arrives at 90).
+  plan.uavs.push_back({"U1", {testing::simple(StepKind::recharge, "S1")}});
+  testing::schedule_earliest(problem, plan.uavs[0]);
+  v = check::validate(problem, plan);
+  for (const auto& x : v) ADD_FAILURE() << check::describe(x);
+  // A UAV that cannot reach any station even on its reserve is beyond any plan: not blamed.
+  problem.state.uavs[0].charge = 40;
+  EXPECT_TRUE(check::validate(problem, model::Plan{}).empty());
+  // Unavailable UAVs are not planned at all.
+  problem.state.uavs[0].charge = 140;
+  problem.state.uavs[0].available = false;
+  EXPECT_TRUE(check::validate(problem, model::Plan{}).empty());
 }
 
 }  // namespace

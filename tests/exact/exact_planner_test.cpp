@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -9,6 +10,7 @@
 #include "linecrew/check/validator.hpp"
 #include "linecrew/planner/exact_planner.hpp"
 #include "linecrew/planner/generator.hpp"
+#include "linecrew/planner/greedy_planner.hpp"
 
 namespace linecrew {
 namespace {
@@ -110,9 +112,42 @@ TEST(ExactPlanner, NeverWorseThanAGivenIncumbent) {
     EXPECT_TRUE(exact.last_stats().incumbent_used);
     EXPECT_EQ(violations_text(problem, result.plan), "");
     EXPECT_LE(result.stats.objective, check::evaluate(problem, seed_plan).total + 1e-9);
+    // The search's own optimum does not depend on the first incumbent; the answer is the
+    // better of it and the incumbent (a greedy plan may lie outside the searched space).
+    planner::ExactOptions unseeded_options;
+    unseeded_options.seed_with_greedy = false;
+    planner::ExactPlanner unseeded(unseeded_options);
+    const double own = unseeded.plan(problem, {}).stats.objective;
+    EXPECT_NEAR(result.stats.objective, std::min(own, check::evaluate(problem, seed_plan).total),
+                1e-6);
     planner::ExactPlanner plain;
-    EXPECT_NEAR(plain.plan(problem, {}).stats.objective, result.stats.objective, 1e-6);
+    planner::GreedyPlanner greedy;
+    EXPECT_NEAR(plain.plan(problem, {}).stats.objective,
+                std::min(own, greedy.plan(problem, {}).stats.objective), 1e-6);
   }
+}
+
+TEST(ExactPlanner, StrandedUavsAreSentToAStation) {
+  // Every UAV airborne 300 m up with its reserve plus half the energy of the flight to the
+  // nearest station: each must fly home first, used or not, and the plan must say so.
+  auto problem = generated(2, 3, 5);
+  for (auto& state : problem.state.uavs) {
+    const model::Uav& uav = *problem.scenario.find_uav(state.uav);
+    state.landed = false;
+    state.position += model::Vec3(0, 0, 300);
+    double nearest = 1e18;
+    for (const auto& station : problem.scenario.world.stations)
+      nearest = std::min(nearest, model::distance(state.position, station.position));
+    state.charge = uav.battery.reserve + 0.5 * uav.battery.travel_rate * nearest / uav.speed;
+  }
+  planner::ExactOptions options;
+  options.seed_with_greedy = false;
+  planner::ExactPlanner exact(options);
+  const auto result = exact.plan(problem, {});
+  EXPECT_EQ(violations_text(problem, result.plan), "");
+  ASSERT_EQ(result.plan.uavs.size(), problem.state.uavs.size());
+  for (const auto& uav_plan : result.plan.uavs)
+    EXPECT_EQ(uav_plan.steps.front().kind, model::StepKind::recharge) << uav_plan.uav;
 }
 
 TEST(ExactPlanner, InvalidIncumbentIsIgnored) {

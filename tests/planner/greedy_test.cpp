@@ -228,6 +228,20 @@ TEST(Replanning, BatteryFaultRechargesFirst) {
   EXPECT_EQ(u2->steps.front().kind, model::StepKind::recharge);
 }
 
+TEST(Replanning, StrandedUavAboveReserveRechargesFirst) {
+  // Above its reserve of 20 but 31.6 m (6.3 energy) from the station: working first, or doing
+  // nothing, would leave it unable to land above reserve.
+  model::Problem problem = model::make_problem(fig3_scenario());
+  problem.state.uavs[1].charge = 24.0;
+  problem.state.uavs[1].landed = false;
+  problem.state.uavs[1].position = model::Vec3(30, 0, 10);
+  const PlanResult r = replan(problem, {});
+  expect_valid(problem, r.plan);
+  const model::UavPlan* u2 = r.plan.find("UAV-2");
+  ASSERT_NE(u2, nullptr);
+  EXPECT_EQ(u2->steps.front().kind, model::StepKind::recharge);
+}
+
 TEST(Repair, NewActionIsInsertedIncrementally) {
   GeneratorOptions g;
   g.uavs = 10;
