@@ -17,8 +17,8 @@ namespace linecrew::planner {
 /// the "optimal" claim refers to is always named explicitly.
 enum class RelayCuts {
   /// A member leaves its slot only when its battery forces it: at the latest instant from which
-  /// it can still reach the station nearest the viewpoint ("return" cut), or, if it never flies
-  /// again, when it reaches its reserve ("strand" cut).
+  /// it can still reach the station nearest the viewpoint above reserve. (Plans may not strand a
+  /// UAV, so there is no "work down to the reserve" cut.)
   battery,
 };
 
