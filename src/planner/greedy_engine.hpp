@@ -6,6 +6,7 @@
 #include <limits>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "linecrew/planner/planner.hpp"
@@ -78,6 +79,17 @@ class Engine {
   bool load(const model::Plan& previous, const std::set<std::string>& drop);
   /// Tasks that could not be placed since construction.
   int failures() const { return failures_; }
+  /// The open tasks (indices) in queue order: priority, arrival, declaration.
+  const std::vector<int>& queue() const { return queue_; }
+  /// Replace the queue order (call before seed_state). `order` must be a permutation of queue().
+  void set_queue(std::vector<int> order) { queue_ = std::move(order); }
+  /// Whether an open task has been placed (covered) so far.
+  bool covered(int task) const { return tasks_[static_cast<std::size_t>(task)].covered; }
+  /// Whether a task needs a block (crew of several, or relay).
+  bool block_task(int task) const {
+    const auto& t = *tasks_[static_cast<std::size_t>(task)].task;
+    return t.crew_size > 1 || t.split == model::SplitPolicy::relay;
+  }
   /// The plan with string ids, unassignable list included.
   model::Plan build_plan() const;
 

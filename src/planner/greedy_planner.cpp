@@ -1,12 +1,126 @@
 // GreedyPlanner: construction, optional improvement, and the final check through the shared
-// validator and objective (never re-derived here).
+// validator and objective (never re-derived here). Small problems get a few extra passes with
+// other deterministic queue orders; the best valid plan is kept (docs/planner.md).
 #include "linecrew/planner/greedy_planner.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <set>
+#include <utility>
+#include <vector>
 
 #include "greedy_engine.hpp"
 #include "linecrew/check/objective.hpp"
 #include "linecrew/check/validator.hpp"
+#include "linecrew/util/rng.hpp"
 
 namespace linecrew::planner {
+namespace {
+
+/// Extra passes run only up to this many open tasks; larger problems take the single pass.
+constexpr std::size_t kMultiPassMaxTasks = 24;
+/// Seeded perturbations of the queue order tried after the structured orders.
+constexpr int kPerturbations = 8;
+constexpr std::uint64_t kPassSeed = 0x6c696e6563726577ULL;  // "linecrew"
+
+/// One construction (+ improvement) run, checked by the shared validator and objective.
+struct Pass {
+  model::Plan plan;
+  double objective = 0.0;
+  std::vector<check::Violation> violations;
+  std::vector<int> queue;     // the queue order used (open task indices)
+  std::vector<int> left_out;  // open tasks the pass did not cover
+  std::vector<int> blocks;    // open tasks that need a block (crew or relay)
+};
+
+Pass run_pass(const model::Problem& problem, const PlannerOptions& options,
+              const model::ObjectiveWeights& weights, const battery::BatteryModel& battery,
+              const std::set<std::string>& banned, const std::vector<int>* order,
+              PlannerStats& stats) {
+  detail::Engine engine(problem, options);
+  engine.banned = banned;
+  if (order) engine.set_queue(*order);
+  engine.seed_state();
+  engine.plan_queue();
+  Pass pass;
+  pass.plan = engine.build_plan();
+  pass.objective = check::evaluate(problem, pass.plan, weights, battery).total;
+  bool checked = false;
+  if (options.improve && options.improvement_iterations > 0) {
+    engine.improve();
+    model::Plan improved = engine.build_plan();
+    const double value = check::evaluate(problem, improved, weights, battery).total;
+    // Keep the improved plan only if the shared objective and the validator agree.
+    if (value < pass.objective) {
+      pass.violations = check::validate(problem, improved, battery);
+      checked = true;
+      if (pass.violations.empty()) {
+        pass.plan = std::move(improved);
+        pass.objective = value;
+      } else {
+        checked = false;
+      }
+    }
+  }
+  stats.nodes += engine.nodes;
+  stats.improvement_moves += engine.moves;
+  if (!checked) pass.violations = check::validate(problem, pass.plan, battery);
+  pass.queue = engine.queue();
+  for (const int t : pass.queue) {
+    if (!engine.covered(t)) pass.left_out.push_back(t);
+    if (engine.block_task(t)) pass.blocks.push_back(t);
+  }
+  return pass;
+}
+
+/// `first` (in its order) moved to the front of `base`, the rest keeping their order.
+std::vector<int> front(const std::vector<int>& base, const std::vector<int>& first) {
+  std::vector<int> order = first;
+  for (const int t : base)
+    if (std::find(first.begin(), first.end(), t) == first.end()) order.push_back(t);
+  return order;
+}
+
+/// The extra queue orders for a small problem, deterministic and without repeats.
+std::vector<std::vector<int>> alternative_orders(const Pass& base) {
+  std::vector<std::vector<int>> orders;
+  std::set<std::vector<int>> seen{base.queue};
+  const auto add = [&](std::vector<int> order) {
+    if (seen.insert(order).second) orders.push_back(std::move(order));
+  };
+  if (!base.left_out.empty()) add(front(base.queue, base.left_out));
+  if (!base.blocks.empty()) {
+    add(front(base.queue, base.blocks));
+    if (!base.left_out.empty()) {
+      // Left-out tasks first, crew/relay tasks next.
+      add(front(front(base.queue, base.blocks), base.left_out));
+    }
+  }
+  add(std::vector<int>(base.queue.rbegin(), base.queue.rend()));
+  util::Rng rng(kPassSeed);
+  const auto n = static_cast<std::int64_t>(base.queue.size());
+  for (int k = 0; k < kPerturbations && n > 1; ++k) {
+    std::vector<int> order = base.queue;
+    if (k % 2 == 0) {
+      // A few random transpositions of the priority order.
+      const std::int64_t swaps = 1 + n / 4;
+      for (std::int64_t s = 0; s < swaps; ++s) {
+        const auto i = static_cast<std::size_t>(rng.integer(0, n - 1));
+        const auto j = static_cast<std::size_t>(rng.integer(0, n - 1));
+        std::swap(order[i], order[j]);
+      }
+    } else {
+      // A full shuffle (Fisher-Yates).
+      for (std::int64_t i = n - 1; i > 0; --i)
+        std::swap(order[static_cast<std::size_t>(i)],
+                  order[static_cast<std::size_t>(rng.integer(0, i))]);
+    }
+    add(std::move(order));
+  }
+  return orders;
+}
+
+}  // namespace
 
 PlanResult GreedyPlanner::plan(const model::Problem& problem, const PlannerOptions& options) {
   const double t0 = options.clock ? options.clock() : 0.0;
@@ -14,45 +128,32 @@ PlanResult GreedyPlanner::plan(const model::Problem& problem, const PlannerOptio
   const auto& battery = options.battery_model();
   PlanResult result;
   std::set<std::string> banned;
+  Pass pass;
   // Safety net: should the validator ever reject a plan, the offending tasks are left out
   // (reported unassignable, reason other) and the plan is rebuilt. Bounded: a few rounds.
   for (int round = 0; round < 4; ++round) {
-    detail::Engine engine(problem, options);
-    engine.banned = banned;
-    engine.seed_state();
-    engine.plan_queue();
-    model::Plan plan = engine.build_plan();
-    double objective = check::evaluate(problem, plan, weights, battery).total;
-    std::vector<check::Violation> violations;
-    bool checked = false;
-    if (options.improve && options.improvement_iterations > 0) {
-      engine.improve();
-      model::Plan improved = engine.build_plan();
-      const double value = check::evaluate(problem, improved, weights, battery).total;
-      // Keep the improved plan only if the shared objective and the validator agree.
-      if (value < objective) {
-        violations = check::validate(problem, improved, battery);
-        checked = true;
-        if (violations.empty()) {
-          plan = std::move(improved);
-          objective = value;
-        } else {
-          checked = false;
-        }
-      }
-    }
-    result.stats.nodes += engine.nodes;
-    result.stats.improvement_moves += engine.moves;
-    if (!checked) violations = check::validate(problem, plan, battery);
-    result.plan = std::move(plan);
-    result.stats.objective = objective;
-    if (violations.empty()) break;
+    pass = run_pass(problem, options, weights, battery, banned, nullptr, result.stats);
+    if (pass.violations.empty()) break;
     const std::size_t before = banned.size();
-    for (const auto& v : violations) {
+    for (const auto& v : pass.violations) {
       if (!v.task.empty()) banned.insert(v.task);
     }
     if (banned.size() == before) break;  // nothing left to remove: report as is
   }
+  // Small problems: a few more passes with other queue orders (left-out tasks first, crew and
+  // relay tasks first, reversed, seeded perturbations). The lowest objective among the plans
+  // the validator accepts wins; ties keep the earlier one (the plain pass first).
+  if (pass.queue.size() > 1 && pass.queue.size() <= kMultiPassMaxTasks) {
+    for (const auto& order : alternative_orders(pass)) {
+      if (options.clock && options.clock() - t0 > options.time_limit_seconds) break;
+      Pass other = run_pass(problem, options, weights, battery, banned, &order, result.stats);
+      if (!other.violations.empty()) continue;
+      if (pass.violations.empty() && !(other.objective < pass.objective)) continue;
+      pass = std::move(other);
+    }
+  }
+  result.plan = std::move(pass.plan);
+  result.stats.objective = pass.objective;
   result.stats.status = PlanStatus::heuristic;
   result.stats.elapsed_seconds = options.clock ? options.clock() - t0 : 0.0;
   return result;

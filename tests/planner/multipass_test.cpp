@@ -1,0 +1,107 @@
+// Multi-pass greedy on small problems: never worse than the single pass it starts from, always
+// valid, deterministic; problems above the size cap take the single pass unchanged.
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+
+#include "../../src/planner/greedy_engine.hpp"
+#include "linecrew/check/objective.hpp"
+#include "linecrew/check/validator.hpp"
+#include "linecrew/planner/generator.hpp"
+#include "linecrew/planner/greedy_planner.hpp"
+
+namespace linecrew::planner {
+namespace {
+
+/// The plain single pass (construction, then improvement kept only if valid and better),
+/// built directly on the engine: the reference the multi-pass planner must never lose to.
+struct Single {
+  double objective = 0.0;
+  bool valid = false;
+};
+
+Single single_pass(const model::Problem& problem, const PlannerOptions& options) {
+  const auto weights = options.weights.value_or(problem.scenario.weights);
+  const auto& battery = options.battery_model();
+  detail::Engine engine(problem, options);
+  engine.seed_state();
+  engine.plan_queue();
+  model::Plan plan = engine.build_plan();
+  double objective = check::evaluate(problem, plan, weights, battery).total;
+  if (options.improve && options.improvement_iterations > 0) {
+    engine.improve();
+    model::Plan improved = engine.build_plan();
+    const double value = check::evaluate(problem, improved, weights, battery).total;
+    if (value < objective && check::validate(problem, improved, battery).empty()) {
+      plan = std::move(improved);
+      objective = value;
+    }
+  }
+  return {objective, check::validate(problem, plan, battery).empty()};
+}
+
+TEST(GreedyMultiPass, NeverWorseThanSinglePassAndValid) {
+  GreedyPlanner greedy;
+  PlannerOptions options;
+  int better = 0;
+  int compared = 0;
+  for (const auto& [uavs, tasks] : {std::pair{2, 4}, std::pair{3, 6}, std::pair{4, 8},
+                                   std::pair{3, 12}, std::pair{6, 20}}) {
+    for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+      GeneratorOptions g;
+      g.uavs = uavs;
+      g.tasks = tasks;
+      g.seed = seed;
+      const auto problem = model::make_problem(generate_scenario(g));
+      const auto result = greedy.plan(problem, options);
+      const auto violations = check::validate(problem, result.plan, options.battery_model());
+      EXPECT_TRUE(violations.empty()) << uavs << "x" << tasks << " seed " << seed;
+      EXPECT_DOUBLE_EQ(result.stats.objective, check::evaluate(problem, result.plan).total);
+      const Single single = single_pass(problem, options);
+      if (!single.valid) continue;
+      ++compared;
+      EXPECT_LE(result.stats.objective, single.objective) << uavs << "x" << tasks << " seed "
+                                                          << seed;
+      if (result.stats.objective < single.objective - 1e-9) ++better;
+    }
+  }
+  EXPECT_GT(compared, 100);
+  EXPECT_GT(better, 0);  // the extra passes do find better plans on some instances
+}
+
+TEST(GreedyMultiPass, Deterministic) {
+  GreedyPlanner greedy;
+  PlannerOptions options;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    GeneratorOptions g;
+    g.uavs = 3;
+    g.tasks = 6;
+    g.seed = seed;
+    const auto problem = model::make_problem(generate_scenario(g));
+    const auto a = greedy.plan(problem, options);
+    const auto b = greedy.plan(problem, options);
+    EXPECT_EQ(a.stats.objective, b.stats.objective);
+    EXPECT_EQ(a.stats.nodes, b.stats.nodes);
+    EXPECT_EQ(a.plan.unassignable.size(), b.plan.unassignable.size());
+  }
+}
+
+TEST(GreedyMultiPass, LargeProblemsTakeTheSinglePass) {
+  GreedyPlanner greedy;
+  PlannerOptions options;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    GeneratorOptions g;
+    g.uavs = 10;
+    g.tasks = 50;
+    g.seed = seed;
+    const auto problem = model::make_problem(generate_scenario(g));
+    const auto result = greedy.plan(problem, options);
+    const Single single = single_pass(problem, options);
+    ASSERT_TRUE(single.valid);
+    EXPECT_EQ(result.stats.objective, single.objective);
+  }
+}
+
+}  // namespace
+}  // namespace linecrew::planner
