@@ -119,6 +119,10 @@ void MissionContext::reset_work() {
 void MissionContext::rebase_work(double old_offset, double new_offset) {
   // Progress is reported relative to the step's offset; keep the absolute point of the work.
   if (work_started_ || work_base_ != 0.0) work_base_ += old_offset - new_offset;
+  // The new offset may also count work other UAVs did (a relay member's late report): the plan
+  // then asks for `length` more seconds from now, so progress restarts at zero, never below.
+  const double running = work_started_ ? std::max(0.0, now - *work_started_) : 0.0;
+  work_base_ = std::max(work_base_, -running);
 }
 
 TaskOutcome MissionContext::outcome_for(std::size_t i, OutcomeKind kind, double work_done,

@@ -48,6 +48,9 @@ void PlanFollower::receive(const agent::TaskQueue& queue) {
     const auto& old_step = queue_.steps[index_].step;
     const double reached = old_step.offset + work_base_ + (now_ - perform_start_);
     work_base_ = reached - queue.steps.front().step.offset - (now_ - perform_start_);
+    // A new offset that also counts other UAVs' work (a relay member's late report) asks for
+    // `length` more seconds from now: progress restarts at zero rather than going negative.
+    work_base_ = std::max(work_base_, -(now_ - perform_start_));
     queue_ = queue;
     index_ = 0;
   } else {

@@ -516,6 +516,28 @@ TEST_F(AgentTest, NewQueueKeepingTheSameWorkContinuesIt) {
   EXPECT_EQ(r.outcomes[0].plan_version, 2U);
 }
 
+TEST_F(AgentTest, RelayCreditFromAnotherUavDoesNotStretchTheRunningFragment) {
+  // With the work deciding (as in the simulator), a new plan whose offset also counts another
+  // UAV's late-reported work asks for `length` more seconds from now: no more.
+  AgentConfig c = config();
+  c.late_monitor_full_length = true;
+  AgentBehaviorManager agent(c, ctrl);
+  model::Task t = task("M1", TaskKind::monitor, Vec3(0, 100, 0));
+  t.worker = "W1";
+  t.duration = 200;
+  agent.receive(make_queue(1, {execute(t, 0, 100, Vec3(0, 0, 0))}));
+  Runner r(agent);
+  r.run_until(10);
+  QueuedStep moved = execute(t, 10, 30, Vec3(0, 0, 0));
+  moved.step.offset = 50;  // 10 s of its own and 40 s another relay member reported late
+  agent.receive(make_queue(2, {moved}));
+  r.run_until(35);
+  EXPECT_EQ(ctrl.count(K::monitor), 1);
+  ASSERT_EQ(r.outcomes.size(), 1U);
+  EXPECT_EQ(r.outcomes[0].outcome, OutcomeKind::success);
+  EXPECT_NEAR(r.outcomes[0].time, 30.0, 1.0 + 1e-9);
+}
+
 TEST_F(AgentTest, OtherWaypointOfTheSameTaskIsNoticed) {
   ctrl.polls_to_finish = 100;
   AgentBehaviorManager agent(config(), ctrl);
