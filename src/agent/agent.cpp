@@ -66,6 +66,7 @@ void AgentBehaviorManager::Impl::apply(const TaskQueue& next) {
   }
   ctx.queue = next;
   ctx.index = 0;
+  ctx.own_drop_failures = 0;
   ctx.refuge.reset();
   ctx.emergency = false;
   ctx.emergency_reason.clear();

@@ -421,6 +421,12 @@ void register_mission_leaves(bt::Factory& f, MissionContext& ctx) {
     c->complete_step();
     return Status::Success;
   });
+  // Counts a failed own tool drop (Drop Tool Tree) and fails, so that the tree behaves as
+  // without it; after AgentConfig::max_own_drop_attempts, NeedToDropTool stops asking.
+  f.register_sync_action("NoteToolDropFailure", [c](bt::TreeNode&) {
+    ++c->own_drop_failures;
+    return Status::Failure;
+  });
   f.register_sync_action("ReportStepFailure", [c](bt::TreeNode&) {
     c->fail_step(c->last_failure.empty() ? std::string("step could not be executed")
                                          : c->last_failure);
@@ -448,15 +454,39 @@ void register_mission_leaves(bt::Factory& f, MissionContext& ctx) {
 namespace linecrew::agent {
 
 const std::vector<std::string_view>& mission_leaf_types() {
-  static const std::vector<std::string_view> names = {
-      "IsEmergency",    "IsMissionOver",  "IsBatteryEnough", "IsBatteryFull",
-      "IsIdle",         "IsTaskInspect",  "IsTaskMonitor",   "IsTaskDeliver",
-      "IsTaskRecharge", "IsTaskWait",     "IsTaskPickTool",  "IsTaskDropTool",
-      "IsNearStation",  "IsNearWaypoint", "IsNearWorker",    "IsNearChargingSpot",
-      "IsNearDepot",    "IsNearPlace",    "HasTool",         "NeedToDropTool",
-      "IsLanded",       "IsLandedWait",   "CompleteStep",    "ReportStepFailure",
-      "GoTo",           "TakeImage",      "MonitorWorker",   "PickTool",
-      "DropTool",       "DeliverTool",    "LandAndRecharge", "WaitUntil"};
+  static const std::vector<std::string_view> names = {"IsEmergency",
+                                                      "IsMissionOver",
+                                                      "IsBatteryEnough",
+                                                      "IsBatteryFull",
+                                                      "IsIdle",
+                                                      "IsTaskInspect",
+                                                      "IsTaskMonitor",
+                                                      "IsTaskDeliver",
+                                                      "IsTaskRecharge",
+                                                      "IsTaskWait",
+                                                      "IsTaskPickTool",
+                                                      "IsTaskDropTool",
+                                                      "IsNearStation",
+                                                      "IsNearWaypoint",
+                                                      "IsNearWorker",
+                                                      "IsNearChargingSpot",
+                                                      "IsNearDepot",
+                                                      "IsNearPlace",
+                                                      "HasTool",
+                                                      "NeedToDropTool",
+                                                      "IsLanded",
+                                                      "IsLandedWait",
+                                                      "CompleteStep",
+                                                      "ReportStepFailure",
+                                                      "NoteToolDropFailure",
+                                                      "GoTo",
+                                                      "TakeImage",
+                                                      "MonitorWorker",
+                                                      "PickTool",
+                                                      "DropTool",
+                                                      "DeliverTool",
+                                                      "LandAndRecharge",
+                                                      "WaitUntil"};
   return names;
 }
 

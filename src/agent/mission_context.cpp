@@ -66,6 +66,7 @@ std::optional<model::Vec3> MissionContext::depot_of(const std::string& tool) con
 
 std::optional<std::string> MissionContext::tool_to_drop() const {
   if (emergency) return std::nullopt;  // the protocol goes straight home
+  if (own_drop_failures >= config.max_own_drop_attempts) return std::nullopt;  // gave up
   const Sensors s = sensors();
   if (!s.has_tool || s.tool.empty()) return std::nullopt;
   for (std::size_t i = index; i < queue.steps.size(); ++i) {
@@ -152,6 +153,7 @@ void MissionContext::complete_step() {
   const double work = discrete ? std::max(progress(), current()->step.length) : progress();
   outcomes.push_back(outcome_for(index, OutcomeKind::success, work, {}));
   ++index;
+  own_drop_failures = 0;
   reset_work();
   publish();
 }
@@ -160,6 +162,7 @@ void MissionContext::fail_step(const std::string& reason) {
   if (idle()) return;
   outcomes.push_back(outcome_for(index, OutcomeKind::failure, progress(), reason));
   ++index;
+  own_drop_failures = 0;
   reset_work();
   publish();
 }

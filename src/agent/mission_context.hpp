@@ -61,6 +61,8 @@ class MissionContext {
   /// The station chosen when the agent last had to land on its own (config.stations).
   std::optional<std::pair<std::string, model::Vec3>> refuge;
   std::string last_failure;  ///< reason of the last failed action (for ReportStepFailure)
+  /// Failed own tool drops during the current step (see AgentConfig::max_own_drop_attempts).
+  int own_drop_failures = 0;
   std::vector<TaskOutcome> outcomes;
 
   // --- queries -----------------------------------------------------------------------

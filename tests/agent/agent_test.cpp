@@ -223,6 +223,27 @@ TEST_F(AgentTest, WrongToolDroppedFirst) {
   EXPECT_EQ(ctrl.started[1].tool, "hammer");
 }
 
+TEST_F(AgentTest, FailingOwnDropIsRetriedAFewTimesThenTheStepFailsVisibly) {
+  ctrl.state.has_tool = true;
+  ctrl.state.tool = "hammer";
+  ctrl.fail[K::drop_tool] = "gripper stuck";
+  AgentBehaviorManager agent(config(), ctrl);
+  model::Task t = task("D1", TaskKind::deliver, Vec3(0, 50, 0));
+  t.tool = "wrench";
+  agent.receive(make_queue(1, {simple(StepKind::pick_tool, "wrench", Vec3(100, 0, 0)),
+                               execute(t, 0, 5, Vec3(0, 50, 0))}));
+  Runner r(agent);
+  r.run_until(200);
+  // Three own attempts for the pick step, three more for the delivery: never unbounded.
+  EXPECT_EQ(ctrl.count(K::drop_tool), 6);
+  EXPECT_EQ(ctrl.count(K::pick_tool), 0);
+  EXPECT_EQ(ctrl.count(K::hand_over_tool), 0);
+  ASSERT_EQ(r.outcomes.size(), 2U);
+  for (const auto& o : r.outcomes) EXPECT_EQ(o.outcome, OutcomeKind::failure);
+  EXPECT_NE(r.outcomes[0].reason.find("hammer"), std::string::npos) << r.outcomes[0].reason;
+  EXPECT_EQ(agent.beacon(r.t).current_kind, "idle");
+}
+
 TEST_F(AgentTest, NeededToolIsKept) {
   ctrl.state.has_tool = true;
   ctrl.state.tool = "wrench";

@@ -39,6 +39,10 @@ struct AgentConfig {
   /// is dropped when running: the planner could not hear of it and might give it to another UAV.
   /// The UAV hovers in place and starts the work afresh once the planner is heard. <= 0: never.
   double pause_after = 0.0;
+  /// Failed attempts at dropping a wrong or unneeded tool on the agent's own decision (Drop Tool
+  /// Tree) after which it keeps the tool for the current step; the count starts again with the
+  /// next step or queue. A step that then cannot work with that tool fails and is reported.
+  int max_own_drop_attempts = 3;
   /// Seconds a pick / drop takes at a depot (a queued pick/drop step lasts at least its planned
   /// length).
   double tool_handling_time = 0.0;

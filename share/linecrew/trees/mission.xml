@@ -86,6 +86,8 @@
         </Fallback>
         <DropTool name="DropWrongTool" tool="{drop_tool}"/>
       </Sequence>
+      <!-- Counted, still a failure: after a few the agent keeps the tool for this step. -->
+      <NoteToolDropFailure/>
     </Fallback>
   </BehaviorTree>
 
