@@ -205,14 +205,19 @@ TEST_F(AgentTest, DeliverWithoutPickStepFetchesTheToolAtItsDepot) {
   EXPECT_EQ(ctrl.started[0].target, Vec3(100, 0, 0));
 }
 
-TEST_F(AgentTest, WrongToolDroppedFirst) {
+/// Carrying the hammer, the agent gets "pick the wrench, deliver it".
+void queue_wrench_delivery(FakeController& ctrl, AgentBehaviorManager& agent) {
   ctrl.state.has_tool = true;
   ctrl.state.tool = "hammer";
-  AgentBehaviorManager agent(config(), ctrl);
   model::Task t = task("D1", TaskKind::deliver, Vec3(0, 50, 0));
   t.tool = "wrench";
   agent.receive(make_queue(1, {simple(StepKind::pick_tool, "wrench", Vec3(100, 0, 0)),
                                execute(t, 0, 5, Vec3(0, 50, 0))}));
+}
+
+TEST_F(AgentTest, WrongToolDroppedFirst) {
+  AgentBehaviorManager agent(config(), ctrl);
+  queue_wrench_delivery(ctrl, agent);
   Runner r(agent);
   r.run_until(40);
   const std::vector<K> expected = {K::go_to,     K::drop_tool, K::go_to,
@@ -224,14 +229,9 @@ TEST_F(AgentTest, WrongToolDroppedFirst) {
 }
 
 TEST_F(AgentTest, FailingOwnDropIsRetriedAFewTimesThenTheStepFailsVisibly) {
-  ctrl.state.has_tool = true;
-  ctrl.state.tool = "hammer";
   ctrl.fail[K::drop_tool] = "gripper stuck";
   AgentBehaviorManager agent(config(), ctrl);
-  model::Task t = task("D1", TaskKind::deliver, Vec3(0, 50, 0));
-  t.tool = "wrench";
-  agent.receive(make_queue(1, {simple(StepKind::pick_tool, "wrench", Vec3(100, 0, 0)),
-                               execute(t, 0, 5, Vec3(0, 50, 0))}));
+  queue_wrench_delivery(ctrl, agent);
   Runner r(agent);
   r.run_until(200);
   // Three own attempts for the pick step, three more for the delivery: never unbounded.

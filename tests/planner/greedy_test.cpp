@@ -216,9 +216,11 @@ TEST(Replanning, ContinuesWorkInProgressAndSkipsFinished) {
   }
 }
 
-TEST(Replanning, BatteryFaultRechargesFirst) {
+/// UAV-2 airborne 31.6 m (6.3 energy) from the station with `charge`: the replan must send it
+/// to recharge first, and be valid.
+void expect_recharge_first(double charge) {
   model::Problem problem = model::make_problem(fig3_scenario());
-  problem.state.uavs[1].charge = 10.0;  // below reserve 20
+  problem.state.uavs[1].charge = charge;
   problem.state.uavs[1].landed = false;
   problem.state.uavs[1].position = model::Vec3(30, 0, 10);
   const PlanResult r = replan(problem, {});
@@ -228,18 +230,14 @@ TEST(Replanning, BatteryFaultRechargesFirst) {
   EXPECT_EQ(u2->steps.front().kind, model::StepKind::recharge);
 }
 
+TEST(Replanning, BatteryFaultRechargesFirst) {
+  expect_recharge_first(10.0);  // below reserve 20
+}
+
 TEST(Replanning, StrandedUavAboveReserveRechargesFirst) {
-  // Above its reserve of 20 but 31.6 m (6.3 energy) from the station: working first, or doing
-  // nothing, would leave it unable to land above reserve.
-  model::Problem problem = model::make_problem(fig3_scenario());
-  problem.state.uavs[1].charge = 24.0;
-  problem.state.uavs[1].landed = false;
-  problem.state.uavs[1].position = model::Vec3(30, 0, 10);
-  const PlanResult r = replan(problem, {});
-  expect_valid(problem, r.plan);
-  const model::UavPlan* u2 = r.plan.find("UAV-2");
-  ASSERT_NE(u2, nullptr);
-  EXPECT_EQ(u2->steps.front().kind, model::StepKind::recharge);
+  // Above its reserve of 20, but working first, or doing nothing, would leave it unable to land
+  // above reserve.
+  expect_recharge_first(24.0);
 }
 
 TEST(Repair, NewActionIsInsertedIncrementally) {
