@@ -8,6 +8,7 @@
 #include "../../src/planner/greedy_engine.hpp"
 #include "linecrew/check/objective.hpp"
 #include "linecrew/check/validator.hpp"
+#include "linecrew/io/json.hpp"
 #include "linecrew/planner/generator.hpp"
 #include "linecrew/planner/greedy_planner.hpp"
 
@@ -46,8 +47,8 @@ TEST(GreedyMultiPass, NeverWorseThanSinglePassAndValid) {
   PlannerOptions options;
   int better = 0;
   int compared = 0;
-  for (const auto& [uavs, tasks] : {std::pair{2, 4}, std::pair{3, 6}, std::pair{4, 8},
-                                   std::pair{3, 12}, std::pair{6, 20}}) {
+  for (const auto& [uavs, tasks] :
+       {std::pair{2, 4}, std::pair{3, 6}, std::pair{4, 8}, std::pair{3, 12}, std::pair{6, 20}}) {
     for (std::uint64_t seed = 1; seed <= 30; ++seed) {
       GeneratorOptions g;
       g.uavs = uavs;
@@ -61,8 +62,8 @@ TEST(GreedyMultiPass, NeverWorseThanSinglePassAndValid) {
       const Single single = single_pass(problem, options);
       if (!single.valid) continue;
       ++compared;
-      EXPECT_LE(result.stats.objective, single.objective) << uavs << "x" << tasks << " seed "
-                                                          << seed;
+      EXPECT_LE(result.stats.objective, single.objective)
+          << uavs << "x" << tasks << " seed " << seed;
       if (result.stats.objective < single.objective - 1e-9) ++better;
     }
   }
@@ -70,20 +71,24 @@ TEST(GreedyMultiPass, NeverWorseThanSinglePassAndValid) {
   EXPECT_GT(better, 0);  // the extra passes do find better plans on some instances
 }
 
+model::Problem generated(int uavs, int tasks, std::uint64_t seed) {
+  GeneratorOptions g;
+  g.uavs = uavs;
+  g.tasks = tasks;
+  g.seed = seed;
+  return model::make_problem(generate_scenario(g));
+}
+
 TEST(GreedyMultiPass, Deterministic) {
   GreedyPlanner greedy;
   PlannerOptions options;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    GeneratorOptions g;
-    g.uavs = 3;
-    g.tasks = 6;
-    g.seed = seed;
-    const auto problem = model::make_problem(generate_scenario(g));
+    const auto problem = generated(3, 6, seed);
     const auto a = greedy.plan(problem, options);
     const auto b = greedy.plan(problem, options);
+    EXPECT_EQ(io::to_json(a.plan).dump(), io::to_json(b.plan).dump()) << "seed " << seed;
     EXPECT_EQ(a.stats.objective, b.stats.objective);
     EXPECT_EQ(a.stats.nodes, b.stats.nodes);
-    EXPECT_EQ(a.plan.unassignable.size(), b.plan.unassignable.size());
   }
 }
 
@@ -91,11 +96,7 @@ TEST(GreedyMultiPass, LargeProblemsTakeTheSinglePass) {
   GreedyPlanner greedy;
   PlannerOptions options;
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-    GeneratorOptions g;
-    g.uavs = 10;
-    g.tasks = 50;
-    g.seed = seed;
-    const auto problem = model::make_problem(generate_scenario(g));
+    const auto problem = generated(10, 50, seed);
     const auto result = greedy.plan(problem, options);
     const Single single = single_pass(problem, options);
     ASSERT_TRUE(single.valid);
