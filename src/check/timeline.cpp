@@ -97,20 +97,17 @@ UavTimeline derive_uav_timeline(const ProblemIndex& index, const model::Uav& uav
     const auto place = step_place(index, step, position);
     st.place_known = place.has_value();
     st.at = place.value_or(position);
-    st.travel_distance = model::distance(st.from, st.at);
-    st.travel_time = uav.speed > 0.0 ? st.travel_distance / uav.speed : 0.0;
-    // Landed UAVs stay on the ground and leave just in time; airborne ones leave at once.
-    st.departure = landed ? std::max(time, step.start - st.travel_time) : time;
-    st.arrival = st.departure + st.travel_time;
-    st.hover = step.start - st.arrival;
+    const Leg leg = leg_to(uav, st.from, st.at, time, charge, landed, step.start, battery);
+    st.travel_distance = leg.distance;
+    st.travel_time = leg.travel_time;
+    st.departure = leg.departure;
+    st.arrival = leg.arrival;
+    st.hover = leg.hover;
     st.start = step.start;
     st.end = step.end;
     st.charge_at_departure = charge;
-    st.charge_at_arrival = charge - battery.travel_energy(uav, st.travel_time);
-    const bool hover_on_ground = landed && st.travel_distance <= kTolerance;
-    st.charge_at_start =
-        st.charge_at_arrival -
-        (hover_on_ground ? 0.0 : battery.hover_energy(uav, std::max(0.0, st.hover)));
+    st.charge_at_arrival = leg.charge_at_arrival;
+    st.charge_at_start = leg.charge_at_start;
     st.tool_before = tool;
     st.expected_end = step.start + step_duration(index, uav, step, st.charge_at_start, battery);
     if (step.kind == model::StepKind::recharge) {

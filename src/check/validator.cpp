@@ -221,13 +221,14 @@ class Validator {
 
   /// Energy to fly from `at` straight to the nearest station (0 without stations: nowhere to go).
   double home_energy(const model::Uav& uav, const model::Vec3& at) const {
-    double nearest = -1.0;
+    double nearest = 0.0;  // no stations: nowhere to land, nothing to keep
+    bool first = true;
     for (const auto& station : problem_.scenario.world.stations) {
       const double d = model::distance(at, station.position);
-      if (nearest < 0.0 || d < nearest) nearest = d;
+      if (first || d < nearest) nearest = d;
+      first = false;
     }
-    if (nearest <= 0.0 || uav.speed <= 0.0) return 0.0;
-    return battery_.travel_energy(uav, nearest / uav.speed);
+    return flight_energy(uav, nearest, battery_);
   }
 
   /// A plan may not strand a UAV: after its last step an airborne UAV keeps the charge to land

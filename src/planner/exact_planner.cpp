@@ -204,14 +204,12 @@ class Search {
   /// Energy to fly from `at` to the nearest station (0 without stations). A step that ends
   /// below reserve + this strands the UAV: with constant rates no continuation can land it.
   double home_energy(int u, const Vec3& at) const {
-    double nearest = -1.0;
-    for (const auto& st : stations_) {
-      const double d = model::distance(at, st);
-      if (nearest < 0.0 || d < nearest) nearest = d;
+    double nearest = 0.0;  // no stations: nowhere to land, nothing to keep
+    for (std::size_t s = 0; s < stations_.size(); ++s) {
+      const double d = model::distance(at, stations_[s]);
+      if (s == 0 || d < nearest) nearest = d;
     }
-    const double speed = uavs_[u].uav->speed;
-    if (nearest <= 0.0 || speed <= 0.0) return 0.0;
-    return battery_.travel_energy(*uavs_[u].uav, nearest / speed);
+    return check::flight_energy(*uavs_[u].uav, nearest, battery_);
   }
   /// Unused UAVs that start in an emergency fly to their nearest station (the validator asks
   /// it of every plan); appended to steps_.
@@ -540,16 +538,12 @@ bool Search::crew_can_cover(const TaskInfo& info, int needed) const {
 
 bool Search::go(int u, Cursor& c, const Vec3& place, double start, double floor, double& dist,
                 double& charge_start, double& arrival) const {
-  const model::Uav& uav = *uavs_[u].uav;
-  const double d = model::distance(c.pos, place);
-  const double travel = uav.speed > 0.0 ? d / uav.speed : 0.0;
-  arrival = c.time + travel;
-  const double at_arrival = c.charge - battery_.travel_energy(uav, travel);
-  // Landed UAVs leave just in time (no hover); airborne ones hover from arrival to start.
-  const double hover = c.landed ? 0.0 : std::max(0.0, start - arrival);
-  charge_start = at_arrival - (hover > 0.0 ? battery_.hover_energy(uav, hover) : 0.0);
-  dist += d;
-  return at_arrival >= floor - kEps && charge_start >= floor - kEps;
+  const check::Leg leg =
+      check::leg_to(*uavs_[u].uav, c.pos, place, c.time, c.charge, c.landed, start, battery_);
+  arrival = c.time + leg.travel_time;  // the earliest arrival: what constrains a block's origin
+  charge_start = leg.charge_at_start;
+  dist += leg.distance;
+  return leg.charge_at_arrival >= floor - kEps && charge_start >= floor - kEps;
 }
 
 bool Search::recharge(int u, Cursor& c, int station, std::vector<model::Step>* out,

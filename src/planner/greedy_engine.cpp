@@ -148,8 +148,7 @@ int Engine::best_station(const model::Vec3& a, const model::Vec3& b) const {
 }
 
 double Engine::home_energy(const UavSched& u, double dist) const {
-  if (!std::isfinite(dist)) return kInf;
-  return battery_.travel_energy(*u.uav, dist / u.uav->speed);
+  return check::flight_energy(*u.uav, dist, battery_);
 }
 
 bool Engine::capable(const UavSched& u, const TaskInfo& t) const {
@@ -236,13 +235,10 @@ bool Engine::advance(const UavSched& u, Cursor& c, Item& it) const {
   } else if (it.kind == StepKind::drop_tool) {
     if (c.tool != it.tool) return false;
   }
-  // Same departure rule as the derived timeline: landed UAVs leave just in time.
-  const double departure = c.landed ? std::max(c.time, start - tt) : c.time;
-  const double arrival = departure + tt;
-  const double hover = std::max(0.0, start - arrival);
-  const double charge_arrival = c.charge - battery_.travel_energy(v, tt);
-  const bool ground = c.landed && d <= check::kTolerance;
-  const double charge_start = charge_arrival - (ground ? 0.0 : battery_.hover_energy(v, hover));
+  // The derived timeline's own rule (landed UAVs leave just in time, airborne ones hover).
+  const check::Leg leg = check::leg_over(v, d, c.time, c.charge, c.landed, start, battery_);
+  const double charge_arrival = leg.charge_at_arrival;
+  const double charge_start = leg.charge_at_start;
   double end = start;
   double charge_end = charge_start;
   switch (it.kind) {

@@ -3,6 +3,8 @@
 /// through travel, hover, work and recharge. The validator, the objective, planners and
 /// pictures read plans through it.
 
+#include <algorithm>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -80,5 +82,51 @@ bool completes_task(const model::Task& task, double offset, double length, doubl
 
 /// Tolerance for time and charge comparisons, seconds / energy units.
 inline constexpr double kTolerance = 1e-6;
+
+/// Getting to a step: the travel from where the UAV is and the wait until the step starts.
+struct Leg {
+  double distance = 0.0;     ///< metres
+  double travel_time = 0.0;  ///< seconds
+  double departure = 0.0;
+  double arrival = 0.0;
+  double hover = 0.0;  ///< start - arrival: airborne wait (negative: it cannot arrive in time)
+  double charge_at_arrival = 0.0;
+  double charge_at_start = 0.0;  ///< after the airborne wait
+};
+
+/// The one rule for reaching a step `distance` metres away that starts at `start`, from a UAV
+/// ready at `ready` with `charge`: a landed UAV stays on the ground and leaves just in time
+/// (waiting on the ground costs nothing); an airborne one leaves at once and hovers from arrival
+/// to the start. derive_uav_timeline, the planners and the validator all go through it.
+inline Leg leg_over(const model::Uav& uav, double distance, double ready, double charge,
+                    bool landed, double start, const battery::BatteryModel& battery) {
+  Leg leg;
+  leg.distance = distance;
+  leg.travel_time = uav.speed > 0.0 ? distance / uav.speed : 0.0;
+  leg.departure = landed ? std::max(ready, start - leg.travel_time) : ready;
+  leg.arrival = leg.departure + leg.travel_time;
+  leg.hover = start - leg.arrival;
+  leg.charge_at_arrival = charge - battery.travel_energy(uav, leg.travel_time);
+  const bool on_ground = landed && distance <= kTolerance;
+  leg.charge_at_start =
+      leg.charge_at_arrival -
+      (on_ground || leg.hover <= 0.0 ? 0.0 : battery.hover_energy(uav, leg.hover));
+  return leg;
+}
+
+/// leg_over for the straight line from `from` to `place`.
+inline Leg leg_to(const model::Uav& uav, const model::Vec3& from, const model::Vec3& place,
+                  double ready, double charge, bool landed, double start,
+                  const battery::BatteryModel& battery) {
+  return leg_over(uav, model::distance(from, place), ready, charge, landed, start, battery);
+}
+
+/// Energy to fly `distance` metres (e.g. to the nearest station); infinite when the distance is.
+inline double flight_energy(const model::Uav& uav, double distance,
+                            const battery::BatteryModel& battery) {
+  if (!(distance < std::numeric_limits<double>::infinity()))
+    return std::numeric_limits<double>::infinity();
+  return battery.travel_energy(uav, uav.speed > 0.0 ? distance / uav.speed : 0.0);
+}
 
 }  // namespace linecrew::check
