@@ -7,6 +7,7 @@
 
 #include "linecrew/model/lowering.hpp"
 #include "linecrew/sim/fault_generator.hpp"
+#include "linecrew/sim/simulator.hpp"
 #include "linecrew/util/rng.hpp"
 #include "sim/sim_support.hpp"
 
@@ -40,7 +41,10 @@ void check_mission(std::uint64_t seed, sim::AgentKind agent) {
   sim::SimConfig config = testing::fast_config();
   config.seed = seed;
   config.agent = agent;
-  const sim::Summary s = sim::simulate(scenario, events, config);
+  sim::Simulator simulator(scenario, events, config);
+  simulator.set_validate_plans(true);  // every plan, against the fleet state it was made from
+  const sim::Summary s = simulator.run();
+  EXPECT_EQ(s.plan_violations, 0);
 
   // Every requested task is accounted for exactly once.
   std::set<std::string> requested;
