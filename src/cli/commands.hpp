@@ -10,7 +10,7 @@
 namespace linecrew::cli {
 
 /// Exit codes shared by all subcommands.
-enum ExitCode : int { kOk = 0, kInfeasible = 1, kBadInput = 2 };
+enum ExitCode : int { kOk = 0, kInfeasible = 1, kBadInput = 2, kInternalError = 3 };
 
 /// `linecrew validate SCENARIO PLAN` (src/cli/validate.cpp).
 void add_validate_command(CLI::App& app, int& exit_code);

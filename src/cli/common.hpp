@@ -6,7 +6,8 @@
 // and make the subcommand exit with kBadInput.
 
 #include <filesystem>
-#include <iosfwd>
+#include <ostream>
+#include <stdexcept>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -48,7 +49,9 @@ CLI::Option* add_objective_option(CLI::App& command, std::string& name);
 /// The weights `--objective name` selects: the scenario's weights, or makespan only.
 model::ObjectiveWeights objective_weights(const std::string& name, const model::Scenario& scenario);
 
-/// Run `body` (returning an exit code); a FileInputError is printed on `err` and gives kBadInput.
+/// Run `body` (returning an exit code); a FileInputError is printed on `err` and gives kBadInput,
+/// as does a request the library refuses with std::invalid_argument (e.g. a scenario beyond the
+/// exact planner's size limits).
 template <typename Body>
 int run_reporting_input_errors(std::ostream& err, Body&& body) {
   try {
@@ -56,6 +59,9 @@ int run_reporting_input_errors(std::ostream& err, Body&& body) {
   } catch (const FileInputError& e) {
     print_input_error(err, e);
     return 2;  // kBadInput; spelled out so this header does not need commands.hpp
+  } catch (const std::invalid_argument& e) {
+    err << "error: " << e.what() << '\n';
+    return 2;
   }
 }
 

@@ -20,6 +20,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : linecrew::cli::kBadInput;
+  } catch (const std::exception& e) {
+    // Last resort: a failure no subcommand anticipated is reported, never a crash.
+    std::cerr << "linecrew: internal error: " << e.what() << '\n';
+    return linecrew::cli::kInternalError;
   }
   return exit_code;
 }

@@ -465,8 +465,14 @@ void Search::setup() {
   energy_.valid = energy_.max_capacity > 0.0 && energy_.max_rate > 0.0 &&
                   energy_.min_work_rate >= 0.0 && energy_.min_fixed >= 0.0 &&
                   std::isfinite(energy_.min_work_rate);
-  if (tasks_.size() > 64) throw std::invalid_argument("exact planner: more than 64 tasks");
-  if (n > 32) throw std::invalid_argument("exact planner: more than 32 UAVs");
+  if (tasks_.size() > 64) {
+    throw std::invalid_argument("exact planner: at most 64 tasks (this problem has " +
+                                std::to_string(tasks_.size()) + "); use the greedy planner");
+  }
+  if (n > 32) {
+    throw std::invalid_argument("exact planner: at most 32 UAVs (this problem has " +
+                                std::to_string(n) + "); use the greedy planner");
+  }
 }
 
 bool Search::crew_can_cover(const TaskInfo& info, int needed) const {

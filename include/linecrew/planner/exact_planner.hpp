@@ -60,6 +60,7 @@ struct ExactStats {
 /// feasible_time_limit (a limit or the gap stopped it; see lower_bound), infeasible (proven:
 /// no plan in the space covers every task; the best partial plan is returned),
 /// no_solution_in_time (a limit hit before any plan covering every coverable task was found).
+/// Small instances only: plan() throws std::invalid_argument for more than 64 tasks or 32 UAVs.
 class ExactPlanner final : public Planner {
  public:
   explicit ExactPlanner(ExactOptions options = {}) : options_(std::move(options)) {}

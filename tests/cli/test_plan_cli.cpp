@@ -1,0 +1,27 @@
+// `linecrew plan`: a request the exact planner refuses is a clear error, never a crash.
+#include <gtest/gtest.h>
+
+#include "viz/cli_runner.hpp"
+
+namespace linecrew {
+namespace {
+
+class PlanCli : public testing::CliTest {
+ protected:
+  PlanCli() : CliTest("linecrew_plan_") {}
+};
+
+TEST_F(PlanCli, ExactPlannerBeyondItsSizeSaysSoAndExitsTwo) {
+  ASSERT_EQ(run("generate --uavs 40 --tasks 100 --seed 1 -o " + file("big.json")), 0) << err;
+  EXPECT_EQ(run("plan " + file("big.json") + " --planner exact --time-limit 1"), 2);
+  EXPECT_NE(err.find("error: exact planner: at most 64 tasks (this problem has 100)"),
+            std::string::npos)
+      << err;
+  // The greedy planner takes it.
+  const int greedy = run("plan " + file("big.json"));
+  EXPECT_TRUE(greedy == 0 || greedy == 1) << err;
+  EXPECT_NE(out.find("valid: yes"), std::string::npos) << out;
+}
+
+}  // namespace
+}  // namespace linecrew
