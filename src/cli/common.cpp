@@ -81,4 +81,24 @@ model::ObjectiveWeights objective_weights(const std::string& name,
   return name == "makespan" ? model::ObjectiveWeights::makespan_only() : scenario.weights;
 }
 
+CLI::Validator positive() {
+  return CLI::Validator(
+      [](const std::string& text) {
+        double value = 0.0;
+        const bool number = CLI::detail::lexical_cast(text, value);
+        return number && value > 0.0 ? std::string() : "must be a number > 0, got " + text;
+      },
+      "> 0", "positive");
+}
+
+CLI::Validator non_negative() {
+  return CLI::Validator(
+      [](const std::string& text) {
+        double value = 0.0;
+        const bool number = CLI::detail::lexical_cast(text, value);
+        return number && value >= 0.0 ? std::string() : "must be a number >= 0, got " + text;
+      },
+      ">= 0", "non-negative");
+}
+
 }  // namespace linecrew::cli

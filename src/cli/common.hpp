@@ -49,6 +49,10 @@ CLI::Option* add_objective_option(CLI::App& command, std::string& name);
 /// The weights `--objective name` selects: the scenario's weights, or makespan only.
 model::ObjectiveWeights objective_weights(const std::string& name, const model::Scenario& scenario);
 
+/// Option checks with plain messages ("must be > 0"; CLI11's own ranges print 1.8e308).
+CLI::Validator positive();
+CLI::Validator non_negative();
+
 /// Run `body` (returning an exit code); a FileInputError is printed on `err` and gives kBadInput,
 /// as does a request the library refuses with std::invalid_argument (e.g. a scenario beyond the
 /// exact planner's size limits).

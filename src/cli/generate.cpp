@@ -5,6 +5,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "common.hpp"
 #include "linecrew/io/json.hpp"
 #include "linecrew/planner/generator.hpp"
 
@@ -18,9 +19,8 @@ void add_generate_command(CLI::App& app, int& exit_code) {
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("generate", "Write a random scenario (same seed, same file)");
-  cmd->add_option("--uavs", args->options.uavs, "number of UAVs")->check(CLI::PositiveNumber);
-  cmd->add_option("--tasks", args->options.tasks, "number of lowered tasks")
-      ->check(CLI::PositiveNumber);
+  cmd->add_option("--uavs", args->options.uavs, "number of UAVs")->check(positive());
+  cmd->add_option("--tasks", args->options.tasks, "number of lowered tasks")->check(positive());
   cmd->add_option("--seed", args->options.seed, "random seed");
   cmd->add_option("--arrival-spread", args->options.arrival_spread,
                   "actions arrive in [0, S] seconds");

@@ -37,10 +37,9 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--planner", args->planner, "greedy (default) or exact")
       ->check(CLI::IsMember({"greedy", "exact"}));
   add_objective_option(*cmd, args->objective);
-  cmd->add_option("--time-limit", args->time_limit, "seconds (default 10)")
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--time-limit", args->time_limit, "seconds (default 10)")->check(non_negative());
   cmd->add_option("--gap", args->gap, "exact: stop at this relative optimality gap (e.g. 0.01)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative());
   cmd->add_option("--node-limit", args->node_limit,
                   "exact: stop after this many search nodes (0: none)");
   cmd->add_flag("--no-improve", args->no_improve, "greedy: skip the local-search improvement pass");

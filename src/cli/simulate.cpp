@@ -31,7 +31,7 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
   cmd->add_option("scenario", args->scenario, "scenario JSON")->required();
   cmd->add_option("--events", args->events, "event timeline JSON (schemas/events.schema.json)");
   cmd->add_option("--seed", args->seed, "seed of the simulator's randomness");
-  cmd->add_option("--dt", args->dt, "world step, seconds")->check(CLI::PositiveNumber);
+  cmd->add_option("--dt", args->dt, "world step, seconds")->check(positive());
   cmd->add_option("--agent", args->agent,
                   "on-board agent: bt (behavior-tree Agent Behavior Manager) or follower "
                   "(minimal plan follower)")

@@ -1,4 +1,5 @@
-// `linecrew plan`: a request the exact planner refuses is a clear error, never a crash.
+// `linecrew plan` / `generate`: refused requests and bad option values are clear errors (exit 2),
+// never a crash.
 #include <gtest/gtest.h>
 
 #include "viz/cli_runner.hpp"
@@ -21,6 +22,14 @@ TEST_F(PlanCli, ExactPlannerBeyondItsSizeSaysSoAndExitsTwo) {
   const int greedy = run("plan " + file("big.json"));
   EXPECT_TRUE(greedy == 0 || greedy == 1) << err;
   EXPECT_NE(out.find("valid: yes"), std::string::npos) << out;
+}
+
+TEST_F(PlanCli, OutOfRangeOptionValuesNameTheOptionPlainly) {
+  EXPECT_EQ(run("generate --uavs 0 --tasks 3"), 2);
+  EXPECT_NE(err.find("--uavs: must be a number > 0, got 0"), std::string::npos) << err;
+  ASSERT_EQ(run("generate --uavs 2 --tasks 3 -o " + file("s.json")), 0) << err;
+  EXPECT_EQ(run("plan " + file("s.json") + " --time-limit -1"), 2);
+  EXPECT_NE(err.find("--time-limit: must be a number >= 0, got -1"), std::string::npos) << err;
 }
 
 }  // namespace
