@@ -37,7 +37,8 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--planner", args->planner, "greedy (default) or exact")
       ->check(CLI::IsMember({"greedy", "exact"}));
   add_objective_option(*cmd, args->objective);
-  cmd->add_option("--time-limit", args->time_limit, "seconds (default 10)")->check(non_negative());
+  cmd->add_option("--time-limit", args->time_limit, "seconds (default 10; 0: no limit)")
+      ->check(non_negative());
   cmd->add_option("--gap", args->gap, "exact: stop at this relative optimality gap (e.g. 0.01)")
       ->check(non_negative());
   cmd->add_option("--node-limit", args->node_limit,

@@ -1023,7 +1023,8 @@ void Engine::fail(int t) {
 void Engine::improve() {
   const double t0 = options_.clock ? options_.clock() : 0.0;
   auto out_of_time = [&] {
-    return options_.clock && options_.clock() - t0 > options_.time_limit_seconds;
+    return options_.clock && options_.time_limit_seconds > 0.0 &&
+           options_.clock() - t0 > options_.time_limit_seconds;
   };
   // Per-UAV part of the estimated cost that a relocation can change.
   auto uav_cost = [&](const UavSched& u) {

@@ -145,7 +145,9 @@ PlanResult GreedyPlanner::plan(const model::Problem& problem, const PlannerOptio
   // the validator accepts wins; ties keep the earlier one (the plain pass first).
   if (pass.queue.size() > 1 && pass.queue.size() <= kMultiPassMaxTasks) {
     for (const auto& order : alternative_orders(pass)) {
-      if (options.clock && options.clock() - t0 > options.time_limit_seconds) break;
+      if (options.clock && options.time_limit_seconds > 0.0 &&
+          options.clock() - t0 > options.time_limit_seconds)
+        break;
       Pass other = run_pass(problem, options, weights, battery, banned, &order, result.stats);
       if (!other.violations.empty()) continue;
       if (pass.violations.empty() && !(other.objective < pass.objective)) continue;

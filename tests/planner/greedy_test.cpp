@@ -6,6 +6,7 @@
 #include "fixtures.hpp"
 #include "linecrew/check/objective.hpp"
 #include "linecrew/check/validator.hpp"
+#include "linecrew/io/json.hpp"
 #include "linecrew/planner/generator.hpp"
 #include "linecrew/planner/greedy_planner.hpp"
 #include "linecrew/planner/replanning.hpp"
@@ -174,6 +175,28 @@ TEST(GreedyPlanner, ImprovementNeverWorse) {
     EXPECT_LE(on.stats.objective, base + 1e-9) << "seed " << seed;
     EXPECT_DOUBLE_EQ(on.stats.objective, check::evaluate(problem, on.plan).total);
   }
+}
+
+TEST(GreedyPlanner, ZeroTimeLimitMeansNoLimit) {
+  GeneratorOptions g;
+  g.uavs = 3;
+  g.tasks = 6;
+  g.seed = 2;
+  const auto problem = model::make_problem(generate_scenario(g));
+  GreedyPlanner greedy;
+  const PlanResult unlimited = greedy.plan(problem, {});
+  // A clock that jumps a second per reading: any positive limit below that stops at once.
+  double now = 0.0;
+  PlannerOptions options;
+  options.clock = [&now] { return now += 1.0; };
+  options.time_limit_seconds = 0.0;
+  const PlanResult zero = greedy.plan(problem, options);
+  EXPECT_EQ(io::to_json(zero.plan).dump(), io::to_json(unlimited.plan).dump());
+  options.time_limit_seconds = 0.5;
+  const PlanResult cut = greedy.plan(problem, options);
+  expect_valid(problem, cut.plan);
+  EXPECT_GE(cut.stats.objective, unlimited.stats.objective - 1e-9);
+  EXPECT_LT(cut.stats.nodes, unlimited.stats.nodes);  // fewer passes, no improvement pass
 }
 
 TEST(GreedyPlanner, MakespanOnlyWeights) {

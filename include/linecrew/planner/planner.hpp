@@ -38,7 +38,7 @@ struct Progress {
 /// origin; without one, time limits are not enforced (runs stay reproducible).
 struct PlannerOptions {
   std::optional<model::ObjectiveWeights> weights;  ///< overrides the scenario's weights
-  double time_limit_seconds = 10.0;
+  double time_limit_seconds = 10.0;  ///< with a `clock`; <= 0: no limit
   std::uint64_t node_limit = 0;  ///< 0: none
   double gap = 0.0;              ///< relative optimality gap at which to stop (exact)
   bool improve = true;           ///< greedy: run the local-search improvement pass
