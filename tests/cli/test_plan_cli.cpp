@@ -2,7 +2,7 @@
 // never a crash.
 #include <gtest/gtest.h>
 
-#include "viz/cli_runner.hpp"
+#include "support/cli_runner.hpp"
 
 namespace linecrew {
 namespace {

@@ -11,7 +11,7 @@
 #include <sys/wait.h>
 
 #include "linecrew/io/json.hpp"
-#include "viz/cli_runner.hpp"
+#include "support/cli_runner.hpp"
 #include "viz/viz_fixtures.hpp"
 
 namespace linecrew {

@@ -21,7 +21,7 @@
 #include "linecrew/viz/svg_map.hpp"
 #include "linecrew/viz/text_gantt.hpp"
 #include "linecrew/viz/trace_chart.hpp"
-#include "viz/cli_runner.hpp"
+#include "support/cli_runner.hpp"
 
 namespace linecrew {
 namespace {
