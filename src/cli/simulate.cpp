@@ -51,7 +51,7 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
     }
     if (!args->events.empty()) {
       try {
-        events = sim::load_events(args->events);
+        events = sim::load_events(args->events, scenario);
       } catch (const io::InputError& e) {
         print_input_error(std::cerr, FileInputError{args->events, e});
         exit_code = kBadInput;

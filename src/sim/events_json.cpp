@@ -3,10 +3,13 @@
 
 #include <array>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include "linecrew/io/json.hpp"
 #include "linecrew/io/json_reader.hpp"
+#include "linecrew/model/lowering.hpp"
 
 namespace linecrew::sim {
 namespace {
@@ -140,6 +143,82 @@ nlohmann::json to_json(const EventTimeline& timeline) {
 
 EventTimeline load_events(const std::filesystem::path& path) {
   return events_from_json(io::read_json_file(path));
+}
+
+EventTimeline load_events(const std::filesystem::path& path, const model::Scenario& scenario) {
+  return events_from_json(io::read_json_file(path), scenario);
+}
+
+EventTimeline events_from_json(const nlohmann::json& value, const model::Scenario& scenario) {
+  const JsonCursor root(value);
+  root.expect_object();
+  EventTimeline timeline;
+  for (const auto& item : root.array("events")) timeline.events.push_back(parse_event(item));
+  root.finish();
+  check_event_references(scenario, timeline);  // file order: pointers match the file
+  timeline.sort();
+  return timeline;
+}
+
+void check_event_references(const model::Scenario& scenario, const EventTimeline& timeline) {
+  // When each action id becomes known: scenario actions from the start, added ones at their
+  // event's time; and every task id a task_failure may name.
+  std::map<std::string, double> action_known;
+  std::set<std::string> tasks;
+  for (const auto& action : scenario.actions) action_known.emplace(action.id, -1.0);
+  for (const auto& task : model::lower_tasks(scenario)) tasks.insert(task.id);
+  for (std::size_t i = 0; i < timeline.events.size(); ++i) {
+    const Event& event = timeline.events[i];
+    if (const auto* added = std::get_if<NewAction>(&event.body)) {
+      const std::string at = "/events/" + std::to_string(i) + "/action/id";
+      const auto [it, inserted] = action_known.emplace(added->action.id, event.time);
+      if (!inserted) {
+        throw io::InputError(at, "action \"" + added->action.id +
+                                     "\" already exists (use update_action to change it)");
+      }
+      for (const auto& task : model::lower(added->action, scenario.world)) tasks.insert(task.id);
+    } else if (const auto* updated = std::get_if<UpdateAction>(&event.body)) {
+      for (const auto& task : model::lower(updated->action, scenario.world)) tasks.insert(task.id);
+    }
+  }
+  for (std::size_t i = 0; i < timeline.events.size(); ++i) {
+    const Event& event = timeline.events[i];
+    const std::string at = "/events/" + std::to_string(i) + "/";
+    auto uav = [&](const std::string& id) {
+      if (!scenario.find_uav(id)) throw io::InputError(at + "uav", "unknown UAV \"" + id + "\"");
+    };
+    auto action = [&](const std::string& id, const std::string& pointer) {
+      const auto it = action_known.find(id);
+      if (it == action_known.end())
+        throw io::InputError(at + pointer, "unknown action \"" + id + "\"");
+      if (it->second > event.time) {
+        std::ostringstream when;
+        when << it->second;
+        throw io::InputError(at + pointer, "action \"" + id + "\" is only added at t = " +
+                                               when.str() + ", after this event");
+      }
+    };
+    std::visit(
+        [&](const auto& body) {
+          using T = std::decay_t<decltype(body)>;
+          if constexpr (std::is_same_v<T, UpdateAction>) {
+            action(body.action.id, "action/id");
+          } else if constexpr (std::is_same_v<T, CancelAction>) {
+            action(body.action, "action");
+          } else if constexpr (std::is_same_v<T, BatteryDrop> || std::is_same_v<T, DrainFactor> ||
+                               std::is_same_v<T, CommDropout> || std::is_same_v<T, UavFailure>) {
+            uav(body.uav);
+          } else if constexpr (std::is_same_v<T, TaskFailure>) {
+            uav(body.uav);
+            if (!body.task.empty() && !tasks.count(body.task))
+              throw io::InputError(at + "task", "unknown task \"" + body.task + "\"");
+          } else if constexpr (std::is_same_v<T, WorkerMove>) {
+            if (!scenario.world.find_worker(body.worker))
+              throw io::InputError(at + "worker", "unknown worker \"" + body.worker + "\"");
+          }
+        },
+        event.body);
+  }
 }
 
 }  // namespace linecrew::sim

@@ -3,6 +3,7 @@
 #include "linecrew/sim/simulator.hpp"
 
 #include "linecrew/sim/behavior_tree_agent.hpp"
+#include "linecrew/sim/events_json.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -127,6 +128,8 @@ class Simulator::Impl {
     if (!planner_) planner_ = planner::make_planner(config_.planner);
     if (!planner_) throw std::invalid_argument("sim: unknown planner " + config_.planner);
     events_.sort();
+    // An event naming something the scenario lacks would otherwise be skipped in silence.
+    check_event_references(scenario_, events_);
     battery_ = &config_.planner_options.battery_model();
     world_ = WorldState::from_scenario(scenario_, *battery_);
     control_every_ = std::max<std::uint64_t>(

@@ -1,6 +1,6 @@
-// libFuzzer target: any event timeline the loader accepts, simulated on a fixed generated
-// scenario (3 UAVs, 5 tasks) with behavior-tree agents. Nothing may crash, every plan the
-// simulator receives must validate, and the mission must end within its time limit. Loader
+// libFuzzer target: any event timeline the loader accepts (references checked), simulated on a
+// fixed generated scenario (3 UAVs, 5 tasks) with behavior-tree agents. Nothing may crash, every
+// plan the simulator receives must validate, and the mission must end within its time limit. Loader
 // errors (io::InputError) and events the simulator refuses (std::invalid_argument) are fine.
 #include <cstddef>
 #include <cstdint>
@@ -21,7 +21,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
   sim::EventTimeline events;
   try {
-    events = sim::events_from_json(io::parse_json_text(text));
+    events = sim::events_from_json(io::parse_json_text(text), scenario);
   } catch (const io::InputError&) {
     return 0;
   }

@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "linecrew/io/input_error.hpp"
+#include "linecrew/model/scenario.hpp"
 #include "linecrew/sim/events.hpp"
 
 namespace linecrew::sim {
@@ -27,8 +28,19 @@ namespace linecrew::sim {
 /// Parse a timeline (sorted by time on return). Unknown fields, wrong types, negative times,
 /// a drop-out ending before it starts, factors <= 0 are InputErrors.
 EventTimeline events_from_json(const nlohmann::json& json);
+/// The same, and every reference checked against `scenario` (check_event_references) with
+/// pointers into `json` as written (before sorting).
+EventTimeline events_from_json(const nlohmann::json& json, const model::Scenario& scenario);
 nlohmann::json to_json(const EventTimeline& timeline);
 /// Read and parse a file; a missing file or bad JSON is an InputError mentioning the path.
 EventTimeline load_events(const std::filesystem::path& path);
+/// load_events, references checked against `scenario`.
+EventTimeline load_events(const std::filesystem::path& path, const model::Scenario& scenario);
+
+/// Throws io::InputError (pointer `/events/K/<field>`, K indexing `timeline.events`) when an
+/// event names a UAV, worker or task the scenario does not have, cancels or updates an action
+/// that neither the scenario nor an earlier new_action event declares, or adds an action whose
+/// id is taken. Nothing is silently ignored at run time.
+void check_event_references(const model::Scenario& scenario, const EventTimeline& timeline);
 
 }  // namespace linecrew::sim

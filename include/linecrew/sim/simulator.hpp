@@ -63,6 +63,8 @@ using AgentFactory = std::function<std::unique_ptr<AgentPort>(
 class Simulator {
  public:
   /// `planner` nullptr: make_planner(config.planner). `trace` may be nullptr (no trace).
+  /// Throws io::InputError when an event names something the scenario lacks
+  /// (check_event_references), std::invalid_argument for dt <= 0 or an unknown planner.
   Simulator(model::Scenario scenario, EventTimeline events, SimConfig config = {},
             std::unique_ptr<planner::Planner> planner = nullptr, TraceSink* trace = nullptr,
             AgentFactory agents = {});
