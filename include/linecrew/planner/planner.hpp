@@ -38,10 +38,10 @@ struct Progress {
 /// origin; without one, time limits are not enforced (runs stay reproducible).
 struct PlannerOptions {
   std::optional<model::ObjectiveWeights> weights;  ///< overrides the scenario's weights
-  double time_limit_seconds = 10.0;  ///< with a `clock`; <= 0: no limit
-  std::uint64_t node_limit = 0;  ///< 0: none
-  double gap = 0.0;              ///< relative optimality gap at which to stop (exact)
-  bool improve = true;           ///< greedy: run the local-search improvement pass
+  double time_limit_seconds = 10.0;                ///< with a `clock`; <= 0: no limit
+  std::uint64_t node_limit = 0;                    ///< 0: none
+  double gap = 0.0;     ///< relative optimality gap at which to stop (exact)
+  bool improve = true;  ///< greedy: run the local-search improvement pass
   std::uint64_t improvement_iterations = 2000;
   std::uint64_t plan_version = 1;  ///< version stamped on the plan
   std::function<double()> clock;   ///< injected time source for limits and statistics
