@@ -219,16 +219,8 @@ class Validator {
     check_plan_end(uav, state, uav_plan, timeline, start_stranded);
   }
 
-  /// Energy to fly from `at` straight to the nearest station (0 without stations: nowhere to go).
   double home_energy(const model::Uav& uav, const model::Vec3& at) const {
-    double nearest = 0.0;  // no stations: nowhere to land, nothing to keep
-    bool first = true;
-    for (const auto& station : problem_.scenario.world.stations) {
-      const double d = model::distance(at, station.position);
-      if (first || d < nearest) nearest = d;
-      first = false;
-    }
-    return flight_energy(uav, nearest, battery_);
+    return landing_energy(uav, problem_.scenario.world, at, battery_);
   }
 
   /// A plan may not strand a UAV: after its last step an airborne UAV keeps the charge to land

@@ -201,15 +201,10 @@ class Search {
     const double speed = uavs_[u].uav->speed;
     return speed > 0.0 ? model::distance(a, b) / speed : 0.0;
   }
-  /// Energy to fly from `at` to the nearest station (0 without stations). A step that ends
-  /// below reserve + this strands the UAV: with constant rates no continuation can land it.
+  /// check::landing_energy. A step that ends below reserve + this strands the UAV: with
+  /// constant rates no continuation can land it.
   double home_energy(int u, const Vec3& at) const {
-    double nearest = 0.0;  // no stations: nowhere to land, nothing to keep
-    for (std::size_t s = 0; s < stations_.size(); ++s) {
-      const double d = model::distance(at, stations_[s]);
-      if (s == 0 || d < nearest) nearest = d;
-    }
-    return check::flight_energy(*uavs_[u].uav, nearest, battery_);
+    return check::landing_energy(*uavs_[u].uav, problem_.scenario.world, at, battery_);
   }
   /// Unused UAVs that start in an emergency fly to their nearest station (the validator asks
   /// it of every plan); appended to steps_.
@@ -1163,14 +1158,12 @@ void Search::add_forced_recharges() {
     if (!uavs_[u].usable || !steps_[u].empty() || !initial_cursors_[u].emergency) continue;
     const int ui = static_cast<int>(u);
     Cursor c = initial_cursors_[u];
-    int nearest = -1;
-    for (std::size_t s = 0; s < stations_.size(); ++s) {
-      if (nearest < 0 || model::distance(c.pos, stations_[s]) <
-                             model::distance(c.pos, stations_[static_cast<std::size_t>(nearest)]))
-        nearest = static_cast<int>(s);
-    }
+    const auto& world = problem_.scenario.world;
+    const model::Station* nearest = world.nearest_station(c.pos);
     double dist = 0.0;
-    if (nearest >= 0) recharge(ui, c, nearest, &steps_[u], dist);  // fails only when doomed
+    // stations_ lists world.stations in order. The recharge fails only for a doomed UAV.
+    if (nearest)
+      recharge(ui, c, static_cast<int>(nearest - world.stations.data()), &steps_[u], dist);
   }
 }
 

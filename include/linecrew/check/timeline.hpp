@@ -129,4 +129,12 @@ inline double flight_energy(const model::Uav& uav, double distance,
   return battery.travel_energy(uav, uav.speed > 0.0 ? distance / uav.speed : 0.0);
 }
 
+/// Energy to fly from `at` to the nearest station of `world` (0 without stations: nowhere to
+/// land, nothing to keep). A UAV airborne after its last step must keep reserve + this.
+inline double landing_energy(const model::Uav& uav, const model::World& world,
+                             const model::Vec3& at, const battery::BatteryModel& battery) {
+  const model::Station* station = world.nearest_station(at);
+  return station ? flight_energy(uav, model::distance(at, station->position), battery) : 0.0;
+}
+
 }  // namespace linecrew::check
