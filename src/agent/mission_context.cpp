@@ -128,20 +128,7 @@ void MissionContext::rebase_work(double old_offset, double new_offset) {
 
 TaskOutcome MissionContext::outcome_for(std::size_t i, OutcomeKind kind, double work_done,
                                         const std::string& reason) const {
-  const QueuedStep& q = queue.steps[i];
-  TaskOutcome out;
-  out.uav = config.uav_id;
-  out.time = now;
-  out.plan_version = queue.plan_version;
-  out.step_index = static_cast<int>(i);
-  out.step_kind = q.step.kind;
-  out.task = q.step.task;
-  out.slot = q.step.slot;
-  out.offset = q.step.offset;
-  out.work_done = work_done;
-  out.outcome = kind;
-  out.reason = reason;
-  return out;
+  return outcome_of(queue, i, config.uav_id, now, kind, work_done, reason);
 }
 
 void MissionContext::complete_step() {

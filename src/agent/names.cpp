@@ -1,6 +1,8 @@
-// Names of the agent's enumerations (for beacons, logs and traces).
+// Names of the agent's enumerations (for beacons, logs and traces), and outcome_of.
 #include "linecrew/agent/controller.hpp"
 #include "linecrew/agent/messages.hpp"
+
+#include <utility>
 
 namespace linecrew::agent {
 
@@ -50,6 +52,24 @@ std::string_view to_string(OutcomeKind kind) {
       return "halted";
   }
   return "unknown";
+}
+
+TaskOutcome outcome_of(const TaskQueue& queue, std::size_t index, std::string uav, double now,
+                       OutcomeKind kind, double work_done, std::string reason) {
+  const QueuedStep& q = queue.steps[index];
+  TaskOutcome out;
+  out.uav = std::move(uav);
+  out.time = now;
+  out.plan_version = queue.plan_version;
+  out.step_index = static_cast<int>(index);
+  out.step_kind = q.step.kind;
+  out.task = q.step.task;
+  out.slot = q.step.slot;
+  out.offset = q.step.offset;
+  out.work_done = work_done;
+  out.outcome = kind;
+  out.reason = std::move(reason);
+  return out;
 }
 
 }  // namespace linecrew::agent

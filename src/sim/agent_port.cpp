@@ -132,24 +132,14 @@ agent::Command PlanFollower::perform_command(const agent::QueuedStep& queued) co
 
 void PlanFollower::end_step(double now, agent::OutcomeKind kind, std::string reason) {
   const agent::QueuedStep& queued = queue_.steps[index_];
-  agent::TaskOutcome outcome;
-  outcome.uav = config_.uav;
-  outcome.time = now;
-  outcome.plan_version = queue_.plan_version;
-  outcome.step_index = static_cast<int>(index_);
-  outcome.step_kind = queued.step.kind;
-  outcome.task = queued.step.task;
-  outcome.slot = queued.step.slot;
-  outcome.offset = queued.step.offset;
+  double work_done = 0.0;
   if (queued.step.kind == StepKind::execute) {
     const double done = work_base_ + (now - perform_start_);
-    outcome.work_done = kind == agent::OutcomeKind::success
-                            ? queued.step.length
-                            : std::clamp(done, 0.0, queued.step.length);
+    work_done = kind == agent::OutcomeKind::success ? queued.step.length
+                                                    : std::clamp(done, 0.0, queued.step.length);
   }
-  outcome.outcome = kind;
-  outcome.reason = std::move(reason);
-  outcomes_.push_back(std::move(outcome));
+  outcomes_.push_back(
+      agent::outcome_of(queue_, index_, config_.uav, now, kind, work_done, std::move(reason)));
   ++index_;
   phase_ = Phase::begin;
   holding_ = false;
@@ -162,12 +152,7 @@ void PlanFollower::begin_step(double now) {
   if (sensors.landed && now + travel < queued.step.start - kEps) {
     // Landed UAVs leave just in time (charging or waiting costs nothing on the ground).
     phase_ = Phase::depart_wait;
-    if (!holding_) {
-      agent::Command hold;
-      hold.kind = CommandKind::hold;
-      issue(hold);
-      holding_ = true;
-    }
+    hold_once();
     return;
   }
   holding_ = false;
@@ -253,12 +238,7 @@ void PlanFollower::tick(double now) {
       case Phase::pre_wait: {
         const bool timed = queued.step.kind != StepKind::wait;
         if ((timed && now < queued.step.start - kEps) || (silent && discrete(queued))) {
-          if (!holding_) {
-            agent::Command hold;
-            hold.kind = CommandKind::hold;
-            issue(hold);
-            holding_ = true;
-          }
+          hold_once();
           return;
         }
         start_perform(now);
@@ -295,6 +275,14 @@ void PlanFollower::tick(double now) {
       go_land();
     }
   }
+}
+
+void PlanFollower::hold_once() {
+  if (holding_) return;
+  agent::Command hold;
+  hold.kind = CommandKind::hold;
+  issue(hold);
+  holding_ = true;
 }
 
 void PlanFollower::go_land() {

@@ -2,6 +2,7 @@
 /// \file Messages between the High-Level Planner and the Agent Behavior Managers. Plain
 /// values: the simulator passes them in memory; a middleware can carry them later.
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -78,5 +79,11 @@ struct TaskOutcome {
   std::string reason;  ///< failure / halt reason
   bool operator==(const TaskOutcome&) const = default;
 };
+
+/// The outcome of step `index` of `queue` for `uav` at `now`: the step's identity (version,
+/// index, kind, task, slot, offset) copied from the queue, the rest as given. Every executor
+/// reports through it.
+TaskOutcome outcome_of(const TaskQueue& queue, std::size_t index, std::string uav, double now,
+                       OutcomeKind kind, double work_done, std::string reason);
 
 }  // namespace linecrew::agent

@@ -71,6 +71,8 @@ class PlanFollower final : public AgentPort {
   void halt_current(double now, const char* reason);
   agent::Command perform_command(const agent::QueuedStep& step) const;
   void issue(const agent::Command& command);
+  /// Hover (or stay landed) until further notice: one hold command, not one per tick.
+  void hold_once();
   /// Fly to the nearest station and land there (queue done, or emergency).
   void go_land();
   bool landing_ = false;  // go_land in progress
