@@ -175,8 +175,12 @@ GanttChart gantt_from_plan(const model::Problem& problem, const model::Plan& pla
     if (!used[i]) add_row(plan.uavs[i].uav, "?", nullptr);
   }
 
-  double t0 = std::min(plan.start_time, problem.state.time);
-  double t1 = -std::numeric_limits<double>::infinity();
+  fit_time_axis(chart, std::min(plan.start_time, problem.state.time),
+                -std::numeric_limits<double>::infinity());
+  return chart;
+}
+
+void fit_time_axis(GanttChart& chart, double t0, double t1) {
   for (const auto& row : chart.rows) {
     for (const auto& bar : row.bars) {
       t0 = std::min(t0, bar.start);
@@ -185,7 +189,6 @@ GanttChart gantt_from_plan(const model::Problem& problem, const model::Plan& pla
   }
   chart.t0 = t0;
   chart.t1 = t1 > t0 ? t1 : t0 + 1.0;
-  return chart;
 }
 
 }  // namespace linecrew::viz

@@ -339,16 +339,7 @@ GanttChart gantt_from_trace(const model::Scenario& scenario, const TraceData& tr
     chart.markers.emplace_back(r.t, std::move(label));
   }
 
-  double t0 = std::min(scenario.start_time, trace.first_time);
-  double t1 = trace.end_time;
-  for (const auto& row : chart.rows) {
-    for (const auto& bar : row.bars) {
-      t0 = std::min(t0, bar.start);
-      t1 = std::max(t1, bar.end);
-    }
-  }
-  chart.t0 = t0;
-  chart.t1 = t1 > t0 ? t1 : t0 + 1.0;
+  fit_time_axis(chart, std::min(scenario.start_time, trace.first_time), trace.end_time);
   return chart;
 }
 

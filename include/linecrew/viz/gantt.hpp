@@ -66,6 +66,9 @@ struct GanttChart {
   bool operator==(const GanttChart&) const = default;
 };
 
+/// Sets the chart's time axis to [t0, t1] widened to cover every bar (at least one second).
+void fit_time_axis(GanttChart& chart, double t0, double t1);
+
 /// The chart of a plan, through check::derive_timeline: per step a travel bar (departure to
 /// arrival) when the UAV moves, a hover bar for airborne waits (or a wait bar when it sits
 /// landed), a landed wait bar before a just-in-time departure, then the step's own bar.
