@@ -39,6 +39,31 @@ bool PlanFollower::same_work(const agent::QueuedStep& a, const agent::QueuedStep
   return false;
 }
 
+model::Vec3 home_position(const model::Uav& uav, const model::Scenario& scenario) {
+  const model::Station* home = scenario.world.find_station(uav.home_station);
+  return home ? home->position : uav.start_position;
+}
+
+std::vector<std::pair<std::string, model::Vec3>> station_places(const model::World& world) {
+  std::vector<std::pair<std::string, model::Vec3>> places;
+  places.reserve(world.stations.size());
+  for (const auto& station : world.stations) places.emplace_back(station.id, station.position);
+  return places;
+}
+
+FollowerConfig follower_config(const model::Uav& uav, const model::Scenario& scenario,
+                               const SimConfig& config) {
+  FollowerConfig fc;
+  fc.uav = uav.id;
+  fc.home_station = uav.home_station;
+  fc.home = home_position(uav, scenario);
+  fc.stations = station_places(scenario.world);
+  fc.planner_timeout = config.agent_timeout;
+  fc.pause_after = config.pause_after;
+  fc.tool_handling_time = scenario.tool_handling_time;
+  return fc;
+}
+
 void PlanFollower::receive(const agent::TaskQueue& queue) {
   if (queue.uav != config_.uav) return;
   if (has_queue_ && queue.plan_version < queue_.plan_version) return;  // stale

@@ -33,10 +33,8 @@ agent::AgentConfig behavior_tree_agent_config(const model::Uav& uav,
   c.arrival_tolerance = std::max(2.0 * config.arrival_tolerance, 1e-3);
   c.speed = uav.speed;
   c.home_station = uav.home_station;
-  const model::Station* home = scenario.world.find_station(uav.home_station);
-  c.home_position = home ? home->position : uav.start_position;
-  for (const auto& station : scenario.world.stations)
-    c.stations.emplace_back(station.id, station.position);
+  c.home_position = home_position(uav, scenario);
+  c.stations = station_places(scenario.world);
   for (const auto& depot : scenario.world.depots)
     for (const auto& tool : depot.tools) c.tool_depots.emplace(tool, depot.position);
   c.tool_handling_time = scenario.tool_handling_time;

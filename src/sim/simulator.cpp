@@ -153,17 +153,8 @@ class Simulator::Impl {
         link.agent = std::make_unique<BehaviorTreeAgent>(
             behavior_tree_agent_config(uav, scenario_, config_), *link.controller);
       } else {
-        FollowerConfig fc;
-        fc.uav = uav.id;
-        fc.home_station = uav.home_station;
-        const model::Station* home = scenario_.world.find_station(uav.home_station);
-        fc.home = home ? home->position : uav.start_position;
-        for (const auto& station : scenario_.world.stations)
-          fc.stations.emplace_back(station.id, station.position);
-        fc.planner_timeout = config_.agent_timeout;
-        fc.pause_after = config_.pause_after;
-        fc.tool_handling_time = scenario_.tool_handling_time;
-        link.agent = std::make_unique<PlanFollower>(fc, *link.controller, uav.speed);
+        link.agent = std::make_unique<PlanFollower>(follower_config(uav, scenario_, config_),
+                                                    *link.controller, uav.speed);
       }
       link.last = link.agent->beacon(scenario_.start_time);
     }

@@ -9,11 +9,13 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "linecrew/agent/controller.hpp"
 #include "linecrew/agent/messages.hpp"
 #include "linecrew/model/scenario.hpp"
+#include "linecrew/sim/sim_config.hpp"
 
 namespace linecrew::sim {
 
@@ -47,6 +49,14 @@ struct FollowerConfig {
   double pause_after = 1.5;
   double tool_handling_time = 5.0;
 };
+
+/// Where `uav` lands on its own: its home station (its start position when that is unknown).
+model::Vec3 home_position(const model::Uav& uav, const model::Scenario& scenario);
+/// The scenario's stations as (id, position), the form both agents are configured with.
+std::vector<std::pair<std::string, model::Vec3>> station_places(const model::World& world);
+/// The plan follower's settings for `uav` in a simulation with `config`.
+FollowerConfig follower_config(const model::Uav& uav, const model::Scenario& scenario,
+                               const SimConfig& config);
 
 /// A minimal agent without a behavior tree: executes its queue step by step exactly as plans
 /// are meant to run (leave a station just in time, travel, hover until the step's start, do
