@@ -56,6 +56,9 @@ struct Beacon {
   bool landed = false;
   bool emergency = false;      ///< the emergency protocol is active
   bool awaiting_plan = false;  ///< link back after an emergency: waiting for a new plan
+  /// Consumption measured by the battery management system relative to the battery model
+  /// (1: as modelled). Mission control plans a faulty UAV with it after a battery fault.
+  double drain_factor = 1.0;
   bool operator==(const Beacon&) const = default;
 };
 
