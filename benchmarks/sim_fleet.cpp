@@ -26,8 +26,8 @@ void run(benchmark::State& state, bool replan_on_finish,
   config.dt = 0.1;
   config.control_period = 0.1;
   config.max_time = 3600.0;
-  config.planner_options.improve = false;
-  config.replan_on_task_finished = replan_on_finish;
+  config.mission.planner_options.improve = false;
+  config.mission.replan_on_task_finished = replan_on_finish;
   config.agent = agent;
   double simulated = 0.0;
   int replans = 0;

@@ -68,16 +68,25 @@ void TraceLine::append_string(std::string& out, std::string_view value) {
   out.push_back('"');
 }
 
-void TraceLine::begin_member(std::string_view name) {
-  text_.push_back(open_ ? ',' : '{');
-  open_ = true;
-  append_string(text_, name);
-  text_.push_back(':');
+double round6(double v) {
+  return std::round(v * 1e6) / 1e6;
+}
+double round3(double v) {
+  return std::round(v * 1e3) / 1e3;
 }
 
-TraceLine& TraceLine::key(std::string_view name) {
-  begin_member(name);
-  return *this;
+TraceLine::TraceLine(double time, std::string_view type) {
+  text_.reserve(96);
+  text_ += "{\"t\":";
+  append_number(text_, round6(time));
+  text_ += ",\"type\":";
+  append_string(text_, type);
+}
+
+void TraceLine::begin_member(std::string_view name) {
+  text_.push_back(',');
+  append_string(text_, name);
+  text_.push_back(':');
 }
 
 TraceLine& TraceLine::field(std::string_view name, std::string_view value) {
@@ -128,11 +137,9 @@ TraceLine& TraceLine::raw(std::string_view name, std::string_view json) {
   return *this;
 }
 
-const std::string& TraceLine::finish() {
-  text_.push_back(open_ ? '}' : '{');
-  if (!open_) text_.push_back('}');
-  open_ = false;
-  return text_;
+std::string TraceLine::finish() && {
+  text_.push_back('}');
+  return std::move(text_);
 }
 
 }  // namespace linecrew::sim

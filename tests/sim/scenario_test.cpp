@@ -158,7 +158,7 @@ TEST_P(SimScenario, ControllerFailureIsRetriedThenReported) {
       events.events.push_back({1.0, sim::TaskFailure{u, "I/wp1", "camera"}});
   // Each event arms one failure at I/wp1 on that UAV's controller, whoever gets the retry.
   sim::SimConfig config = fast_config();
-  config.retry_limit = 1;
+  config.mission.retry_limit = 1;
   const auto summary = sim::simulate(scenario, events, config);
   bool found = false;
   for (const auto& t : summary.tasks)

@@ -23,7 +23,7 @@ inline model::Scenario sim_scenario(std::uint64_t seed, int uavs = 3, int tasks 
 inline sim::SimConfig fast_config(sim::AgentKind agent = sim::AgentKind::behavior_tree) {
   sim::SimConfig config;
   config.agent = agent;
-  config.planner_options.improve = false;
+  config.mission.planner_options.improve = false;
   config.max_time = 3.0 * 3600.0;
   return config;
 }

@@ -17,10 +17,10 @@ TEST_P(SimTolerance, FaultFreeMissionMatchesPlannedMakespan) {
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     const model::Scenario scenario = testing::sim_scenario(seed, 4, 10);
     sim::SimConfig config = fast_config();
-    config.replan_on_task_finished = false;  // follow the first plan as made
+    config.mission.replan_on_task_finished = false;  // follow the first plan as made
     auto planner = planner::make_planner("greedy");
     const model::Problem problem = model::make_problem(scenario);
-    planner::PlannerOptions options = config.planner_options;
+    planner::PlannerOptions options = config.mission.planner_options;
     const auto result = planner->plan(problem, options);
     double makespan = 0.0;
     std::size_t longest = 0;

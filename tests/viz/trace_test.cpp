@@ -40,7 +40,7 @@ model::Scenario small_scenario() {
 const std::string& small_trace() {
   static const std::string text = [] {
     sim::SimConfig config;
-    config.planner_options.improve = false;
+    config.mission.planner_options.improve = false;
     config.max_time = 3.0 * 3600.0;
     sim::StringTraceSink trace;
     sim::Simulator simulator(small_scenario(), {}, config, nullptr, &trace);

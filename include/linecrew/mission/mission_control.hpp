@@ -86,6 +86,8 @@ class MissionControl {
   void receive(const WorkerReport& report, double now);
   /// Fresh state before each plan (optional; see StateQuery).
   void set_state_query(StateQuery query);
+  /// Check every plan from now on with check::validate (MissionConfig::validate_plans).
+  void set_validate_plans(bool on);
 
   /// Time passes: the watchdog (when due), release of held work, the initial plan (once the
   /// start-up wait is over) and at most one replan listing every pending trigger.

@@ -7,26 +7,16 @@
 #include <variant>
 #include <vector>
 
+#include "linecrew/mission/crew_request.hpp"
 #include "linecrew/model/action.hpp"
 #include "linecrew/model/geometry.hpp"
 
 namespace linecrew::sim {
 
-/// The crew asks for something new (the action's arrival time is set to the event time).
-struct NewAction {
-  model::Action action;
-  bool operator==(const NewAction&) const = default;
-};
-/// The crew changes an action: its unfinished tasks are replaced, finished work is kept.
-struct UpdateAction {
-  model::Action action;
-  bool operator==(const UpdateAction&) const = default;
-};
-/// The crew cancels an action: its unfinished tasks are removed (reported "cancelled").
-struct CancelAction {
-  std::string action;
-  bool operator==(const CancelAction&) const = default;
-};
+/// The crew's gestures are mission control's crew requests (docs/mission.md).
+using NewAction = mission::NewAction;
+using UpdateAction = mission::UpdateAction;
+using CancelAction = mission::CancelAction;
 /// A UAV's charge drops at once by `amount` energy units.
 struct BatteryDrop {
   std::string uav;

@@ -1,6 +1,7 @@
 #pragma once
-/// \file The deterministic fleet simulator: planner and one agent per UAV in the loop, world
-/// stepped at a fixed dt, events and faults, watchdog, traces and a summary. See docs/sim.md.
+/// \file The deterministic fleet simulator: the simulated world (kinematics, battery,
+/// controllers, workers, links, faults) wired to one mission::MissionControl and one agent per
+/// UAV through the same messages a deployment uses; traces and a summary. See docs/sim.md.
 
 #include <cstdint>
 #include <functional>
@@ -12,6 +13,7 @@
 
 #include "linecrew/agent/messages.hpp"
 #include "linecrew/battery/battery_model.hpp"
+#include "linecrew/mission/mission_control.hpp"
 #include "linecrew/model/plan.hpp"
 #include "linecrew/model/problem.hpp"
 #include "linecrew/model/scenario.hpp"
@@ -22,35 +24,14 @@
 #include "linecrew/sim/simulated_controller.hpp"
 #include "linecrew/sim/summary.hpp"
 #include "linecrew/sim/trace.hpp"
-#include "linecrew/sim/watchdog.hpp"
 #include "linecrew/sim/world_state.hpp"
 
 namespace linecrew::sim {
 
-/// Why the planner planned again (the paper's triggers; `initial` is the first plan).
-enum class Trigger {
-  initial,
-  task_finished,
-  task_failed,
-  new_action,
-  action_updated,
-  action_cancelled,
-  uav_lost,
-  uav_back,
-  battery_fault,
-  work_released  ///< a lost UAV's unconfirmed work is released after SimConfig::unconfirmed_hold
-};
-
-std::string_view to_string(Trigger trigger);
-
-/// One plan made during the run.
-struct ReplanRecord {
-  double time = 0.0;
-  std::uint64_t version = 0;
-  std::vector<Trigger> triggers;
-  std::size_t unassignable = 0;
-  std::size_t violations = 0;  ///< validator findings (when checking is on)
-};
+/// Mission control's names, as the simulator has always exported them.
+using mission::ReplanRecord;
+using mission::to_string;
+using mission::Trigger;
 
 /// Builds the agent of one UAV. Without one, SimConfig::agent chooses (BehaviorTreeAgent or
 /// PlanFollower).
@@ -59,12 +40,15 @@ using AgentFactory = std::function<std::unique_ptr<AgentPort>(
     const SimConfig& config)>;
 
 /// A whole mission, stepped deterministically. Time is the simulator's own clock:
-/// start_time + step × dt. The planner's options.clock is never set.
+/// start_time + step × dt. Planning decisions are mission control's; the simulator moves the
+/// world and carries messages (with drop-outs) between it and the agents.
 class Simulator {
  public:
-  /// `planner` nullptr: make_planner(config.planner). `trace` may be nullptr (no trace).
-  /// Throws io::InputError when an event names something the scenario lacks
-  /// (check_event_references), std::invalid_argument for dt <= 0 or an unknown planner.
+  /// `planner` nullptr: make_planner(config.mission.planner). `trace` may be nullptr (no
+  /// trace). Throws io::InputError when an event names something the scenario lacks
+  /// (check_event_references), std::invalid_argument for an unknown planner or a dt that
+  /// cannot advance the clock (not finite, <= 0, or lost in rounding at the scenario's start
+  /// time or at its horizon start_time + max_time).
   Simulator(model::Scenario scenario, EventTimeline events, SimConfig config = {},
             std::unique_ptr<planner::Planner> planner = nullptr, TraceSink* trace = nullptr,
             AgentFactory agents = {});
@@ -90,6 +74,8 @@ class Simulator {
   const std::vector<ReplanRecord>& replans() const;
   const WorldState& world() const;
   const model::Scenario& scenario() const;
+  /// Mission control as the simulator drives it (open work, fleet state as reported, plan).
+  const mission::MissionControl& mission() const;
   /// Check every plan with check::validate (counted in the summary; slow for big fleets).
   void set_validate_plans(bool on);
 

@@ -48,10 +48,12 @@ class HashTraceSink final : public TraceSink {
   std::uint64_t lines_ = 0;
 };
 
-/// Builds one JSON object line: `{"t":1.5,"type":"state",...}`. Keys are written in call order.
+/// One trace line: `{"t":1.5,"type":"state",...}`, keys in call order. A line is built for one
+/// record and consumed by finish(), so two records can never share (or corrupt) one text.
 class TraceLine {
  public:
-  TraceLine& key(std::string_view name);
+  /// Starts the line with its time (rounded to the microsecond) and its type.
+  TraceLine(double time, std::string_view type);
   TraceLine& field(std::string_view name, std::string_view value);
   TraceLine& field(std::string_view name, const char* value) {
     return field(name, std::string_view(value));
@@ -69,12 +71,8 @@ class TraceLine {
   TraceLine& vec3(std::string_view name, double x, double y, double z);
   /// Append raw JSON (an array or object already formatted).
   TraceLine& raw(std::string_view name, std::string_view json);
-  /// The finished line; the builder can be reused after clear().
-  const std::string& finish();
-  void clear() {
-    text_.clear();
-    open_ = false;
-  }
+  /// The finished line (without newline); the builder is spent.
+  std::string finish() &&;
 
   /// Shortest round-trip text of a finite number; non-finite numbers become null.
   static void append_number(std::string& out, double value);
@@ -83,7 +81,10 @@ class TraceLine {
  private:
   void begin_member(std::string_view name);
   std::string text_;
-  bool open_ = false;
 };
+
+/// Rounded to the microsecond / millimetre, as traces write times and states.
+double round6(double value);
+double round3(double value);
 
 }  // namespace linecrew::sim

@@ -1,7 +1,7 @@
-// Planner-side beacon watchdog.
-#include "linecrew/sim/watchdog.hpp"
+// Mission control's beacon watchdog.
+#include "linecrew/mission/watchdog.hpp"
 
-namespace linecrew::sim {
+namespace linecrew::mission {
 
 BeaconWatchdog::BeaconWatchdog(std::size_t uavs, double timeout, double now)
     : timeout_(timeout), last_(uavs, now), lost_(uavs, false) {}
@@ -19,4 +19,4 @@ WatchdogChange BeaconWatchdog::check(std::size_t uav, double now) {
   return WatchdogChange::lost;
 }
 
-}  // namespace linecrew::sim
+}  // namespace linecrew::mission

@@ -1,23 +1,9 @@
 // Mission summary: JSON and a human-readable digest.
-#include "linecrew/sim/summary.hpp"
+#include "linecrew/mission/summary.hpp"
 
 #include <sstream>
 
-namespace linecrew::sim {
-
-std::string_view to_string(TaskFate fate) {
-  switch (fate) {
-    case TaskFate::done:
-      return "done";
-    case TaskFate::failed:
-      return "failed";
-    case TaskFate::unassignable:
-      return "unassignable";
-    case TaskFate::cancelled:
-      return "cancelled";
-  }
-  return "unknown";
-}
+namespace linecrew::mission {
 
 nlohmann::json to_json(const Summary& s) {
   using nlohmann::json;
@@ -89,4 +75,4 @@ std::string format_summary(const Summary& s) {
   return out.str();
 }
 
-}  // namespace linecrew::sim
+}  // namespace linecrew::mission
