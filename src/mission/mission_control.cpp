@@ -46,11 +46,19 @@ std::optional<std::size_t> MissionControl::Impl::find(std::string_view id) const
   return it->second;
 }
 
+bool MissionControl::Impl::counts(std::size_t task, std::size_t slot) const {
+  const TaskStatus& t = tasks[task];
+  if (t.task.hard_crew) return true;
+  const auto& planned = extra[task].planned_slots;
+  return t.slot_done[slot] > kTol || (slot < planned.size() && planned[slot]);
+}
+
 double MissionControl::Impl::task_done(std::size_t task) const {
   const TaskStatus& t = tasks[task];
   double done = std::numeric_limits<double>::infinity();
-  for (double d : t.slot_done) done = std::min(done, d);
-  return std::min(done, t.task.duration);
+  for (std::size_t slot = 0; slot < t.slot_done.size(); ++slot)
+    if (counts(task, slot)) done = std::min(done, t.slot_done[slot]);
+  return std::isfinite(done) ? std::min(done, t.task.duration) : 0.0;
 }
 
 void MissionControl::Impl::start(double now) {
@@ -161,7 +169,7 @@ OutcomeUse MissionControl::Impl::credit(const agent::TaskOutcome& outcome, doubl
   t.slot_done[slot] = std::max(t.slot_done[slot], outcome.offset + outcome.work_done);
   if (outcome.outcome == agent::OutcomeKind::success &&
       task_done(*index) >= t.task.duration - 1e-6) {
-    close_task(*index, TaskState::done, {}, outcome.time, outcome.time);
+    close_task(*index, TaskState::done, {}, now, outcome.time);
     if (config.replan_on_task_finished) trigger(Trigger::task_finished);
   }
   return OutcomeUse::counted;

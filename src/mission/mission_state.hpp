@@ -26,6 +26,7 @@ struct TaskExtra {
   model::Vec3 worker_at_lowering = model::Vec3::Zero();  // task places shift with the worker
   double held_until = kNever;  // unconfirmed work of a lost UAV: not planned before this
   int held_by = -1;
+  std::vector<bool> planned_slots;  // soft crews: slots the plan in force fills
 };
 
 /// What mission control knows of one UAV.
@@ -72,6 +73,7 @@ struct MissionControl::Impl {
   model::Problem build_problem(double now) const;
   void replan(double now);
   void issue_queues(const model::Problem& problem, double now);
+  void mark_planned_slots();
   void issue(std::size_t uav, agent::TaskQueue queue, double now);
   // --- battery trigger (battery_trigger.cpp) ---
   void check_battery(std::size_t uav, const agent::Beacon& beacon, double now);
@@ -80,9 +82,9 @@ struct MissionControl::Impl {
   /// Index of a task in `tasks`, or nullopt.
   std::optional<std::size_t> find(std::string_view id) const;
   double task_done(std::size_t task) const;
-  /// Slots of a task that count for its completion: every slot of a hard crew; for a soft
-  /// crew the slots with credited work or a step in the plan in force.
-  std::vector<bool> counted_slots(std::size_t task) const;
+  /// Does slot `slot` of a task count for its completion? Every slot of a hard crew; of a
+  /// soft crew the slots with credited work or a step in the plan in force.
+  bool counts(std::size_t task, std::size_t slot) const;
   void trigger(Trigger t) { pending.push_back(t); }
   void say(MissionRecord record) { records.push_back(std::move(record)); }
 

@@ -88,8 +88,9 @@ model::Problem MissionControl::Impl::build_problem(double now) const {
     double done = task_done(k);
     if (auto it = live.find(t.task.id); it != live.end()) {
       done = std::numeric_limits<double>::infinity();
-      for (double d : it->second) done = std::min(done, d);
-      done = std::min(done, t.task.duration);
+      for (std::size_t slot = 0; slot < it->second.size(); ++slot)
+        if (counts(k, slot) || it->second[slot] > kTol) done = std::min(done, it->second[slot]);
+      done = std::isfinite(done) ? std::min(done, t.task.duration) : 0.0;
     }
     if (done > kTol)
       problem.state.progress.push_back({t.task.id, std::min(done, t.task.duration - 1e-3), false});
@@ -151,11 +152,26 @@ void MissionControl::Impl::replan(double now) {
           std::string(model::to_string(u.reason)) + (u.detail.empty() ? "" : ": " + u.detail);
     }
   }
+  mark_planned_slots();
   std::size_t steps = 0;
   for (const auto& u : plan.uavs) steps += u.steps.size();
   say(PlanMade{record, steps, result.stats.objective});
   replans.push_back(std::move(record));
   issue_queues(problem, now);
+}
+
+void MissionControl::Impl::mark_planned_slots() {
+  for (std::size_t k = 0; k < tasks.size(); ++k)
+    if (!tasks[k].task.hard_crew) extra[k].planned_slots.assign(tasks[k].slot_done.size(), false);
+  for (const auto& u : plan.uavs)
+    for (const auto& step : u.steps) {
+      if (step.kind != model::StepKind::execute) continue;
+      const auto k = find(step.task);
+      if (!k || tasks[*k].task.hard_crew) continue;
+      auto& planned = extra[*k].planned_slots;
+      const auto slot = static_cast<std::size_t>(std::max(0, step.slot));
+      if (slot < planned.size()) planned[slot] = true;
+    }
 }
 
 void MissionControl::Impl::issue_queues(const model::Problem& problem, double now) {
@@ -202,6 +218,10 @@ void MissionControl::Impl::issue_queues(const model::Problem& problem, double no
           p[k].first = std::max(p[k].first, p[k - 1].first);
       }
     }
+    // Only a queue that changed is sent (or any, to a UAV that asked for a plan); the first
+    // plan reaches everyone.
+    const agent::TaskQueue& held = track.issued.back();
+    if (held.plan_version > 0 && held.steps == queue.steps && !track.resync_requested) continue;
     issue(i, std::move(queue), now);
   }
 }

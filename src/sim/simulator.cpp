@@ -158,6 +158,13 @@ class Simulator::Impl {
     }
   }
 
+  /// The UAV is gone for good: it never talks again, and what waited in its radio for the link
+  /// (outcomes held during a drop-out) is lost with it.
+  static void fail_link(UavLink& link) {
+    link.failed = true;
+    link.outbox.clear();
+  }
+
   // --- events --------------------------------------------------------------------------------
   void apply_event(const Event& event, double t);
   void apply_fault(std::size_t uav, const Event& event);
@@ -170,6 +177,7 @@ class Simulator::Impl {
   void advance_world();
   void trace_states(double t);
   bool over(double t);
+  bool ended(double t) const;
   void finish(double t);
   Summary build_summary(double t) const;
 
@@ -246,7 +254,7 @@ void Simulator::Impl::apply_fault(std::size_t u, const Event& event) {
           if (b.charge <= 0.0 && !b.landed && b.alive) {
             b.depleted = true;
             link.controller->fail_permanently();
-            link.failed = true;
+            fail_link(link);
           }
         } else if constexpr (std::is_same_v<T, DrainFactor>) {
           b.drain_factor *= body.factor;
@@ -255,7 +263,7 @@ void Simulator::Impl::apply_fault(std::size_t u, const Event& event) {
           link.down_until = std::max(link.down_until, body.until);
         } else if constexpr (std::is_same_v<T, UavFailure>) {
           link.controller->fail_permanently();
-          link.failed = true;
+          fail_link(link);
         } else if constexpr (std::is_same_v<T, TaskFailure>) {
           link.controller->arm_failure(
               body.task.empty() ? std::vector<model::Vec3>{} : task_places(control_, body.task),
@@ -355,7 +363,7 @@ void Simulator::Impl::advance_world() {
   for (auto& link : links_) link.controller->advance(config_.dt);
   world_.advance_workers(config_.dt);
   for (std::size_t i = 0; i < links_.size(); ++i)
-    if (world_.uavs[i].depleted && !links_[i].failed) links_[i].failed = true;
+    if (world_.uavs[i].depleted && !links_[i].failed) fail_link(links_[i]);
   const double t = now() + config_.dt;
   // The crew reports where its walking workers are.
   for (std::size_t w = 0; w < world_.workers.size(); ++w) {
@@ -397,10 +405,17 @@ void Simulator::Impl::trace_states(double t) {
 }
 
 bool Simulator::Impl::over(double t) {
-  if (t - scenario_.start_time >= config_.max_time - kTol) {
-    timed_out_ = true;
-    return true;
+  if (!ended(t)) {
+    // The time limit stops a mission that has not ended: that is a time-out, whatever is left.
+    timed_out_ = t - scenario_.start_time >= config_.max_time - kTol;
+    return timed_out_;
   }
+  return true;
+}
+
+/// Nothing can happen any more: no events left, no open work, no link that may come back, no
+/// outcome waiting for its link.
+bool Simulator::Impl::ended(double t) const {
   if (next_event_ < events_.events.size() || control_.work_left()) return false;
   for (std::size_t i = 0; i < links_.size(); ++i)
     if (!links_[i].failed && t < links_[i].down_until) return false;  // it may come back
@@ -421,12 +436,8 @@ Summary Simulator::Impl::build_summary(double t) const {
   s.steps = step_;
   s.messages = messages_;
   s.messages_dropped = dropped_;
-  s.timed_out = false;
-  for (std::size_t k = 0; k < s.tasks.size(); ++k) {
-    metrics_.fill(k, s.tasks[k]);
-    const mission::TaskStatus& status = control_.tasks()[k];
-    if (status.state == mission::TaskState::open && !status.unassignable) s.timed_out = timed_out_;
-  }
+  s.timed_out = timed_out_;
+  for (std::size_t k = 0; k < s.tasks.size(); ++k) metrics_.fill(k, s.tasks[k]);
   s.energy_used = s.distance = s.waiting = 0.0;
   for (std::size_t i = 0; i < links_.size(); ++i) {
     const UavBody& b = world_.uavs[i];

@@ -43,8 +43,7 @@ std::string line_of(const OutcomeHeard& r) {
   line.field("work", round6(o.work_done)).field("outcome", outcome_name(o.outcome));
   if (!o.reason.empty()) line.field("reason", o.reason);
   line.field("sent", round6(o.time));
-  if (r.use == OutcomeUse::duplicate || r.use == OutcomeUse::stale ||
-      r.use == OutcomeUse::unknown_task)
+  if (r.use != OutcomeUse::counted && r.use != OutcomeUse::not_execute)
     line.field("ignored", to_string(r.use));
   return std::move(line).finish();
 }
@@ -53,6 +52,7 @@ std::string line_of(const TaskClosed& r) {
   TraceLine line(r.time, "task");
   line.field("task", r.task).field("fate", to_string(r.fate));
   if (!r.reason.empty()) line.field("reason", r.reason);
+  if (r.fate == TaskFate::done) line.field("finished_at", round6(r.finished_at));
   return std::move(line).finish();
 }
 
