@@ -20,29 +20,46 @@ double MissionControl::Impl::planned_charge(const UavTrack& track, double t) con
   return a.second + (b.second - a.second) * (t - a.first) / (b.first - a.first);
 }
 
+/// The point of the plan the UAV's report corresponds to. Working on a step, it is where the
+/// plan has that much of the step's work done: an agent that continues work in progress while
+/// the plan has it wait for its crew (or that starts a step a tick late) is ahead of (behind)
+/// the clock, not short of energy. Otherwise it is now.
+double MissionControl::Impl::plan_time_of(std::size_t i, const agent::Beacon& beacon,
+                                          double now) const {
+  const agent::TaskQueue* q = queue_of_report(i);
+  if (!q || q->plan_version != uavs[i].issued.back().plan_version ||
+      beacon.current_kind != "execute" || beacon.current_step < 0 ||
+      static_cast<std::size_t>(beacon.current_step) >= q->steps.size())
+    return now;
+  const model::Step& step = q->steps[static_cast<std::size_t>(beacon.current_step)].step;
+  if (step.kind != model::StepKind::execute) return now;
+  return step.start + std::clamp(beacon.progress, 0.0, std::max(0.0, step.end - step.start));
+}
+
 /// The charge reported is short of the plan by more than the noise margin, and what the plan
 /// still needs before its next recharge would cross the reserve.
 void MissionControl::Impl::check_battery(std::size_t i, const agent::Beacon& beacon, double now) {
   UavTrack& track = uavs[i];
+  const double at = plan_time_of(i, beacon, now);
   // Only airborne, within the plan's span: landed UAVs use nothing, and after its last step a
   // UAV flies to a station, which the plan does not describe.
   if (!have_plan || track.battery_checked_version == plan.version || track.profile.empty() ||
-      beacon.landed || now > track.profile.back().first)
+      beacon.landed || at > track.profile.back().first)
     return;
   const model::Uav& uav = scenario.uavs[i];
-  const double expected = planned_charge(track, now);
+  const double expected = planned_charge(track, at);
   const double shortfall = expected - beacon.charge;
   if (!(shortfall > config.battery_margin * uav.battery.capacity)) return;
   const double factor = beacon.drain_factor / track.known_factor;
   double next_recharge = std::numeric_limits<double>::infinity();
   for (double e : track.recharge_ends)
-    if (e > now) {
+    if (e > at) {
       next_recharge = e;
       break;
     }
   double lowest = beacon.charge;
   for (const auto& [t, c] : track.profile) {
-    if (t < now || t > next_recharge) continue;
+    if (t < at || t > next_recharge) continue;
     lowest = std::min(lowest, beacon.charge - factor * (expected - c));
   }
   if (lowest >= uav.battery.reserve - kTol) return;

@@ -81,6 +81,7 @@ void MissionControl::Impl::heard_back(std::size_t uav, double now) {
   say(UavWatch{now, scenario.uavs[uav].id, UavChange::back});
   release_held(static_cast<int>(uav));
   trigger(Trigger::uav_back);
+  uavs[uav].resync_requested = true;  // whatever its queue was, it gets the next plan
 }
 
 void MissionControl::Impl::on_beacon(const agent::Beacon& beacon, double now) {
@@ -107,7 +108,6 @@ void MissionControl::Impl::on_beacon(const agent::Beacon& beacon, double now) {
   say(BeaconHeard{now, beacon});
   if (watchdog->heard(i, now) == WatchdogChange::back) {
     heard_back(i, now);
-    track.resync_requested = true;
   } else if (beacon.awaiting_plan && !track.resync_requested &&
              beacon.plan_version >= track.answered_version) {
     // Back from its own emergency without having been declared lost: it needs a plan.

@@ -78,6 +78,7 @@ struct MissionControl::Impl {
   // --- battery trigger (battery_trigger.cpp) ---
   void check_battery(std::size_t uav, const agent::Beacon& beacon, double now);
   double planned_charge(const UavTrack& track, double t) const;
+  double plan_time_of(std::size_t uav, const agent::Beacon& beacon, double now) const;
 
   /// Index of a task in `tasks`, or nullopt.
   std::optional<std::size_t> find(std::string_view id) const;

@@ -2,10 +2,46 @@
 #include "linecrew/sim/fault_generator.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <string>
+#include <variant>
 
 #include "linecrew/util/rng.hpp"
 
 namespace linecrew::sim {
+
+namespace {
+
+/// Updates of scenario actions (an inspection loses its last waypoint and changes its time per
+/// waypoint; a monitor changes its duration) and workers walking off.
+template <typename When>
+void add_crew_changes(const model::Scenario& scenario, const FaultOptions& options, util::Rng& rng,
+                      When& when, EventTimeline& timeline) {
+  std::vector<const model::Action*> changeable;
+  for (const auto& a : scenario.actions)
+    if (!std::holds_alternative<model::DeliverRequest>(a.request)) changeable.push_back(&a);
+  for (int k = 0; k < options.updates && !changeable.empty(); ++k) {
+    model::Action action = *changeable[static_cast<std::size_t>(
+        rng.integer(0, static_cast<std::int64_t>(changeable.size()) - 1))];
+    if (auto* inspect = std::get_if<model::InspectRequest>(&action.request)) {
+      if (inspect->waypoints.size() > 1) inspect->waypoints.pop_back();
+      inspect->time_per_waypoint = std::round(rng.uniform(3.0, 8.0));
+    } else if (auto* monitor = std::get_if<model::MonitorRequest>(&action.request)) {
+      monitor->duration = std::max(1.0, std::round(monitor->duration * rng.uniform(0.5, 1.5)));
+    }
+    timeline.events.push_back({when(), UpdateAction{action}});
+  }
+  for (int k = 0; k < options.worker_moves && !scenario.world.workers.empty(); ++k) {
+    const auto& worker = scenario.world.workers[static_cast<std::size_t>(
+        rng.integer(0, static_cast<std::int64_t>(scenario.world.workers.size()) - 1))];
+    const model::Vec3 to = worker.position + model::Vec3(std::round(rng.uniform(-40, 40)),
+                                                         std::round(rng.uniform(-40, 40)), 0.0);
+    const double speed = std::round(rng.uniform(0.5, 1.5) * 10.0) / 10.0;
+    timeline.events.push_back({when(), WorkerMove{worker.id, {to}, speed}});
+  }
+}
+
+}  // namespace
 
 EventTimeline generate_faults(const model::Scenario& scenario, const FaultOptions& options) {
   util::Rng rng(options.seed ^ 0x5eedfa017ULL);
@@ -92,6 +128,18 @@ EventTimeline generate_faults(const model::Scenario& scenario, const FaultOption
     const auto& action = scenario.actions[static_cast<std::size_t>(
         rng.integer(0, static_cast<std::int64_t>(scenario.actions.size()) - 1))];
     timeline.events.push_back({when(), CancelAction{action.id}});
+  }
+  add_crew_changes(scenario, options, rng, when, timeline);
+  for (int k = 0; k < options.failures_in_dropout; ++k) {
+    const int u = free_uav();
+    if (u < 0 || static_cast<int>(n) < 2) break;
+    const std::string& id = scenario.uavs[static_cast<std::size_t>(u)].id;
+    const double t = when();
+    const double length =
+        std::round(rng.uniform(options.long_limit, options.long_max) * 10.0) / 10.0;
+    timeline.events.push_back({t, CommDropout{id, t + length}});
+    timeline.events.push_back(
+        {std::round((t + rng.uniform(0.2, 0.8) * length) * 10.0) / 10.0, UavFailure{id}});
   }
   timeline.sort();
   return timeline;

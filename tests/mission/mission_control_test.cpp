@@ -275,6 +275,26 @@ TEST(MissionControl, AnAgentBackFromItsOwnEmergencyGetsAPlan) {
   EXPECT_EQ(s.all<mission::QueueIssued>().size(), queues + 1);
 }
 
+TEST(MissionControl, QueuesGoOnlyToUavsWhoseQueueChangedAndToAUavBack) {
+  model::Scenario sc = two_uav_scenario();
+  sc.uavs[1].capabilities = {"monitor"};  // U2 can do nothing here: its queue stays empty
+  Script s(sc);
+  beacons(s, 0, 2);
+  ASSERT_EQ(s.queue("U2").plan_version, 1u);
+  // A new inspection changes U1's queue only.
+  s.request(mission::NewAction{{"N", 1.0, 0.0, std::nullopt,
+                                model::InspectRequest{{model::Vec3(5, 5, 5)}, 2.0}}},
+            3);
+  s.tick(3);
+  EXPECT_EQ(s.queue("U1").plan_version, 2u);
+  EXPECT_EQ(s.queue("U2").plan_version, 1u);
+  // U2 lost and back: it gets the plan made on its return although its steps are the same.
+  beacons(s, 4, 20, "U2", 4, 12);
+  ASSERT_EQ(s.replans_with(Trigger::uav_back), 1);
+  EXPECT_EQ(s.queue("U2").plan_version, s.control.replans().back().version);
+  EXPECT_TRUE(s.queue("U2").steps.empty());
+}
+
 TEST(MissionControl, AQueueLostInADropoutIsSentAgain) {
   Script s(two_uav_scenario());
   s.tick(0);

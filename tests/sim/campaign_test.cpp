@@ -1,9 +1,14 @@
-// Invariants over campaigns of seeded missions with random faults. ~100 missions by default;
-// the full 1000 run in SimCampaignFull.* with LINECREW_FULL_PROPERTY_TESTS=1.
+// Invariants over campaigns of seeded missions with random faults, crew requests (new, update,
+// cancel), walking workers and failures during drop-outs; every trace line is parsed. ~100
+// missions per agent by default; the full 1000 per agent in SimCampaignFull.* with
+// LINECREW_FULL_PROPERTY_TESTS=1.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <limits>
 #include <set>
+
+#include <nlohmann/json.hpp>
 
 #include "linecrew/model/lowering.hpp"
 #include "linecrew/sim/fault_generator.hpp"
@@ -18,6 +23,35 @@ int trigger_count(const sim::Summary& s, const char* name) {
   const auto it = s.triggers.find(name);
   return it == s.triggers.end() ? 0 : it->second;
 }
+
+/// Checks every trace line as it is written: one JSON object with a time and a type, times
+/// never going back.
+class CheckingSink final : public sim::TraceSink {
+ public:
+  void write_line(std::string_view line) override {
+    ++lines_;
+    // Valid JSON (checked without building a document: the campaign writes millions of lines),
+    // starting with its time, as every trace line does.
+    constexpr std::string_view head = "{\"t\":";
+    if (!nlohmann::json::accept(line) || line.substr(0, head.size()) != head) {
+      ADD_FAILURE() << "bad trace line: " << line;
+      return;
+    }
+    const std::string rest(line.substr(head.size(), 32));
+    const double t = std::strtod(rest.c_str(), nullptr);
+    if (t < last_)
+      ADD_FAILURE() << "trace line out of time order (after t=" << last_ << "): " << line;
+    last_ = std::max(last_, t);
+    if (line.find("\"type\":\"end\"") != std::string_view::npos) ++ends_;
+  }
+  std::uint64_t lines() const { return lines_; }
+  int ends() const { return ends_; }
+
+ private:
+  double last_ = -std::numeric_limits<double>::infinity();
+  std::uint64_t lines_ = 0;
+  int ends_ = 0;
+};
 
 void check_mission(std::uint64_t seed, sim::AgentKind agent) {
   SCOPED_TRACE("mission seed " + std::to_string(seed) + ", agent " +
@@ -37,19 +71,35 @@ void check_mission(std::uint64_t seed, sim::AgentKind agent) {
   faults.task_failures = static_cast<int>(rng.integer(0, 2));
   faults.new_actions = static_cast<int>(rng.integer(0, 2));
   faults.cancellations = static_cast<int>(rng.integer(0, 1));
+  faults.updates = static_cast<int>(rng.integer(0, 1));
+  faults.worker_moves = static_cast<int>(rng.integer(0, 1));
+  faults.failures_in_dropout = static_cast<int>(rng.integer(0, 1));
+  // One mission in five has crew gestures only: no injected fault of any kind.
+  const bool fault_free = seed % 5 == 0;
+  if (fault_free) {
+    faults.battery_drops = faults.drain_faults = faults.short_dropouts = faults.long_dropouts = 0;
+    faults.uav_failures = faults.task_failures = faults.failures_in_dropout = 0;
+  }
   const sim::EventTimeline events = sim::generate_faults(scenario, faults);
   sim::SimConfig config = testing::fast_config();
   config.seed = seed;
   config.agent = agent;
-  sim::Simulator simulator(scenario, events, config);
+  CheckingSink trace;
+  sim::Simulator simulator(scenario, events, config, nullptr, &trace);
   simulator.set_validate_plans(true);  // every plan, against the fleet state it was made from
   const sim::Summary s = simulator.run();
   EXPECT_EQ(s.plan_violations, 0);
+  EXPECT_EQ(trace.ends(), 1);  // every mission ends, with one summary line
+  EXPECT_GT(trace.lines(), 0u);
+  if (fault_free) {
+    EXPECT_EQ(trigger_count(s, "battery_fault"), 0) << "spurious battery fault";
+    EXPECT_EQ(trigger_count(s, "uav_lost"), 0);
+  }
 
   // Every requested task is accounted for exactly once.
   std::set<std::string> requested;
   for (const auto& t : model::lower_tasks(scenario)) requested.insert(t.id);
-  int new_actions = 0, cancels = 0, battery = 0, long_dropouts = 0, short_dropouts = 0,
+  int new_actions = 0, cancels = 0, updates = 0, battery = 0, long_dropouts = 0, short_dropouts = 0,
       failures = 0, task_failures = 0;
   std::set<std::string> faulted;
   for (const auto& e : events.events) {
@@ -62,6 +112,9 @@ void check_mission(std::uint64_t seed, sim::AgentKind agent) {
         break;
       case sim::EventKind::cancel_action:
         ++cancels;
+        break;
+      case sim::EventKind::update_action:
+        ++updates;
         break;
       case sim::EventKind::battery_drop:
         ++battery, faulted.insert(std::get<sim::BatteryDrop>(e.body).uav);
@@ -95,7 +148,7 @@ void check_mission(std::uint64_t seed, sim::AgentKind agent) {
       EXPECT_FALSE(t.reason.empty()) << t.task;
     }
     if (t.fate == sim::TaskFate::cancelled) {
-      EXPECT_GT(cancels, 0) << t.task;
+      EXPECT_GT(cancels + updates, 0) << t.task;
     }
     if (t.task.find("/wp") != std::string::npos) {
       EXPECT_LE(t.images, 1 + (destroyed > 0 ? 1 : 0)) << "imaged twice: " << t.task;
@@ -118,7 +171,7 @@ void check_mission(std::uint64_t seed, sim::AgentKind agent) {
   EXPECT_EQ(trigger_count(s, "initial"), 1);
   EXPECT_EQ(trigger_count(s, "new_action"), new_actions);
   EXPECT_EQ(trigger_count(s, "action_cancelled"), cancels);
-  EXPECT_EQ(trigger_count(s, "action_updated"), 0);
+  EXPECT_EQ(trigger_count(s, "action_updated"), updates);
   EXPECT_LE(trigger_count(s, "task_failed"), task_failures);
   // A drop-out can also make a plan infeasible: agents pause images while the planner is silent.
   EXPECT_LE(trigger_count(s, "battery_fault"), 2 * (battery + short_dropouts + long_dropouts));
