@@ -1,6 +1,7 @@
 // Simulator throughput: 20 UAVs, one hour of mission time at dt = 0.1 s, agents ticking at
 // 10 Hz, no trace. Target: <= 1 s wall on one core (>= 3600x real time). BM_SimFleetHour* run
-// the plan follower, BM_SimFleetHourBt* the behavior-tree agent.
+// the plan follower, BM_SimFleetHourBt* the behavior-tree agent; the Bt ones also at 50 and
+// 100 UAVs (target: 100 UAVs x 1 h <= 2 s, the cost per step near linear in UAVs).
 #include <benchmark/benchmark.h>
 
 #include "linecrew/planner/generator.hpp"
@@ -63,11 +64,21 @@ void BM_SimFleetHourBtNoTaskReplan(benchmark::State& state) {
 BENCHMARK(BM_SimFleetHour)->Args({20, 200})->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_SimFleetHourNoTaskReplan)
     ->Args({20, 200})
+    ->Args({50, 500})
+    ->Args({100, 1000})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
-BENCHMARK(BM_SimFleetHourBt)->Args({20, 200})->Unit(benchmark::kMillisecond)->Iterations(1);
+// Cost per step near linear in UAVs: 20, 50 and 100 UAVs (10 tasks each) for one hour.
+BENCHMARK(BM_SimFleetHourBt)
+    ->Args({20, 200})
+    ->Args({50, 500})
+    ->Args({100, 1000})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 BENCHMARK(BM_SimFleetHourBtNoTaskReplan)
     ->Args({20, 200})
+    ->Args({50, 500})
+    ->Args({100, 1000})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 BENCHMARK_MAIN();

@@ -20,20 +20,30 @@ double MissionControl::Impl::planned_charge(const UavTrack& track, double t) con
   return a.second + (b.second - a.second) * (t - a.first) / (b.first - a.first);
 }
 
-/// The point of the plan the UAV's report corresponds to. Working on a step, it is where the
-/// plan has that much of the step's work done: an agent that continues work in progress while
-/// the plan has it wait for its crew (or that starts a step a tick late) is ahead of (behind)
-/// the clock, not short of energy. Otherwise it is now.
+/// The point of the plan the UAV's report corresponds to: the same charge is expected at the
+/// same point of the plan, not at the same time. An agent continuing work in progress while the
+/// plan has it wait for its crew, or leaving a step's place early, is ahead of the clock, not
+/// short of energy. Working on step k: where the plan has that much of k's work done; flying
+/// to k: where the plan has that much of the leg left; at k's place: now, within k's arrival and
+/// end. Otherwise (idle, or a report of another queue): now.
 double MissionControl::Impl::plan_time_of(std::size_t i, const agent::Beacon& beacon,
                                           double now) const {
+  const UavTrack& track = uavs[i];
   const agent::TaskQueue* q = queue_of_report(i);
-  if (!q || q->plan_version != uavs[i].issued.back().plan_version ||
-      beacon.current_kind != "execute" || beacon.current_step < 0 ||
-      static_cast<std::size_t>(beacon.current_step) >= q->steps.size())
+  if (!q || q->plan_version != track.issued.back().plan_version || beacon.current_step < 0 ||
+      static_cast<std::size_t>(beacon.current_step) >= q->steps.size() ||
+      q->steps.size() != track.legs.size())
     return now;
-  const model::Step& step = q->steps[static_cast<std::size_t>(beacon.current_step)].step;
-  if (step.kind != model::StepKind::execute) return now;
-  return step.start + std::clamp(beacon.progress, 0.0, std::max(0.0, step.end - step.start));
+  const auto k = static_cast<std::size_t>(beacon.current_step);
+  const UavTrack::Leg& leg = track.legs[k];
+  const agent::QueuedStep& step = q->steps[k];
+  if (beacon.current_kind == "execute" && beacon.progress > 0.0)
+    return leg.start + std::clamp(beacon.progress, 0.0, std::max(0.0, leg.end - leg.start));
+  const double speed = scenario.uavs[i].speed;
+  const double left = model::distance(beacon.position, step.place);
+  if (speed > 0.0 && left > 1.0)
+    return std::clamp(leg.arrival - left / speed, leg.departure, leg.arrival);
+  return std::clamp(now, leg.arrival, std::max(leg.arrival, leg.end));
 }
 
 /// The charge reported is short of the plan by more than the noise margin, and what the plan

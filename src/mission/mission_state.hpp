@@ -43,7 +43,12 @@ struct UavTrack {
   std::uint64_t battery_checked_version = 0;
   std::vector<std::pair<double, double>> profile;  // planned (time, charge) of the plan in force
   std::vector<double> recharge_ends;               // planned recharge end times
-  std::uint64_t counted_version = 0;               // newest plan version of a counted outcome
+  /// Planned departure, arrival, start and end of each step of the plan in force.
+  struct Leg {
+    double departure = 0.0, arrival = 0.0, start = 0.0, end = 0.0;
+  };
+  std::vector<Leg> legs;
+  std::uint64_t counted_version = 0;  // newest plan version of a counted outcome
   std::set<std::tuple<std::uint64_t, int, int, double>> seen;  // outcomes received (dedup)
 };
 

@@ -183,6 +183,7 @@ void MissionControl::Impl::issue_queues(const model::Problem& problem, double no
     agent::TaskQueue queue{scenario.uavs[i].id, version, now, {}};
     track.profile.clear();
     track.recharge_ends.clear();
+    track.legs.clear();
     const model::UavPlan* up = plan.find(scenario.uavs[i].id);
     const model::UavState& state = problem.state.uavs[i];
     if (up) {
@@ -212,6 +213,7 @@ void MissionControl::Impl::issue_queues(const model::Problem& problem, double no
             p.emplace_back(std::min(st.end, st.start + recharge_fixed), st.charge_at_start);
           p.emplace_back(std::max(st.start, st.end), st.charge_at_end);
           if (recharge) track.recharge_ends.push_back(st.end);
+          track.legs.push_back({st.departure, st.arrival, st.start, st.end});
         }
         // Keep times non-decreasing so lookups stay well defined.
         for (std::size_t k = 1; k < p.size(); ++k)
