@@ -16,6 +16,16 @@ std::optional<AgentKind> parse_agent_kind(std::string_view text) {
   return std::nullopt;
 }
 
+std::string_view to_string(TraceLevel level) {
+  return level == TraceLevel::full ? "full" : "compact";
+}
+
+std::optional<TraceLevel> parse_trace_level(std::string_view text) {
+  if (text == "full") return TraceLevel::full;
+  if (text == "compact") return TraceLevel::compact;
+  return std::nullopt;
+}
+
 agent::AgentConfig behavior_tree_agent_config(const model::Uav& uav,
                                               const model::Scenario& scenario,
                                               const SimConfig& config) {

@@ -118,6 +118,7 @@ class Simulator::Impl {
       if (!link_up(i, now)) return std::nullopt;
       return beacon_of(i, now);
     });
+    last_state_.resize(links_.size());
     worker_reported_.resize(world_.workers.size());
     for (std::size_t w = 0; w < world_.workers.size(); ++w)
       worker_reported_[w] = world_.workers[w].position;
@@ -154,7 +155,11 @@ class Simulator::Impl {
         if (tracing()) write(trace_line(record, up));
         continue;
       }
-      if (tracing()) write(trace_line(record));
+      if (!tracing()) continue;
+      if (config_.trace_level == TraceLevel::compact &&
+          std::holds_alternative<mission::BeaconHeard>(record))
+        continue;  // the state lines say where and how charged each UAV is
+      write(trace_line(record));
     }
   }
 
@@ -176,6 +181,21 @@ class Simulator::Impl {
   void hear_beacons(double t);
   void advance_world();
   void trace_states(double t);
+  bool state_due(std::size_t i, double t, const std::string& bt, const std::string& kind,
+                 const std::string& task);
+  /// What a compact trace compares to decide that a UAV's state changed.
+  struct StateKey {
+    std::string bt, kind, task, tool;
+    agent::CommandKind command = agent::CommandKind::hold;
+    bool landed = false, alive = true;
+    bool operator==(const StateKey&) const = default;
+  };
+  struct LastState {
+    bool written = false;
+    double time = 0.0;
+    StateKey key;
+  };
+  std::vector<LastState> last_state_;
   bool over(double t);
   bool ended(double t) const;
   void finish(double t);
@@ -316,7 +336,7 @@ void Simulator::Impl::send_planner_beacons(double t) {
     ++reached;
     ++messages_;
   }
-  if (tracing())
+  if (tracing() && config_.trace_level == TraceLevel::full)
     write(std::move(TraceLine(t, "planner_beacon")
                         .field("version", pb.plan_version)
                         .field("reached", reached))
@@ -384,9 +404,27 @@ void Simulator::Impl::advance_world() {
   world_.images.clear();
 }
 
+/// Compact traces write a UAV's state when its discrete state changed, or after a gap.
+bool Simulator::Impl::state_due(std::size_t i, double t, const std::string& bt,
+                                const std::string& kind, const std::string& task) {
+  if (config_.trace_level == TraceLevel::full) return true;
+  const UavBody& b = world_.uavs[i];
+  StateKey key{bt, kind, task, b.tool, links_[i].controller->command().kind, b.landed, b.alive};
+  LastState& last = last_state_[i];
+  if (last.written && key == last.key && t - last.time < config_.compact_state_period - kTol)
+    return false;
+  last = {true, t, std::move(key)};
+  return true;
+}
+
 void Simulator::Impl::trace_states(double t) {
   for (std::size_t i = 0; i < links_.size(); ++i) {
     const UavBody& b = world_.uavs[i];
+    agent::Beacon beacon;
+    if (b.alive) beacon = links_[i].agent->beacon(t);
+    if (!state_due(i, t, b.alive ? beacon.bt_status : "failed", beacon.current_kind,
+                   beacon.current_task))
+      continue;
     TraceLine line(t, "state");
     line.field("uav", scenario_.uavs[i].id);
     line.vec3("pos", round3(b.position.x()), round3(b.position.y()), round3(b.position.z()));
@@ -395,7 +433,6 @@ void Simulator::Impl::trace_states(double t) {
     if (!b.alive) {
       line.field("bt", "failed");
     } else {
-      const agent::Beacon beacon = links_[i].agent->beacon(t);
       line.field("bt", beacon.bt_status).field("kind", beacon.current_kind);
       if (!beacon.current_task.empty()) line.field("task", beacon.current_task);
     }

@@ -21,6 +21,18 @@ std::string_view to_string(AgentKind kind);
 /// "bt" / "behavior_tree" / "follower" / "plan_follower"; nullopt for anything else.
 std::optional<AgentKind> parse_agent_kind(std::string_view text);
 
+/// How much the trace says (docs/sim.md, "Trace").
+enum class TraceLevel {
+  full,    ///< every record, every beacon, a state line per UAV every trace_state_period
+  compact  ///< no beacon / planner_beacon lines; a UAV's state line only when its command,
+           ///< step, task, tree status, landed or tool changed, else every compact_state_period
+};
+
+/// "full" / "compact".
+std::string_view to_string(TraceLevel level);
+/// "full" / "compact"; nullopt for anything else.
+std::optional<TraceLevel> parse_trace_level(std::string_view text);
+
 /// What tunes the simulated world (and its agents) besides the scenario and the events; what
 /// tunes mission control is `mission`. Times in seconds.
 struct SimConfig {
@@ -33,7 +45,9 @@ struct SimConfig {
   AgentKind agent = AgentKind::behavior_tree;  ///< the agent when no AgentFactory is given
   double pause_after = 1.5;         ///< agents pause discrete work after this much planner silence
   double trace_state_period = 1.0;  ///< per-UAV state lines in the trace this often (0: every step)
-  double arrival_tolerance = 0.05;  ///< metres: go_to is done when this close
+  TraceLevel trace_level = TraceLevel::full;
+  double compact_state_period = 10.0;  ///< compact traces: longest gap between a UAV's states
+  double arrival_tolerance = 0.05;     ///< metres: go_to is done when this close
   /// Mission control's settings. The simulator derives two of them from its own: the
   /// watchdog is checked at every beacon round (`watchdog_period`), and `unconfirmed_window`
   /// is pause_after + beacon_period + dt (work an agent could finish unheard).
