@@ -331,14 +331,7 @@ TEST(MissionControl, ARestartedPlannerContinuesAboveTheAgentsVersionsAndSkipsFin
   config.startup_wait = 3;
   Script s(two_uav_scenario(), config);
   // Replayed outcome of a plan the earlier planner made (version 6): I/wp0 finished.
-  agent::TaskOutcome done;
-  done.uav = "U1";
-  done.time = 40;
-  done.plan_version = 6;
-  done.step_index = 2;
-  done.task = "I/wp0";
-  done.work_done = 5;
-  s.hear(done, 100);
+  s.hear(Script::done_outcome("U1", 40, 6, 2, "I/wp0", 5), 100);
   agent::Beacon b1 = s.beacon("U1", 100);
   b1.plan_version = 7;
   s.hear(b1, 100);
@@ -359,14 +352,7 @@ TEST(MissionControl, ARestartedPlannerContinuesAboveTheAgentsVersionsAndSkipsFin
 TEST(MissionControl, AnOutcomeBeforeItsTaskIsRequestedCountsWhenItArrives) {
   Script s(two_uav_scenario());
   s.tick(0);
-  agent::TaskOutcome early;
-  early.uav = "U2";
-  early.time = 9;
-  early.plan_version = 1;
-  early.step_index = 0;
-  early.task = "N/wp0";
-  early.work_done = 2;
-  s.hear(early, 9);
+  s.hear(Script::done_outcome("U2", 9, 1, 0, "N/wp0", 2), 9);
   EXPECT_EQ(s.all<mission::OutcomeHeard>().back().use, mission::OutcomeUse::unknown_task);
   s.request(mission::NewAction{{"N", 1.0, 0.0, std::nullopt,
                                 model::InspectRequest{{model::Vec3(5, 5, 5)}, 2.0}}},

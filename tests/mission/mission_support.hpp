@@ -93,6 +93,19 @@ class Script {
     const double work = kind == agent::OutcomeKind::success ? q.steps.at(step).step.length : 0.0;
     return agent::outcome_of(q, step, uav, t, kind, work, std::move(reason));
   }
+  /// An outcome made by hand (e.g. replayed from before a restart): `work` seconds of `task`
+  /// slot 0 done by step `step` of plan `version`, a success sent at `t`.
+  static agent::TaskOutcome done_outcome(const std::string& uav, double t, std::uint64_t version,
+                                         int step, const std::string& task, double work) {
+    agent::TaskOutcome o;
+    o.uav = uav;
+    o.time = t;
+    o.plan_version = version;
+    o.step_index = step;
+    o.task = task;
+    o.work_done = work;
+    return o;
+  }
   /// Index of the first execute step of `uav`'s latest queue, or -1.
   int first_execute(const std::string& uav) const {
     const auto steps = queue(uav).steps;
