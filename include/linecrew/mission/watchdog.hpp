@@ -1,11 +1,11 @@
 #pragma once
-/// \file The planner-side beacon watchdog: absorbs short drop-outs, declares a UAV lost after
+/// \file Mission control's beacon watchdog: absorbs short drop-outs, declares a UAV lost after
 /// the timeout, and notices its return.
 
 #include <cstddef>
 #include <vector>
 
-namespace linecrew::sim {
+namespace linecrew::mission {
 
 /// What changed for a UAV at one check.
 enum class WatchdogChange { none, lost, back };
@@ -28,4 +28,4 @@ class BeaconWatchdog {
   std::vector<bool> lost_;
 };
 
-}  // namespace linecrew::sim
+}  // namespace linecrew::mission
