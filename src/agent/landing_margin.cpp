@@ -1,0 +1,120 @@
+// The landing-margin arithmetic shared by the executors.
+#include "linecrew/agent/landing_margin.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include "linecrew/check/timeline.hpp"
+
+namespace linecrew::agent {
+
+LandingMargin::LandingMargin(model::Uav uav, std::vector<StationPlace> stations,
+                             double tool_handling_time, const battery::BatteryModel* battery)
+    : uav_(std::move(uav)),
+      stations_(std::move(stations)),
+      tool_handling_time_(std::max(0.0, tool_handling_time)),
+      battery_(battery ? battery : &battery::default_battery_model()) {}
+
+const StationPlace* LandingMargin::nearest_station(const model::Vec3& at) const {
+  const StationPlace* best = nullptr;
+  for (const auto& station : stations_) {
+    if (!best || model::distance(at, station.second) < model::distance(at, best->second)) {
+      best = &station;
+    }
+  }
+  return best;
+}
+
+double LandingMargin::flight_energy(const model::Vec3& from, const model::Vec3& to) const {
+  return check::flight_energy(uav_, model::distance(from, to), *battery_);
+}
+
+double LandingMargin::landing_energy(const model::Vec3& at) const {
+  const StationPlace* station = nearest_station(at);
+  return station ? flight_energy(at, station->second) : 0.0;
+}
+
+double LandingMargin::hover_energy(double seconds) const {
+  return battery_->hover_energy(uav_, std::max(0.0, seconds));
+}
+
+double LandingMargin::work_energy(double seconds) const {
+  return battery_->work_energy(uav_, std::max(0.0, seconds));
+}
+
+double LandingMargin::margin(const model::Vec3& at, double charge) const {
+  return charge - reserve() - landing_energy(at);
+}
+
+bool LandingMargin::out_of_reach(const model::Vec3& at, double charge,
+                                 const model::Vec3& target) const {
+  return charge < flight_energy(at, target) + hover_energy(1.0);
+}
+
+MarginWalk LandingMargin::walk(const MarginState& state, std::span<const QueuedStep> steps) const {
+  MarginWalk out;
+  model::Vec3 at = state.position;
+  double charge = state.charge;
+  double time = state.time;
+  bool landed = state.landed;
+  double slack = std::numeric_limits<double>::infinity();
+  auto floor_at = [&](double c) { slack = std::min(slack, c - reserve()); };
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const model::Step& step = steps[k].step;
+    const check::Leg leg =
+        check::leg_to(uav_, at, steps[k].place, time, charge, landed, step.start, *battery_);
+    if (k == 0) out.lateness = std::max(0.0, leg.arrival - step.start);
+    floor_at(leg.charge_at_arrival);
+    if (step.kind == model::StepKind::recharge) {
+      out.slack = slack;  // full again after it: the rest is the next plan's business
+      return out;
+    }
+    charge = leg.charge_at_start;
+    floor_at(charge);
+    const double begin = std::max(step.start, leg.arrival);
+    double duration = 0.0;
+    switch (step.kind) {
+      case model::StepKind::execute:
+        duration = std::max(0.0, step.length - (k == 0 ? state.work_done : 0.0));
+        charge -= work_energy(duration);
+        break;
+      case model::StepKind::pick_tool:
+      case model::StepKind::drop_tool:
+        duration = std::max(tool_handling_time_, step.end - step.start);
+        charge -= hover_energy(duration);
+        break;
+      case model::StepKind::wait:
+        duration = std::max(0.0, step.end - begin);
+        if (step.station.empty()) charge -= hover_energy(duration);
+        break;
+      case model::StepKind::recharge:
+        break;
+    }
+    floor_at(charge);
+    time = begin + duration;
+    at = steps[k].place;
+    landed = step.kind == model::StepKind::wait && !step.station.empty();
+  }
+  // The queue ends here: an airborne UAV still has to reach a station above its reserve.
+  out.slack = std::min(slack, landed ? charge - reserve() : margin(at, charge));
+  return out;
+}
+
+MarginWalk LandingMargin::walk_after_detour(const MarginState& state, const model::Vec3& target,
+                                            double hover_seconds,
+                                            std::span<const QueuedStep> steps) const {
+  MarginState there = state;
+  there.position = target;
+  there.landed = false;
+  there.charge = state.charge - flight_energy(state.position, target);
+  const double arrival_slack = there.charge - reserve();
+  there.time =
+      state.time + (uav_.speed > 0.0 ? model::distance(state.position, target) / uav_.speed : 0.0);
+  there.charge -= hover_energy(hover_seconds);
+  there.time += std::max(0.0, hover_seconds);
+  MarginWalk out = walk(there, steps);
+  out.slack = std::min({out.slack, arrival_slack, there.charge - reserve()});
+  return out;
+}
+
+}  // namespace linecrew::agent

@@ -1,0 +1,117 @@
+// The landing-margin arithmetic: margins, reach, and walks along a queue (with detours).
+#include "linecrew/agent/landing_margin.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "agent/agent_support.hpp"
+
+namespace linecrew::agent {
+namespace {
+
+using namespace test;  // NOLINT: queue builders
+
+/// Speed 5 m/s; travel 1, hover 0.5, work 2 per second; reserve 10; one station at the origin.
+LandingMargin margin_model() {
+  model::Uav uav;
+  uav.id = "U1";
+  uav.speed = 5.0;
+  uav.battery.capacity = 200.0;
+  uav.battery.reserve = 10.0;
+  uav.battery.travel_rate = 1.0;
+  uav.battery.hover_rate = 0.5;
+  uav.battery.work_rate = 2.0;
+  return LandingMargin(uav, {{"S1", Vec3(0, 0, 0)}, {"S2", Vec3(500, 0, 0)}}, 4.0);
+}
+
+MarginState airborne_at(Vec3 at, double charge, double time = 0.0) {
+  MarginState s;
+  s.position = at;
+  s.charge = charge;
+  s.time = time;
+  return s;
+}
+
+TEST(LandingMargin, MarginIsWhatIsLeftAfterReserveAndTheFlightToTheNearestStation) {
+  const LandingMargin m = margin_model();
+  EXPECT_EQ(m.nearest_station(Vec3(100, 0, 0))->first, "S1");
+  EXPECT_EQ(m.nearest_station(Vec3(400, 0, 0))->first, "S2");
+  EXPECT_DOUBLE_EQ(m.landing_energy(Vec3(100, 0, 0)), 20.0);  // 100 m at 5 m/s, rate 1
+  EXPECT_DOUBLE_EQ(m.margin(Vec3(100, 0, 0), 50.0), 20.0);    // 50 - 10 - 20
+  EXPECT_LT(m.margin(Vec3(100, 0, 0), 25.0), 0.0);
+}
+
+TEST(LandingMargin, OutOfReachKeepsOneSecondOfHoverToSpare) {
+  const LandingMargin m = margin_model();
+  EXPECT_FALSE(m.out_of_reach(Vec3(100, 0, 0), 20.6, Vec3(0, 0, 0)));  // 20 + 0.5 covered
+  EXPECT_TRUE(m.out_of_reach(Vec3(100, 0, 0), 20.4, Vec3(0, 0, 0)));
+}
+
+TEST(LandingMargin, WalkCountsTravelHoverWorkAndTheFinalLanding) {
+  const LandingMargin m = margin_model();
+  // From the station, airborne at t=0: 100 m (20 s, 20), hover until 30 (10 s, 5), 10 s of work
+  // (20), then back to S1 (20) above reserve 10: 100 - 65 - 10 = 25.
+  const std::vector<QueuedStep> steps = {inspect("T1", Vec3(100, 0, 0), 30.0, 10.0)};
+  const MarginWalk walk = m.walk(airborne_at(Vec3(0, 0, 0), 100.0), steps);
+  EXPECT_NEAR(walk.slack, 25.0, 1e-9);
+  EXPECT_DOUBLE_EQ(walk.lateness, 0.0);
+  // Landed, it leaves just in time: no hover.
+  MarginState landed = airborne_at(Vec3(0, 0, 0), 100.0);
+  landed.landed = true;
+  EXPECT_NEAR(m.walk(landed, steps).slack, 30.0, 1e-9);
+  // Half the work already done.
+  MarginState working = airborne_at(Vec3(100, 0, 0), 60.0, 35.0);
+  working.work_done = 5.0;
+  EXPECT_NEAR(m.walk(working, steps).slack, 60.0 - 10.0 - 20.0 - 10.0, 1e-9);
+}
+
+TEST(LandingMargin, WalkStopsAtTheArrivalAtTheNextRecharge) {
+  const LandingMargin m = margin_model();
+  const std::vector<QueuedStep> steps = {
+      inspect("T1", Vec3(100, 0, 0), 20.0, 10.0),
+      simple(StepKind::recharge, "S1", Vec3(0, 0, 0), 50.0, 200.0),
+      inspect("T2", Vec3(5000, 0, 0), 300.0, 10.0)};  // after the recharge: not walked
+  // 100 - 20 (there) - 20 (work) - 20 (back) = 40 at the recharge: slack 30.
+  EXPECT_NEAR(m.walk(airborne_at(Vec3(0, 0, 0), 100.0), steps).slack, 30.0, 1e-9);
+}
+
+TEST(LandingMargin, LateStepStartsOnArrivalAndReportsItsLateness) {
+  const LandingMargin m = margin_model();
+  const std::vector<QueuedStep> steps = {inspect("T1", Vec3(100, 0, 0), 10.0, 10.0)};
+  const MarginWalk walk = m.walk(airborne_at(Vec3(0, 0, 0), 100.0), steps);
+  EXPECT_NEAR(walk.lateness, 10.0, 1e-9);  // arrives at 20 for a start at 10
+  EXPECT_NEAR(walk.slack, 100.0 - 20.0 - 20.0 - 20.0 - 10.0, 1e-9);  // no hover
+}
+
+TEST(LandingMargin, DetourAddsItsFlightAndHandlingAndMayMakeTheStepLate) {
+  const LandingMargin m = margin_model();
+  const std::vector<QueuedStep> steps = {inspect("T1", Vec3(100, 0, 0), 60.0, 10.0)};
+  const MarginState here = airborne_at(Vec3(0, 0, 0), 100.0);
+  // Via a depot at (0, 100): 20 there, 2 handling (4 s hover), ~28.3 on to T1, then T1 as before
+  // with a shorter hover.
+  const MarginWalk direct = m.walk(here, steps);
+  const MarginWalk via = m.walk_after_detour(here, Vec3(0, 100, 0), 4.0, steps);
+  const double leg = std::sqrt(2.0) * 100.0 / 5.0;
+  const double hover = 60.0 - (20.0 + 4.0 + leg);
+  EXPECT_NEAR(via.slack, 100.0 - 20.0 - 2.0 - leg - 0.5 * hover - 20.0 - 20.0 - 10.0, 1e-9);
+  EXPECT_LT(via.slack, direct.slack);
+  EXPECT_DOUBLE_EQ(via.lateness, 0.0);
+  // The same detour before a step that starts at 30 makes it late.
+  const std::vector<QueuedStep> soon = {inspect("T1", Vec3(100, 0, 0), 30.0, 10.0)};
+  EXPECT_GT(m.walk_after_detour(here, Vec3(0, 100, 0), 4.0, soon).lateness, 20.0);
+  // A detour whose first leg alone crosses the reserve.
+  EXPECT_LT(m.walk_after_detour(airborne_at(Vec3(0, 0, 0), 25.0), Vec3(0, 100, 0), 0.0, {}).slack,
+            0.0);
+}
+
+TEST(LandingMargin, EmptyQueueIsTheMarginWhereTheUavIs) {
+  const LandingMargin m = margin_model();
+  EXPECT_DOUBLE_EQ(m.walk(airborne_at(Vec3(100, 0, 0), 50.0), {}).slack, 20.0);
+  MarginState landed = airborne_at(Vec3(100, 0, 0), 50.0);
+  landed.landed = true;
+  EXPECT_DOUBLE_EQ(m.walk(landed, {}).slack, 40.0);  // on the ground nothing more is spent
+}
+
+}  // namespace
+}  // namespace linecrew::agent
