@@ -32,6 +32,13 @@ struct AgentBehaviorManager::Impl {
 
   void apply(const TaskQueue& next);
   void trigger_emergency(const std::string& reason);
+  /// The checks of every tick before the tree runs: battery critical, landing margin, link.
+  void check_emergencies();
+  /// Chooses or forgets the refuge station and writes the blackboard.
+  void prepare();
+  /// Ticks the tree; when a step ended during the tick, ticks again (bounded) so the next step's
+  /// command starts on this tick rather than leaving the UAV a tick without one.
+  bt::Status run_tree();
 
   AgentConfig config;
   detail::MissionContext ctx;
@@ -50,7 +57,11 @@ void AgentBehaviorManager::Impl::apply(const TaskQueue& next) {
   const QueuedStep* cur = ctx.current();
   // The same work under a new plan continues untouched; anything else (another kind, but also
   // another worker, waypoint or viewpoint of the same kind) halts the running action.
-  const bool keep = cur != nullptr && !ctx.emergency && !next.steps.empty() &&
+  // Work the new plan starts only later is not continued either: until then the plan gives the
+  // UAV a hover, not work, and the energy for nothing more.
+  const bool later = cur != nullptr && cur->step.kind == model::StepKind::execute &&
+                     !next.steps.empty() && next.steps.front().step.start > ctx.now + 1e-6;
+  const bool keep = cur != nullptr && !ctx.emergency && !next.steps.empty() && !later &&
                     detail::same_work(*cur, next.steps.front(), config.arrival_tolerance);
   if (keep) {
     ctx.rebase_work(cur->step.offset, next.steps.front().step.offset);
@@ -113,6 +124,65 @@ void AgentBehaviorManager::receive(const PlannerBeacon& /*beacon*/) {
   impl_->heard = true;
 }
 
+void AgentBehaviorManager::Impl::check_emergencies() {
+  if (ctx.emergency) return;
+  const Sensors s = ctx.sensors();
+  const QueuedStep* cur = ctx.current();
+  const bool recharging = ctx.is_current(model::StepKind::recharge);
+  // Landed, or already on the way to a planned recharge, the UAV is doing the right thing.
+  if (s.charge < config.critical_charge && !s.landed && !recharging) {
+    trigger_emergency("battery critical");
+    return;
+  }
+  // The landing margin: reserve + the flight to the nearest station no longer covered (or the
+  // planned recharge's station out of reach): straight to the nearest station, once per plan.
+  bool short_of_margin = false;
+  if (ctx.landing && !s.landed) {
+    const StationPlace* nearest = ctx.landing->nearest_station(s.position);
+    short_of_margin =
+        recharging ? nearest && ctx.out_of_reach(cur->place) && !ctx.out_of_reach(nearest->second)
+                   : ctx.short_of_landing_margin();
+  }
+  if (short_of_margin && ctx.margin_reported != ctx.queue.plan_version) {
+    ctx.margin_reported = ctx.queue.plan_version;
+    trigger_emergency("battery critical");
+    return;
+  }
+  if (!ctx.link_ok) trigger_emergency("planner link lost");
+}
+
+void AgentBehaviorManager::Impl::prepare() {
+  // Nothing planned (queue done, before the first one, emergency) or recharging on its own:
+  // the nearest station, chosen once, is where the agent lands.
+  if (ctx.emergency || ctx.idle() || ctx.low_battery) {
+    ctx.choose_refuge();
+  } else {
+    ctx.refuge.reset();
+  }
+  ctx.publish();
+}
+
+bt::Status AgentBehaviorManager::Impl::run_tree() {
+  constexpr int kMaxPasses = 4;  // a step may end, the next start, within one tick; bounded
+  bt::Status status = bt::Status::Idle;
+  for (int pass = 0; pass < kMaxPasses; ++pass) {
+    const std::uint64_t version = ctx.queue.plan_version;
+    const std::size_t index = ctx.index;
+    const bool was_emergency = ctx.emergency;
+    status = tree.tick_once();
+    if (!ctx.margin_short.empty()) {
+      // A leaf's unplanned activity would cross the landing margin: go and land now.
+      ctx.margin_short.clear();
+      if (!ctx.emergency) trigger_emergency("battery critical");
+    }
+    const bool changed =
+        ctx.queue.plan_version != version || ctx.index != index || ctx.emergency != was_emergency;
+    if (!changed || (status == bt::Status::Running && ctx.emergency == was_emergency)) break;
+    prepare();
+  }
+  return status;
+}
+
 bt::Status AgentBehaviorManager::tick(double now) {
   Impl& m = *impl_;
   auto& ctx = m.ctx;
@@ -133,29 +203,17 @@ bt::Status AgentBehaviorManager::tick(double now) {
   }
 
   ctx.update_battery();
-  if (!ctx.emergency) {
-    const Sensors s = ctx.sensors();
-    // Landed, or already on the way to a planned recharge, the UAV is doing the right thing.
-    if (s.charge < m.config.critical_charge && !s.landed &&
-        !ctx.is_current(model::StepKind::recharge)) {
-      m.trigger_emergency("battery critical");
-    } else if (!ctx.link_ok) {
-      m.trigger_emergency("planner link lost");
-    }
-  }
-  // Nothing planned (queue done, before the first one, emergency) or recharging on its own:
-  // the nearest station, chosen once, is where the agent lands.
-  if (ctx.emergency || ctx.idle() || ctx.low_battery) {
-    ctx.choose_refuge();
-  } else {
-    ctx.refuge.reset();
-  }
+  m.check_emergencies();
+  m.prepare();
   const bool awaiting = ctx.emergency && ctx.link_ok;
   if (awaiting && !m.was_awaiting) m.force_beacon = true;  // report state when the link is back
   m.was_awaiting = awaiting;
-
-  ctx.publish();
-  return m.tree.tick_once();
+  const bt::Status status = m.run_tree();
+  if (ctx.emergency && !m.was_awaiting && ctx.link_ok) {
+    m.force_beacon = true;  // started during the tree's tick (landing margin): report at once
+    m.was_awaiting = true;
+  }
+  return status;
 }
 
 Beacon AgentBehaviorManager::beacon(double now) const {

@@ -1,6 +1,7 @@
 // The mission tree's leaf nodes: conditions read the mission state; stateful actions drive
 // the low-level controller one command at a time and never block.
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -114,13 +115,21 @@ class DiscreteWork : public ControllerAction {
 
  protected:
   virtual Status start_work() = 0;
+  /// Checked every tick while the work's command runs: a status ends the work (a chase given up).
+  virtual std::optional<Status> supervise() { return std::nullopt; }
   Status on_start() override {
     if (ctx_.paused) return hold();
     return start_work();
   }
   Status on_running() override {
     if (waiting_) {
-      if (ctx_.paused) return Status::Running;
+      if (ctx_.paused) {
+        // The hover is not in the plan: once it would cross the landing margin, go and land.
+        if (ctx_.queue_slack() < -ctx_.margin_noise()) {
+          ctx_.report_margin_short("hovering while the planner is silent");
+        }
+        return Status::Running;
+      }
       waiting_ = false;
       return start_work();
     }
@@ -130,6 +139,7 @@ class DiscreteWork : public ControllerAction {
       ctx_.stop_work();
       return hold();
     }
+    if (const auto stop = supervise()) return *stop;
     return follow();
   }
   void on_halted() override {
@@ -196,7 +206,9 @@ class MonitorWorker final : public ControllerAction {
     c.worker = in<std::string>("worker").value_or("");
     c.target = in<Vec3>("target").value_or(ctx_.sensors().position);
     ctx_.begin_work();
-    return begin(c);
+    const Status status = begin(c);
+    if (ctx_.now >= *until) check_margin(until);  // a late fragment, before it spends anything
+    return status;
   }
   Status on_running() override {
     // Read every tick: a new queue keeping this step may move its end. With a length the
@@ -208,7 +220,24 @@ class MonitorWorker final : public ControllerAction {
       ctx_.cancel(this);
       return Status::Success;
     }
+    check_margin(until);
     return follow();
+  }
+
+ private:
+  /// Monitoring past the fragment's end, or away from the viewpoint (the controller follows a
+  /// walking worker), is not in the plan: once the rest of the queue would cross the landing
+  /// margin the agent stops and goes to land.
+  void check_margin(const std::optional<double>& until) {
+    if (ctx_.command_owner() != this) return;
+    const bool late = until && ctx_.now > *until;
+    const auto target = in<Vec3>("target");
+    const bool away =
+        target && model::distance(ctx_.sensors().position, *target) > ctx_.config.arrival_tolerance;
+    if ((late || away) && ctx_.queue_slack() < -ctx_.margin_noise()) {
+      ctx_.report_margin_short(late ? "monitor: the late fragment's full length"
+                                    : "monitor: following the worker");
+    }
   }
 };
 
@@ -286,8 +315,32 @@ class DeliverTool final : public DiscreteWork {
     c.duration = in<double>("duration").value_or(0.0);
     c.target = in<Vec3>("target").value_or(s.position);
     ctx_.begin_work();
+    started_ = ctx_.now;
+    commanded_ = c.duration;  // a new queue keeping the step shortens its length, not this command
     return begin(c);
   }
+  /// The controller follows a worker who walks away; the plan gave neither the time nor the
+  /// energy for it: bounded in time and distance, and by the landing margin.
+  std::optional<Status> supervise() override {
+    if (ctx_.command_owner() != this) return std::nullopt;
+    const auto target = in<Vec3>("target");
+    if (!target) return std::nullopt;
+    const double away = model::distance(ctx_.sensors().position, *target);
+    const double lasted = ctx_.now - started_;
+    if (away > ctx_.config.max_chase_distance || lasted > commanded_ + ctx_.config.max_chase_time) {
+      ctx_.cancel(this);
+      return fail("hand-over: worker out of reach (" + std::to_string(away) +
+                  " m from the planned place after " + std::to_string(lasted) + " s)");
+    }
+    if (away > ctx_.config.arrival_tolerance && ctx_.queue_slack() < -ctx_.margin_noise()) {
+      ctx_.report_margin_short("hand-over: chasing the worker");
+    }
+    return std::nullopt;
+  }
+
+ private:
+  double started_ = 0.0;
+  double commanded_ = 0.0;
 };
 
 /// LandAndRecharge(station, until): land at the station where the UAV is and charge to full;
@@ -352,6 +405,33 @@ class WaitUntil final : public ControllerAction {
   }
 };
 
+/// LandAtOnce: land where the UAV is, away from any station (no station within reach); SUCCESS
+/// once landed. The last resort of a UAV that would otherwise fall out of the sky.
+class LandAtOnce final : public ControllerAction {
+ public:
+  using ControllerAction::ControllerAction;
+  static bt::PortsList ports() { return {}; }
+
+ protected:
+  CommandKind command_kind() const override { return CommandKind::hold; }
+  Status on_start() override {
+    const Sensors s = ctx_.sensors();
+    if (s.landed) return Status::Success;
+    Command c;
+    c.kind = CommandKind::hold;
+    c.station = kLandWhereItIs;
+    c.target = s.position;
+    return begin(c);
+  }
+  Status on_running() override {
+    if (ctx_.sensors().landed) {
+      ctx_.release(this);  // the hold keeps it on the ground; nothing to cancel
+      return Status::Success;
+    }
+    return follow();
+  }
+};
+
 bt::PortsList target_port() {
   return {bt::input_port<Vec3>("target", "the place")};
 }
@@ -410,6 +490,27 @@ void register_mission_leaves(bt::Factory& f, MissionContext& ctx) {
        {bt::output_port<std::string>("tool", "the tool to drop"),
         bt::output_port<Vec3>("depot", "where to drop it")});
   cond("IsLanded", [c](bt::TreeNode&) { return c->sensors().landed; });
+  cond("IsStationOutOfReach",
+       [c](bt::TreeNode& node) {
+         const auto target = node.get_input<Vec3>("target");
+         return target && c->out_of_reach(*target);
+       },
+       {bt::input_port<Vec3>("target", "the station")});
+  cond("CanAffordToolDetour",
+       [c](bt::TreeNode& node) {
+         const auto target = node.get_input<Vec3>("target");
+         if (!target) return false;
+         std::string why;
+         if (c->detour_fits(*target, c->tool_handling_duration(),
+                            node.get_input<bool>("on_time").value_or(false), why)) {
+           return true;
+         }
+         c->last_failure = "landing margin: " + why;
+         return false;
+       },
+       {bt::input_port<Vec3>("target", "the depot"),
+        bt::input_port<bool>("on_time", "also keep the current step on time")
+            .with_default("false")});
   cond("IsLandedWait", [c](bt::TreeNode&) {
     const QueuedStep* step = c->current();
     return step != nullptr && step->step.kind == model::StepKind::wait &&
@@ -447,6 +548,7 @@ void register_mission_leaves(bt::Factory& f, MissionContext& ctx) {
   action.operator()<DeliverTool>("DeliverTool", DeliverTool::ports());
   action.operator()<LandAndRecharge>("LandAndRecharge", LandAndRecharge::ports());
   action.operator()<WaitUntil>("WaitUntil", WaitUntil::ports());
+  action.operator()<LandAtOnce>("LandAtOnce", LandAtOnce::ports());
 }
 
 }  // namespace linecrew::agent::detail
@@ -476,6 +578,8 @@ const std::vector<std::string_view>& mission_leaf_types() {
                                                       "NeedToDropTool",
                                                       "IsLanded",
                                                       "IsLandedWait",
+                                                      "IsStationOutOfReach",
+                                                      "CanAffordToolDetour",
                                                       "CompleteStep",
                                                       "ReportStepFailure",
                                                       "NoteToolDropFailure",
@@ -486,7 +590,8 @@ const std::vector<std::string_view>& mission_leaf_types() {
                                                       "DropTool",
                                                       "DeliverTool",
                                                       "LandAndRecharge",
-                                                      "WaitUntil"};
+                                                      "WaitUntil",
+                                                      "LandAtOnce"};
   return names;
 }
 

@@ -2,11 +2,80 @@
 #include "mission_context.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace linecrew::agent::detail {
 
+namespace {
+std::optional<LandingMargin> landing_margin_of(const AgentConfig& config) {
+  if (!config.battery || !(config.speed > 0.0)) return std::nullopt;
+  model::Uav uav;
+  uav.id = config.uav_id;
+  uav.speed = config.speed;
+  uav.battery = *config.battery;
+  std::vector<StationPlace> stations = config.stations;
+  if (stations.empty()) stations.emplace_back(config.home_station, config.home_position);
+  return LandingMargin(std::move(uav), std::move(stations), config.tool_handling_time,
+                       config.battery_model);
+}
+}  // namespace
+
 MissionContext::MissionContext(const AgentConfig& cfg, Controller& ctrl)
-    : config(cfg), controller(ctrl) {}
+    : config(cfg), controller(ctrl), landing(landing_margin_of(cfg)) {}
+
+MarginState MissionContext::margin_state() const {
+  const Sensors s = sensors();
+  MarginState state;
+  state.position = s.position;
+  state.charge = s.charge;
+  state.landed = s.landed;
+  state.time = now;
+  state.work_done = progress();
+  return state;
+}
+
+std::span<const QueuedStep> MissionContext::remaining() const {
+  if (idle()) return {};
+  return std::span<const QueuedStep>(queue.steps).subspan(index);
+}
+
+bool MissionContext::detour_fits(const model::Vec3& target, double hover_seconds, bool on_time,
+                                 std::string& why) const {
+  if (!landing) return true;
+  const MarginState state = margin_state();
+  const MarginWalk after = landing->walk_after_detour(state, target, hover_seconds, remaining());
+  if (after.slack < 0.0) {
+    why = "the detour would leave the queue " + std::to_string(-after.slack) +
+          " short of the reserve and the landing margin";
+    return false;
+  }
+  if (on_time && !idle()) {
+    const MarginWalk now_walk = landing->walk(state, remaining());
+    if (after.lateness > now_walk.lateness + 1e-6) {
+      why = "the detour would start the next step " +
+            std::to_string(after.lateness - now_walk.lateness) + " s late";
+      return false;
+    }
+  }
+  return true;
+}
+
+double MissionContext::queue_slack() const {
+  if (!landing) return std::numeric_limits<double>::infinity();
+  return landing->walk(margin_state(), remaining()).slack;
+}
+
+bool MissionContext::short_of_landing_margin() const {
+  if (!landing) return false;
+  const Sensors s = sensors();
+  return !s.landed && landing->margin(s.position, s.charge) < -margin_noise();
+}
+
+bool MissionContext::out_of_reach(const model::Vec3& target) const {
+  if (!landing) return false;
+  const Sensors s = sensors();
+  return !near(target) && landing->out_of_reach(s.position, s.charge, target);
+}
 
 const QueuedStep* MissionContext::current() const {
   return index < queue.steps.size() ? &queue.steps[index] : nullptr;

@@ -7,12 +7,14 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "linecrew/agent/agent_config.hpp"
 #include "linecrew/agent/controller.hpp"
+#include "linecrew/agent/landing_margin.hpp"
 #include "linecrew/agent/messages.hpp"
 #include "linecrew/bt/blackboard.hpp"
 
@@ -64,6 +66,14 @@ class MissionContext {
   /// Failed own tool drops during the current step (see AgentConfig::max_own_drop_attempts).
   int own_drop_failures = 0;
   std::vector<TaskOutcome> outcomes;
+  /// The landing-margin arithmetic; empty when the configuration gives no battery.
+  std::optional<LandingMargin> landing;
+  /// Set by a leaf whose unplanned activity would cross the landing margin: the agent starts
+  /// the emergency protocol ("battery critical") right after the tick. Holds the reason.
+  std::string margin_short;
+  /// Plan version for which the agent last started the protocol on its own margin check (at
+  /// most once per plan: a planner that keeps sending nothing cannot make it loop).
+  std::optional<std::uint64_t> margin_reported;
 
   // --- queries -----------------------------------------------------------------------
   const QueuedStep* current() const;
@@ -83,6 +93,31 @@ class MissionContext {
   std::optional<model::Vec3> depot_of(const std::string& tool) const;
   /// The carried tool when it is wrong or unneeded for the queue ahead (see NeedToDropTool).
   std::optional<std::string> tool_to_drop() const;
+
+  // --- landing margin (all true / harmless without a configured battery) -------------------
+  /// The UAV now, as the margin check sees it (progress of the current step included).
+  MarginState margin_state() const;
+  /// The queue from the current step on.
+  std::span<const QueuedStep> remaining() const;
+  /// Energy the continuous checks tolerate below the margin (AgentConfig::margin_noise).
+  double margin_noise() const { return config.margin_noise * config.capacity; }
+  /// Whether a detour to `target` with `hover_seconds` there, then the rest of the queue, keeps
+  /// the reserve (and, with `on_time`, leaves the current step no later than it already is);
+  /// else false with the reason in `why`.
+  bool detour_fits(const model::Vec3& target, double hover_seconds, bool on_time,
+                   std::string& why) const;
+  /// Slack of the rest of the queue from here (LandingMargin::walk); +inf without a battery.
+  double queue_slack() const;
+  /// Airborne, and the charge no longer covers reserve + the flight to the nearest station
+  /// (beyond the noise): the UAV must go straight to a station.
+  bool short_of_landing_margin() const;
+  /// Not at `target`, and not even the flight straight there is covered (landed away from a
+  /// station this stays true: the UAV must not take off).
+  bool out_of_reach(const model::Vec3& target) const;
+  /// A leaf's unplanned activity would cross the margin: the protocol starts after this tick.
+  void report_margin_short(std::string why) {
+    if (margin_short.empty()) margin_short = std::move(why);
+  }
 
   // --- step bookkeeping ----------------------------------------------------------------
   /// The current step's work starts now (TakeImage, MonitorWorker, DeliverTool).

@@ -2,11 +2,14 @@
 /// \file Configuration of one Agent Behavior Manager (one per UAV).
 
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "linecrew/battery/battery_model.hpp"
 #include "linecrew/model/geometry.hpp"
+#include "linecrew/model/uav.hpp"
 
 namespace linecrew::agent {
 
@@ -50,6 +53,27 @@ struct AgentConfig {
   /// window is over, the planner replans it); true → it is monitored for its whole length
   /// anyway (MonitorWorker with a `length`), as the simulator's plan follower does.
   bool late_monitor_full_length = false;
+  /// The UAV's battery as the planner plans it (reserve, rates; its capacity should equal
+  /// `capacity`). Set, the agent never spends energy its plan did not give it without checking
+  /// the landing margin (agent::LandingMargin, docs/agent.md "Landing margin"): an unplanned
+  /// detour is made only when the rest of the queue still keeps the reserve; a hand-over chase, a
+  /// late monitor fragment, a monitor following its worker or a paused hover stop once the queue
+  /// would cross it; a UAV that cannot keep reserve + the flight to the nearest station goes
+  /// straight there (emergency protocol, "battery critical"), and one that cannot reach any
+  /// station lands where it is. Unset: no such checks.
+  std::optional<model::BatterySpec> battery;
+  /// The battery arithmetic for those checks; nullptr: the constant-rate default. Must outlive
+  /// the agent.
+  const battery::BatteryModel* battery_model = nullptr;
+  /// Shortfall against the landing margin, as a fraction of `capacity`, that the continuous
+  /// checks treat as execution noise (a plan followed on a control tick spends up to a few
+  /// ticks' worth more than planned). Decisions about unplanned detours allow none.
+  double margin_noise = 0.01;
+  /// A hand-over whose worker walks away is given up (the step fails, "hand-over: worker out of
+  /// reach") once the UAV is this far from the place the plan gave (m) ...
+  double max_chase_distance = 15.0;
+  /// ... or the hand-over has lasted this long beyond its planned length (s).
+  double max_chase_time = 10.0;
   /// BT.CPP v4 XML replacing the default mission tree (same leaves); empty: the default.
   std::string tree_xml;
 };

@@ -79,6 +79,10 @@
       <Inverter name="NoToolToDrop">
         <NeedToDropTool tool="{drop_tool}" depot="{drop_depot}"/>
       </Inverter>
+      <!-- Not in the plan: only when the queue keeps its reserve and its time. Else keep it. -->
+      <Inverter name="DropDetourTooCostly">
+        <CanAffordToolDetour name="CanAffordDropDetour" target="{drop_depot}" on_time="true"/>
+      </Inverter>
       <Sequence name="DropUnneededTool">
         <Fallback name="ReachDropDepot">
           <IsNearDepot name="IsNearDropDepot" target="{drop_depot}"/>
@@ -120,6 +124,8 @@
       <Fallback name="EnsureTool">
         <HasTool tool="{task_tool}"/>
         <Sequence name="FetchTool">
+          <!-- Not in the plan: a fetch the queue's reserve cannot pay for fails the step. -->
+          <CanAffordToolDetour name="CanAffordToolFetch" target="{tool_depot}"/>
           <Fallback name="ReachToolDepot">
             <IsNearDepot name="IsNearToolDepot" target="{tool_depot}"/>
             <GoTo name="GoToToolDepot" target="{tool_depot}"/>
@@ -139,6 +145,11 @@
   <BehaviorTree ID="RechargeTree">
     <Fallback name="RechargeUnlessFull">
       <IsBatteryFull/>
+      <!-- The station is beyond what is left in the battery: land where it is. -->
+      <Sequence name="LandShortOfChargingSpot">
+        <IsStationOutOfReach name="IsChargingSpotOutOfReach" target="{charging_spot}"/>
+        <LandAtOnce name="LandBeforeChargingSpot"/>
+      </Sequence>
       <Sequence name="Recharge">
         <Fallback name="ReachChargingSpot">
           <IsNearChargingSpot target="{charging_spot}"/>
@@ -188,18 +199,24 @@
     </Sequence>
   </BehaviorTree>
 
-  <!-- Mission over / emergency: home station, landed. -->
+  <!-- Mission over / emergency: home station (the nearest), landed; where it is when out of reach. -->
   <BehaviorTree ID="GoHomeTree">
-    <Sequence name="GoHome">
-      <Fallback name="ReachHome">
-        <IsNearStation name="IsNearHomeStation" target="{home}"/>
-        <GoTo name="GoToHomeStation" target="{home}"/>
-      </Fallback>
-      <Fallback name="LandAtHome">
-        <IsLanded name="IsLandedAtHome"/>
-        <LandAndRecharge name="LandAtHomeStation" station="{home_station}"/>
-      </Fallback>
-    </Sequence>
+    <Fallback name="GoHomeOrLand">
+      <Sequence name="LandShortOfHome">
+        <IsStationOutOfReach name="IsHomeOutOfReach" target="{home}"/>
+        <LandAtOnce name="LandBeforeHome"/>
+      </Sequence>
+      <Sequence name="GoHome">
+        <Fallback name="ReachHome">
+          <IsNearStation name="IsNearHomeStation" target="{home}"/>
+          <GoTo name="GoToHomeStation" target="{home}"/>
+        </Fallback>
+        <Fallback name="LandAtHome">
+          <IsLanded name="IsLandedAtHome"/>
+          <LandAndRecharge name="LandAtHomeStation" station="{home_station}"/>
+        </Fallback>
+      </Sequence>
+    </Fallback>
   </BehaviorTree>
 
 </root>
