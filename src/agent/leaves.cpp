@@ -413,19 +413,18 @@ class LandAtOnce final : public ControllerAction {
   static bt::PortsList ports() { return {}; }
 
  protected:
-  CommandKind command_kind() const override { return CommandKind::hold; }
+  CommandKind command_kind() const override { return CommandKind::land; }
   Status on_start() override {
     const Sensors s = ctx_.sensors();
     if (s.landed) return Status::Success;
     Command c;
-    c.kind = CommandKind::hold;
-    c.station = kLandWhereItIs;
+    c.kind = CommandKind::land;
     c.target = s.position;
     return begin(c);
   }
   Status on_running() override {
     if (ctx_.sensors().landed) {
-      ctx_.release(this);  // the hold keeps it on the ground; nothing to cancel
+      ctx_.release(this);  // landed, it stays on the ground; nothing to cancel
       return Status::Success;
     }
     return follow();

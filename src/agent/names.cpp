@@ -24,6 +24,8 @@ std::string_view to_string(CommandKind kind) {
       return "land_and_charge";
     case CommandKind::hold:
       return "hold";
+    case CommandKind::land:
+      return "land";
   }
   return "unknown";
 }

@@ -31,6 +31,7 @@ void SimulatedController::start(const agent::Command& command) {
   if (command.kind == CommandKind::land_and_charge) {
     charge_start_ = body.charge;
     charge_total_ = world_->battery->recharge_duration(*body.spec, body.charge);
+    at_station_ = at_station(body.position);
   }
   if (status_ == CommandStatus::running && armed_ > 0 && is_task_command(command.kind)) {
     bool match = armed_places_.empty();
@@ -76,6 +77,12 @@ void SimulatedController::fail_permanently() {
   body.alive = false;
   body.landed = true;
   if (status_ == CommandStatus::running) finish(false, "uav failed");
+}
+
+bool SimulatedController::at_station(const model::Vec3& at) const {
+  for (const auto& station : world_->scenario->world.stations)
+    if (model::distance(at, station.position) <= kStationRadius) return true;
+  return false;
 }
 
 void SimulatedController::finish(bool ok, std::string reason) {
@@ -201,6 +208,11 @@ void SimulatedController::advance(double dt) {
     }
     case CommandKind::land_and_charge: {
       body.landed = true;
+      if (!at_station_) {
+        // Landed away from every station: there is nothing to charge from; it never succeeds.
+        body.landed_wait += dt;
+        break;
+      }
       const double fixed = spec.battery.recharge_fixed_time;
       const double charging = charge_total_ - fixed;
       if (elapsed_ >= charge_total_ - 1e-9) {
@@ -210,6 +222,12 @@ void SimulatedController::advance(double dt) {
         const double share = (elapsed_ - fixed) / charging;
         body.charge = charge_start_ + (spec.battery.capacity - charge_start_) * share;
       }
+      break;
+    }
+    case CommandKind::land: {
+      body.landed = true;  // where it is: no charging
+      body.landed_wait += dt;
+      finish(true);
       break;
     }
     case CommandKind::hold: {

@@ -19,13 +19,6 @@ namespace {
 constexpr double kTol = 1e-6;
 constexpr double kNever = -std::numeric_limits<double>::infinity();
 
-std::string_view command_name(agent::CommandKind kind) {
-  static constexpr std::string_view names[] = {"go_to",           "take_image", "monitor",
-                                               "pick_tool",       "drop_tool",  "hand_over_tool",
-                                               "land_and_charge", "hold"};
-  return names[static_cast<int>(kind)];
-}
-
 std::uint64_t steps_of(double period, double dt) {
   return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(period / dt)));
 }
@@ -436,7 +429,7 @@ void Simulator::Impl::trace_states(double t) {
       line.field("bt", beacon.bt_status).field("kind", beacon.current_kind);
       if (!beacon.current_task.empty()) line.field("task", beacon.current_task);
     }
-    line.field("command", command_name(links_[i].controller->command().kind));
+    line.field("command", agent::to_string(links_[i].controller->command().kind));
     write(std::move(line).finish());
   }
 }

@@ -35,7 +35,8 @@ class FakeController final : public agent::Controller {
     current = c;
     polls_ = 0;
     started.push_back(c);
-    if (c.kind != agent::CommandKind::land_and_charge && c.kind != agent::CommandKind::hold) {
+    if (c.kind != agent::CommandKind::land_and_charge && c.kind != agent::CommandKind::hold &&
+        c.kind != agent::CommandKind::land) {
       state.landed = false;
     }
   }
@@ -66,6 +67,9 @@ class FakeController final : public agent::Controller {
       case K::land_and_charge:
         state.landed = true;
         state.charge = capacity;
+        break;
+      case K::land:
+        state.landed = true;
         break;
       default:
         break;

@@ -324,8 +324,7 @@ TEST_F(UnplannedMovement, IdleUavThatCannotReachAnyStationLandsWhereItIs) {
   r.run_until(0.0);
   EXPECT_EQ(ctrl.count(K::go_to), 0);
   ASSERT_FALSE(ctrl.started.empty());
-  EXPECT_EQ(ctrl.started.back().kind, K::hold);
-  EXPECT_EQ(ctrl.started.back().station, kLandWhereItIs);
+  EXPECT_EQ(ctrl.started.back().kind, K::land);
   ctrl.state.landed = true;          // the controller lands it
   agent.receive(make_queue(2, {}));  // a new (empty) plan does not make it take off
   r.run_until(10.0);
@@ -341,8 +340,7 @@ TEST_F(UnplannedMovement, UavStartingAirborneWithAnEmptyBatteryLandsAtOnce) {
   Runner r(agent);
   r.run_until(0.0);  // before any plan
   ASSERT_EQ(ctrl.started.size(), 1U);
-  EXPECT_EQ(ctrl.started[0].kind, K::hold);
-  EXPECT_EQ(ctrl.started[0].station, kLandWhereItIs);
+  EXPECT_EQ(ctrl.started[0].kind, K::land);
 }
 
 // --- the safety net ----------------------------------------------------------------------------

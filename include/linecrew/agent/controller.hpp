@@ -20,13 +20,13 @@ enum class CommandKind {
   hand_over_tool,   ///< hand `tool` to `worker`, `duration` s
   land_and_charge,  ///< land at `station` (where the UAV is) and charge to full
   /// Hover (or stay landed) where it is until cancelled. With `station` set: land there and stay
-  /// landed (a landed wait; kLandWhereItIs: an emergency landing away from every station).
+  /// landed (a landed wait).
   hold,
+  /// Land where the UAV is, station or not, and stay landed; succeeds once landed. Nothing is
+  /// charged: the agent's last resort when no station is within reach (docs/agent.md "Landing
+  /// margin").
+  land,
 };
-
-/// `station` of a `hold` that lands the UAV where it is, away from any station: the agent's
-/// last resort when no station is within reach (docs/agent.md "Landing margin").
-inline constexpr const char* kLandWhereItIs = "(land where it is)";
 
 std::string_view to_string(CommandKind kind);
 

@@ -12,11 +12,16 @@
 namespace linecrew::sim {
 
 /// Kinematics and battery of one UAV under the agent's commands. Travel is a straight line at
-/// cruise speed (as in plans); a recharge lasts battery.recharge_duration() and ends full.
+/// cruise speed (as in plans); a recharge lasts battery.recharge_duration() and ends full. A
+/// `land_and_charge` away from every station (more than kStationRadius from each) lands without
+/// charging and never succeeds; `land` lands where the UAV is and succeeds.
 /// Energy: travel rate while moving, work rate during take_image / monitor / hand-over, hover
 /// rate while holding airborne or handling a tool; nothing while landed; all × drain factor.
 class SimulatedController final : public agent::Controller {
  public:
+  /// A UAV within this distance (m) of a station's position is on its pad and can charge.
+  static constexpr double kStationRadius = 1.0;
+
   SimulatedController(WorldState& world, std::size_t uav, double arrival_tolerance = 0.05);
 
   void start(const agent::Command& command) override;
@@ -38,6 +43,7 @@ class SimulatedController final : public agent::Controller {
 
  private:
   void finish(bool ok, std::string reason = {});
+  bool at_station(const model::Vec3& at) const;
   void drain(double energy);
   /// Move toward `target` for at most `dt`; returns seconds spent moving.
   double move_toward(const model::Vec3& target, double dt);
@@ -51,6 +57,7 @@ class SimulatedController final : public agent::Controller {
   double elapsed_ = 0.0;                              // seconds since the command started
   double charge_start_ = 0.0;                         // land_and_charge: charge at landing
   double charge_total_ = 0.0;                         // land_and_charge: total duration
+  bool at_station_ = false;                           // land_and_charge: on a station's pad
   model::Vec3 monitor_offset_ = model::Vec3::Zero();  // monitor: viewpoint relative to the worker
   int worker_ = -1;                                   // monitor / hand-over: worker index
   int armed_ = 0;
