@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <span>
+#include <string>
 
 #include "linecrew/check/timeline.hpp"
 
@@ -17,6 +19,16 @@ constexpr double kEps = 1e-6;
 PlanFollower::PlanFollower(FollowerConfig config, agent::Controller& controller, double speed)
     : config_(std::move(config)), controller_(&controller), speed_(speed) {
   outcomes_.reserve(4);
+  if (config_.battery && speed_ > 0.0) {
+    model::Uav uav;
+    uav.id = config_.uav;
+    uav.speed = speed_;
+    uav.battery = *config_.battery;
+    std::vector<agent::StationPlace> stations = config_.stations;
+    if (stations.empty()) stations.emplace_back(config_.home_station, config_.home);
+    margin_.emplace(std::move(uav), std::move(stations), config_.tool_handling_time,
+                    config_.battery_model);
+  }
 }
 
 bool PlanFollower::discrete(const agent::QueuedStep& q) const {
@@ -61,6 +73,9 @@ FollowerConfig follower_config(const model::Uav& uav, const model::Scenario& sce
   fc.planner_timeout = config.agent_timeout;
   fc.pause_after = config.pause_after;
   fc.tool_handling_time = scenario.tool_handling_time;
+  fc.arrival_tolerance = std::max(2.0 * config.arrival_tolerance, 1e-3);
+  fc.battery = uav.battery;
+  fc.battery_model = &config.mission.planner_options.battery_model();
   return fc;
 }
 
@@ -68,7 +83,10 @@ void PlanFollower::receive(const agent::TaskQueue& queue) {
   if (queue.uav != config_.uav) return;
   if (has_queue_ && queue.plan_version < queue_.plan_version) return;  // stale
   const bool performing = has_queue_ && index_ < queue_.steps.size() && phase_ == Phase::perform;
-  if (performing && !queue.steps.empty() && same_work(queue_.steps[index_], queue.steps.front())) {
+  // Work the new plan starts only later is not continued: until then the plan gives the UAV a
+  // hover, not work, and the energy for nothing more.
+  const bool now_in_plan = !queue.steps.empty() && queue.steps.front().step.start <= now_ + kEps;
+  if (performing && now_in_plan && same_work(queue_.steps[index_], queue.steps.front())) {
     // Work in progress continues: keep the running command, re-base the work counter.
     const auto& old_step = queue_.steps[index_].step;
     const double reached = old_step.offset + work_base_ + (now_ - perform_start_);
@@ -194,7 +212,9 @@ void PlanFollower::begin_step(double now) {
 
 void PlanFollower::start_perform(double now) {
   const agent::QueuedStep& queued = queue_.steps[index_];
-  issue(perform_command(queued));
+  const agent::Command command = perform_command(queued);
+  commanded_ = command.duration;
+  issue(command);
   perform_start_ = now;
   work_base_ = 0.0;
   phase_ = Phase::perform;
@@ -224,6 +244,11 @@ void PlanFollower::tick(double now) {
   }
   if (emergency_ || !has_queue_) return;
   const bool silent = now - last_planner_beacon_ > config_.pause_after;
+  if (margin_ && !(margin_reported_any_ && margin_reported_ == queue_.plan_version) &&
+      margin_short(now, silent)) {
+    battery_emergency(now);
+    return;
+  }
   if (silent && phase_ == Phase::perform && index_ < queue_.steps.size() &&
       discrete(queue_.steps[index_]) && controller_->poll().status == CommandStatus::running) {
     // Pause: drop the unfinished image / hand-over; it restarts when the planner is heard again.
@@ -231,6 +256,21 @@ void PlanFollower::tick(double now) {
     phase_ = Phase::pre_wait;
     holding_ = false;
   }
+  run_steps(now, silent);
+  if (index_ >= queue_.steps.size() && !holding_) {
+    // Queue done: land at the nearest station rather than hover (landed stays landed).
+    holding_ = true;
+    if (controller_->sensors().landed) {
+      agent::Command hold;
+      hold.kind = CommandKind::hold;
+      issue(hold);
+    } else {
+      go_land();
+    }
+  }
+}
+
+void PlanFollower::run_steps(double now, bool silent) {
   // A few transitions may happen in one tick (arrive, start at once); bounded to stay O(1).
   for (int guard = 0; guard < 4 && index_ < queue_.steps.size(); ++guard) {
     const agent::QueuedStep& queued = queue_.steps[index_];
@@ -269,37 +309,101 @@ void PlanFollower::tick(double now) {
         start_perform(now);
         return;  // the command runs during this step
       }
-      case Phase::perform: {
-        const model::Step& step = queued.step;
-        const auto state = controller_->poll();
-        if (state.status == CommandStatus::failed) {
-          end_step(now, agent::OutcomeKind::failure, state.failure_reason);
-          break;
-        }
-        bool done = state.status == CommandStatus::succeeded;
-        if (step.kind == StepKind::execute && issued_ == CommandKind::monitor) {
-          done = work_base_ + (now - perform_start_) >= step.length - kEps;
-        } else if (step.kind == StepKind::wait) {
-          done = now >= step.end - kEps;
-        }
-        if (!done) return;
-        if (state.status == CommandStatus::running) controller_->cancel();
-        end_step(now, agent::OutcomeKind::success, {});
+      case Phase::perform:
+        if (!perform(now)) return;
         break;
-      }
     }
   }
-  if (index_ >= queue_.steps.size() && !holding_) {
-    // Queue done: land at the nearest station rather than hover (landed stays landed).
-    holding_ = true;
-    if (controller_->sensors().landed) {
-      agent::Command hold;
-      hold.kind = CommandKind::hold;
-      issue(hold);
-    } else {
-      go_land();
+}
+
+bool PlanFollower::perform(double now) {
+  const agent::QueuedStep& queued = queue_.steps[index_];
+  const model::Step& step = queued.step;
+  if (issued_ == CommandKind::hand_over_tool) {
+    // The controller follows a worker who walks away; the plan gave neither the time nor the
+    // energy for that: bounded in distance and time.
+    const double away = model::distance(controller_->sensors().position, queued.place);
+    const double lasted = now - perform_start_;
+    if (away > config_.max_chase_distance || lasted > commanded_ + config_.max_chase_time) {
+      controller_->cancel();
+      end_step(now, agent::OutcomeKind::failure,
+               "hand-over: worker out of reach (" + std::to_string(away) +
+                   " m from the planned place after " + std::to_string(lasted) + " s)");
+      return true;
     }
   }
+  const auto state = controller_->poll();
+  if (state.status == CommandStatus::failed) {
+    end_step(now, agent::OutcomeKind::failure, state.failure_reason);
+    return true;
+  }
+  bool done = state.status == CommandStatus::succeeded;
+  if (step.kind == StepKind::execute && issued_ == CommandKind::monitor) {
+    done = work_base_ + (now - perform_start_) >= step.length - kEps;
+  } else if (step.kind == StepKind::wait) {
+    done = now >= step.end - kEps;
+  }
+  if (!done) return false;
+  if (state.status == CommandStatus::running) controller_->cancel();
+  end_step(now, agent::OutcomeKind::success, {});
+  return true;
+}
+
+double PlanFollower::queue_slack(double now) const {
+  const agent::Sensors s = controller_->sensors();
+  agent::MarginState state;
+  state.position = s.position;
+  state.charge = s.charge;
+  state.landed = s.landed;
+  state.time = now;
+  if (phase_ == Phase::perform)
+    state.work_done = std::max(0.0, work_base_ + (now - perform_start_));
+  const auto steps = std::span<const agent::QueuedStep>(queue_.steps).subspan(index_);
+  return margin_->walk(state, steps).slack;
+}
+
+bool PlanFollower::margin_short(double now, bool silent) const {
+  const agent::Sensors s = controller_->sensors();
+  if (s.landed || index_ >= queue_.steps.size()) return false;
+  const agent::QueuedStep& queued = queue_.steps[index_];
+  const double noise = config_.margin_noise * config_.battery->capacity;
+  const bool away = model::distance(s.position, queued.place) > config_.arrival_tolerance;
+  if (queued.step.kind == StepKind::recharge) {
+    // On the way to a planned recharge the UAV does the right thing, unless that station is
+    // out of reach and the nearest one is not.
+    const agent::StationPlace* nearest = margin_->nearest_station(s.position);
+    return nearest && away && margin_->out_of_reach(s.position, s.charge, queued.place) &&
+           !margin_->out_of_reach(s.position, s.charge, nearest->second);
+  }
+  // The safety net: reserve + the flight to the nearest station no longer covered.
+  if (margin_->margin(s.position, s.charge) < -noise) return true;
+  // Energy the plan did not give: a monitor past its fragment's end or following its worker, a
+  // hand-over chasing its worker, a hover while the planner is silent.
+  bool unplanned = false;
+  if (phase_ == Phase::perform && queued.step.kind == StepKind::execute) {
+    if (issued_ == CommandKind::monitor) unplanned = away || now > queued.step.end + kEps;
+    if (issued_ == CommandKind::hand_over_tool) unplanned = away;
+  } else if (phase_ == Phase::pre_wait && silent && discrete(queued)) {
+    unplanned = true;
+  }
+  return unplanned && queue_slack(now) < -noise;
+}
+
+void PlanFollower::battery_emergency(double now) {
+  margin_reported_ = queue_.plan_version;
+  margin_reported_any_ = true;
+  const bool performing = phase_ == Phase::perform;
+  halt_current(now, "battery critical");
+  // The rest of the queue's work is taken away too: the planner hears of it at once.
+  for (std::size_t k = index_ + (performing ? 1 : 0); k < queue_.steps.size(); ++k) {
+    if (queue_.steps[k].step.kind != StepKind::execute) continue;
+    outcomes_.push_back(agent::outcome_of(queue_, k, config_.uav, now, agent::OutcomeKind::halted,
+                                          0.0, "battery critical"));
+  }
+  emergency_ = true;
+  awaiting_plan_ = true;
+  has_queue_ = false;
+  go_land();
 }
 
 void PlanFollower::hold_once() {
@@ -311,7 +415,8 @@ void PlanFollower::hold_once() {
 }
 
 void PlanFollower::go_land() {
-  const model::Vec3 at = controller_->sensors().position;
+  const agent::Sensors sensors = controller_->sensors();
+  const model::Vec3 at = sensors.position;
   model::Vec3 target = config_.home;
   landing_station_ = config_.home_station;
   double best = std::numeric_limits<double>::infinity();
@@ -322,6 +427,16 @@ void PlanFollower::go_land() {
       target = position;
       landing_station_ = id;
     }
+  }
+  if (margin_ && !sensors.landed && model::distance(at, target) > config_.arrival_tolerance &&
+      margin_->out_of_reach(at, sensors.charge, target)) {
+    // It would fall out of the sky on the way: land where it is (nothing to charge from).
+    agent::Command land;
+    land.kind = CommandKind::land;
+    land.target = at;
+    issue(land);
+    landing_ = false;
+    return;
   }
   agent::Command go;
   go.kind = CommandKind::go_to;

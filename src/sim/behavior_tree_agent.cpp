@@ -49,6 +49,10 @@ agent::AgentConfig behavior_tree_agent_config(const model::Uav& uav,
     for (const auto& tool : depot.tools) c.tool_depots.emplace(tool, depot.position);
   c.tool_handling_time = scenario.tool_handling_time;
   c.late_monitor_full_length = true;  // as PlanFollower: the work decides, not the clock
+  // The battery as planned: every movement the plan did not give is checked against the
+  // landing margin (docs/agent.md "Landing margin").
+  c.battery = uav.battery;
+  c.battery_model = &config.mission.planner_options.battery_model();
   return c;
 }
 

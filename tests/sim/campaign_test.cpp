@@ -43,14 +43,20 @@ class CheckingSink final : public sim::TraceSink {
       ADD_FAILURE() << "trace line out of time order (after t=" << last_ << "): " << line;
     last_ = std::max(last_, t);
     if (line.find("\"type\":\"end\"") != std::string_view::npos) ++ends_;
+    if (line.find("\"type\":\"outcome\"") != std::string_view::npos &&
+        line.find("worker out of reach") != std::string_view::npos)
+      ++chases_given_up_;
   }
   std::uint64_t lines() const { return lines_; }
   int ends() const { return ends_; }
+  /// Hand-overs an agent gave up because their worker walked away (a failure outcome).
+  int chases_given_up() const { return chases_given_up_; }
 
  private:
   double last_ = -std::numeric_limits<double>::infinity();
   std::uint64_t lines_ = 0;
   int ends_ = 0;
+  int chases_given_up_ = 0;
 };
 
 void check_mission(std::uint64_t seed, sim::AgentKind agent) {
@@ -172,17 +178,27 @@ void check_mission(std::uint64_t seed, sim::AgentKind agent) {
   EXPECT_EQ(trigger_count(s, "new_action"), new_actions);
   EXPECT_EQ(trigger_count(s, "action_cancelled"), cancels);
   EXPECT_EQ(trigger_count(s, "action_updated"), updates);
-  EXPECT_LE(trigger_count(s, "task_failed"), task_failures);
+  // A hand-over whose worker walks away is given up by the agent (bounded chase): a failure
+  // too, and only where a worker walked.
+  int worker_moves = 0;
+  for (const auto& e : events.events)
+    if (e.time <= s.end_time && e.kind() == sim::EventKind::worker_move) ++worker_moves;
+  if (worker_moves == 0) {
+    EXPECT_EQ(trace.chases_given_up(), 0);
+  }
+  EXPECT_LE(trigger_count(s, "task_failed"), task_failures + trace.chases_given_up());
   // A drop-out can also make a plan infeasible: agents pause images while the planner is silent.
   EXPECT_LE(trigger_count(s, "battery_fault"), 2 * (battery + short_dropouts + long_dropouts));
   int depleted = 0;
   for (const auto& u : s.uavs) depleted += u.depleted ? 1 : 0;
   EXPECT_LE(trigger_count(s, "uav_lost"), long_dropouts + failures + depleted);
-  EXPECT_LE(trigger_count(s, "uav_back"), long_dropouts);
+  // A UAV also asks for a plan after its own battery emergency (landing margin crossed after a
+  // battery fault): mission control replans that as uav_back.
+  EXPECT_LE(trigger_count(s, "uav_back"), long_dropouts + battery);
   if (long_dropouts + failures + depleted == 0) {
     EXPECT_EQ(trigger_count(s, "uav_lost"), 0);
   }
-  if (long_dropouts == 0) {
+  if (long_dropouts + battery == 0) {
     EXPECT_EQ(trigger_count(s, "uav_back"), 0);
   }
   int total = 0;

@@ -1,10 +1,8 @@
-// The agent's landing margin in the simulator (reliability case uav-depleted-without-fault, in
+// The agents' landing margin in the simulator (reliability case uav-depleted-without-fault, in
 // tests/data/reliability/): no UAV runs dry without an injected battery fault, a UAV starting
 // airborne at charge 0 lands where it is instead of falling, a hand-over chasing a walking
-// worker is bounded, and fault-free missions raise no battery-fault trigger.
-//
-// The behavior-tree agent is given its battery here (AgentFactory): the simulator's own
-// behavior_tree_agent_config does not pass it yet.
+// worker is bounded, and fault-free missions raise no battery-fault trigger. Every test runs
+// with both agents (the simulator gives each its battery and battery model).
 #include <gtest/gtest.h>
 
 #include <set>
@@ -22,16 +20,14 @@ namespace {
 
 const std::string kCase = LINECREW_SOURCE_DIR "/tests/data/reliability/uav-depleted-without-fault/";
 
-/// The behavior-tree agent with the UAV's battery: every landing-margin check on.
-sim::AgentFactory agents_with_battery() {
-  return [](const model::Uav& uav, agent::Controller& controller, const model::Scenario& scenario,
-            const sim::SimConfig& config) -> std::unique_ptr<sim::AgentPort> {
-    agent::AgentConfig c = sim::behavior_tree_agent_config(uav, scenario, config);
-    c.battery = uav.battery;
-    c.battery_model = &config.planner_options.battery_model();
-    return std::make_unique<sim::BehaviorTreeAgent>(std::move(c), controller);
-  };
-}
+class SimLandingMargin : public testing::SimAgentTest {
+ protected:
+  sim::SimConfig default_config() const {
+    sim::SimConfig config;
+    config.agent = GetParam();
+    return config;
+  }
+};
 
 /// Keeps the UAV named by every battery_fault line, and the longest hand-over per UAV.
 class TriggerSink final : public sim::TraceSink {
@@ -61,18 +57,18 @@ class TriggerSink final : public sim::TraceSink {
 
 sim::Summary run(const model::Scenario& scenario, const sim::EventTimeline& events,
                  sim::SimConfig config, TriggerSink* sink = nullptr) {
-  sim::Simulator simulator(scenario, events, config, nullptr, sink, agents_with_battery());
+  sim::Simulator simulator(scenario, events, config, nullptr, sink);
   simulator.set_validate_plans(true);
   return simulator.run();
 }
 
-TEST(SimLandingMargin, ReliabilityCaseNoLongerRunsAUavDry) {
+TEST_P(SimLandingMargin, ReliabilityCaseNoLongerRunsAUavDry) {
   // U3 fails at 164.5 s; U1 (tight battery, carrying a tool, sent to recharge) used to make its
   // own drop detour, strand, be given nothing and fall 1.3 s short of a station (charge -0.039).
   const model::Scenario scenario = io::load_scenario(kCase + "scenario.json");
   const sim::EventTimeline events = sim::load_events(kCase + "events.json", scenario);
   TriggerSink sink;
-  const sim::Summary s = run(scenario, events, sim::SimConfig{}, &sink);
+  const sim::Summary s = run(scenario, events, default_config(), &sink);
   EXPECT_EQ(s.plan_violations, 0);
   EXPECT_FALSE(s.timed_out);
   for (const auto& u : s.uavs) {
@@ -83,11 +79,11 @@ TEST(SimLandingMargin, ReliabilityCaseNoLongerRunsAUavDry) {
   EXPECT_EQ(s.tasks_done + s.tasks_unassignable, static_cast<int>(s.tasks.size()));
 }
 
-TEST(SimLandingMargin, UavStartingAirborneAtChargeZeroLandsWhereItIs) {
+TEST_P(SimLandingMargin, UavStartingAirborneAtChargeZeroLandsWhereItIs) {
   // U2 starts 20 m up with an empty battery: it used to fall at once (charge -0.1). U1 starts
   // below its reserve but within reach of S1.
   const model::Scenario scenario = io::load_scenario(kCase + "start_airborne_empty.json");
-  sim::Simulator simulator(scenario, {}, sim::SimConfig{}, nullptr, nullptr, agents_with_battery());
+  sim::Simulator simulator(scenario, {}, default_config());
   const sim::Summary& s = simulator.run();
   ASSERT_EQ(s.uavs.size(), 2U);
   for (const auto& u : s.uavs) {
@@ -100,7 +96,7 @@ TEST(SimLandingMargin, UavStartingAirborneAtChargeZeroLandsWhereItIs) {
   EXPECT_EQ(s.tasks_done, 2);  // U1 does the inspection after recharging
 }
 
-TEST(SimLandingMargin, HandOverChasingAWorkerWhoWalksAwayIsBounded) {
+TEST_P(SimLandingMargin, HandOverChasingAWorkerWhoWalksAwayIsBounded) {
   // The worker walks off at 6 m/s, faster than the UAV (5 m/s), just as it arrives: the
   // controller would chase for as long as the path lasts. The agent gives up after 15 m or
   // 10 s beyond the hand-over's 5 s, the planner tries again with the worker where they are.
@@ -125,7 +121,7 @@ TEST(SimLandingMargin, HandOverChasingAWorkerWhoWalksAwayIsBounded) {
   scenario.actions.push_back(action);
   sim::EventTimeline events;
   events.events.push_back({11.5, sim::WorkerMove{"W1", {model::Vec3(60, 200, 0)}, 6.0}});
-  sim::SimConfig config = testing::fast_config();
+  sim::SimConfig config = fast_config();
   config.trace_state_period = 0.0;  // every step: the hand-over's length is measured exactly
   TriggerSink sink;
   const sim::Summary s = run(scenario, events, config, &sink);
@@ -141,7 +137,7 @@ TEST(SimLandingMargin, HandOverChasingAWorkerWhoWalksAwayIsBounded) {
 
 /// Fault-free missions of the campaign's shape (3-6 UAVs, 4-12 tasks) and of the shape the
 /// reliability campaign found the failures in (8 UAVs, 24 tasks).
-TEST(SimLandingMargin, FaultFreeMissionsRaiseNoBatteryFaultAndNeverRunDry) {
+TEST_P(SimLandingMargin, FaultFreeMissionsRaiseNoBatteryFaultAndNeverRunDry) {
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
     util::Rng rng(seed);
     const bool big = seed > 30;
@@ -150,7 +146,7 @@ TEST(SimLandingMargin, FaultFreeMissionsRaiseNoBatteryFaultAndNeverRunDry) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     const model::Scenario scenario = testing::sim_scenario(seed, uavs, tasks);
     TriggerSink sink;
-    const sim::Summary s = run(scenario, {}, testing::fast_config(), &sink);
+    const sim::Summary s = run(scenario, {}, fast_config(), &sink);
     EXPECT_EQ(s.plan_violations, 0);
     EXPECT_TRUE(sink.battery_faults.empty());
     EXPECT_EQ(s.triggers.count("battery_fault"), 0U);
@@ -168,8 +164,10 @@ TEST(SimLandingMargin, FaultFreeMissionsRaiseNoBatteryFaultAndNeverRunDry) {
 }
 
 /// With faults (drop-outs, failures, controller failures, new and cancelled actions, battery
-/// faults), a battery-fault trigger only ever names a UAV that got an injected battery fault.
-TEST(SimLandingMargin, BatteryFaultTriggersNameOnlyUavsWithAnInjectedBatteryFault) {
+/// faults), a battery-fault trigger only ever names a UAV that got an injected battery fault or
+/// a drop-out: in a drop-out the agent pauses its image (the planner could not hear of it) and
+/// takes it again once heard, energy the plan did not give, which the trigger rightly sees.
+TEST_P(SimLandingMargin, BatteryFaultTriggersNameOnlyUavsWithAnInjectedBatteryFault) {
   for (std::uint64_t seed = 1; seed <= 60; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     util::Rng rng(seed);
@@ -187,15 +185,18 @@ TEST(SimLandingMargin, BatteryFaultTriggersNameOnlyUavsWithAnInjectedBatteryFaul
     faults.new_actions = static_cast<int>(rng.integer(0, 2));
     faults.cancellations = static_cast<int>(rng.integer(0, 1));
     const sim::EventTimeline events = sim::generate_faults(scenario, faults);
-    std::set<std::string> faulted;
+    std::set<std::string> faulted, dropped;
     for (const auto& e : events.events) {
       if (const auto* drop = std::get_if<sim::BatteryDrop>(&e.body)) faulted.insert(drop->uav);
       if (const auto* drain = std::get_if<sim::DrainFactor>(&e.body)) faulted.insert(drain->uav);
+      if (const auto* dropout = std::get_if<sim::CommDropout>(&e.body))
+        dropped.insert(dropout->uav);
     }
     TriggerSink sink;
-    const sim::Summary s = run(scenario, events, testing::fast_config(), &sink);
+    const sim::Summary s = run(scenario, events, fast_config(), &sink);
     EXPECT_EQ(s.plan_violations, 0);
-    for (const auto& uav : sink.battery_faults) EXPECT_TRUE(faulted.count(uav)) << uav;
+    for (const auto& uav : sink.battery_faults)
+      EXPECT_TRUE(faulted.count(uav) || dropped.count(uav)) << uav;
     for (const auto& u : s.uavs) {
       if (!faulted.count(u.uav)) {
         EXPECT_GE(u.min_charge, 0.0) << u.uav;
@@ -204,6 +205,8 @@ TEST(SimLandingMargin, BatteryFaultTriggersNameOnlyUavsWithAnInjectedBatteryFaul
     if (::testing::Test::HasFailure()) break;
   }
 }
+
+LINECREW_SIM_BOTH_AGENTS(SimLandingMargin);
 
 }  // namespace
 }  // namespace linecrew

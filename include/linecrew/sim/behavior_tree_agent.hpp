@@ -14,7 +14,9 @@ namespace linecrew::sim {
 
 /// The agent settings the simulator uses for `uav` of `scenario`: capacity, thresholds,
 /// watchdog (SimConfig::agent_timeout), pause_after, beacon period, home station, every station
-/// (the agent lands at the nearest one on its own), tool depots, tool handling time, speed.
+/// (the agent lands at the nearest one on its own), tool depots, tool handling time, speed, and
+/// the battery with the planner's battery model (the landing-margin checks; the model pointer
+/// is the one of `config.mission.planner_options`, user-owned or the static default).
 agent::AgentConfig behavior_tree_agent_config(const model::Uav& uav,
                                               const model::Scenario& scenario,
                                               const SimConfig& config);
