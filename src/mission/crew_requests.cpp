@@ -26,6 +26,7 @@ model::World MissionControl::Impl::current_world() const {
 void MissionControl::Impl::add_task(model::Task task) {
   TaskStatus status;
   status.slot_done.assign(static_cast<std::size_t>(std::max(1, task.crew_size)), 0.0);
+  status.slot_work.assign(status.slot_done.size(), WorkIntervals{});
   TaskExtra x;
   if (!task.worker.empty())
     for (const auto& [id, position] : workers)
@@ -94,8 +95,12 @@ void MissionControl::Impl::apply_action(model::Action action, bool update, doubl
     kept[static_cast<std::size_t>(it - lowered.begin())] = true;
     // The updated definition replaces the open task; finished work is kept (clipped).
     t.task = *it;
-    t.slot_done.resize(static_cast<std::size_t>(std::max(1, it->crew_size)), 0.0);
-    for (double& d : t.slot_done) d = std::min(d, it->duration);
+    t.slot_work.resize(static_cast<std::size_t>(std::max(1, it->crew_size)));
+    t.slot_done.resize(t.slot_work.size(), 0.0);
+    for (std::size_t slot = 0; slot < t.slot_work.size(); ++slot) {
+      t.slot_work[slot].clip(it->duration);
+      t.slot_done[slot] = t.slot_work[slot].covered_prefix();
+    }
   }
   for (std::size_t k = 0; k < lowered.size(); ++k) {
     if (kept[k] || find(lowered[k].id)) continue;  // finished under the same id: stays finished

@@ -53,6 +53,27 @@ bool MissionControl::Impl::counts(std::size_t task, std::size_t slot) const {
   return t.slot_done[slot] > kTol || (slot < planned.size() && planned[slot]);
 }
 
+void MissionControl::Impl::credit_work(std::size_t task, std::size_t slot, double from, double to) {
+  TaskStatus& t = tasks[task];
+  t.slot_work[slot].add(from, to);
+  t.slot_done[slot] = t.slot_work[slot].covered_prefix();
+}
+
+std::optional<UavTrack::Continuation> MissionControl::Impl::live_work(std::size_t uav) const {
+  const UavTrack& track = uavs[uav];
+  const agent::Beacon& b = track.last;
+  if (b.current_kind != "execute" || b.progress <= 0.0 || b.current_step < 0) return std::nullopt;
+  const agent::TaskQueue* q = queue_of_report(uav);
+  if (!q || static_cast<std::size_t>(b.current_step) >= q->steps.size()) return std::nullopt;
+  const model::Step& step = q->steps[static_cast<std::size_t>(b.current_step)].step;
+  UavTrack::Continuation live{b.current_task, step.slot, step.offset, step.offset + b.progress};
+  const auto& before = track.continuing;
+  if (before && before->task == live.task && before->slot == live.slot &&
+      live.from >= before->from - kTol && live.from <= before->to + kTol)
+    live.from = before->from;
+  return live;
+}
+
 double MissionControl::Impl::task_done(std::size_t task) const {
   const TaskStatus& t = tasks[task];
   double done = std::numeric_limits<double>::infinity();
@@ -166,7 +187,18 @@ OutcomeUse MissionControl::Impl::credit(const agent::TaskOutcome& outcome, doubl
     trigger(Trigger::task_failed);
     return OutcomeUse::counted;
   }
-  t.slot_done[slot] = std::max(t.slot_done[slot], outcome.offset + outcome.work_done);
+  // The interval this outcome completed; a step the plans re-based (work continued across
+  // queues) began where this UAV's continuous run began.
+  double from = outcome.offset;
+  if (const auto u = uav_ids.find(outcome.uav); u != uav_ids.end()) {
+    auto& continuing = uavs[u->second].continuing;
+    if (continuing && continuing->task == outcome.task && continuing->slot == outcome.slot &&
+        outcome.offset >= continuing->from - kTol && outcome.offset <= continuing->to + kTol) {
+      from = continuing->from;
+      continuing.reset();
+    }
+  }
+  credit_work(*index, slot, from, outcome.offset + outcome.work_done);
   if (outcome.outcome == agent::OutcomeKind::success &&
       task_done(*index) >= t.task.duration - 1e-6) {
     close_task(*index, TaskState::done, {}, now, outcome.time);

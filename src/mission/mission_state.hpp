@@ -48,6 +48,14 @@ struct UavTrack {
     double departure = 0.0, arrival = 0.0, start = 0.0, end = 0.0;
   };
   std::vector<Leg> legs;
+  /// Work in progress a plan re-based: the step it continues starts at the offset the beacon
+  /// reported, so the outcome covers only the rest; [from, to] is what this UAV did before.
+  struct Continuation {
+    std::string task;
+    int slot = 0;
+    double from = 0.0, to = 0.0;
+  };
+  std::optional<Continuation> continuing;
   std::uint64_t counted_version = 0;  // newest plan version of a counted outcome
   std::set<std::tuple<std::uint64_t, int, int, double>> seen;  // outcomes received (dedup)
 };
@@ -67,6 +75,11 @@ struct MissionControl::Impl {
   void release_held(int uav);
   void heard_back(std::size_t uav, double now);
   const agent::TaskQueue* queue_of_report(std::size_t uav) const;
+  /// The work in progress the UAV's latest beacon reports, as one interval from where its
+  /// continuous run began (across re-based steps); nullopt when it reports none.
+  std::optional<UavTrack::Continuation> live_work(std::size_t uav) const;
+  /// Credits [from, to] of `slot` of a task; the slot's progress is its covered prefix.
+  void credit_work(std::size_t task, std::size_t slot, double from, double to);
   // --- crew requests (crew_requests.cpp) ---
   void apply_action(model::Action action, bool update, double now);
   void cancel_action(const std::string& action, double now);

@@ -45,7 +45,7 @@ model::Problem MissionControl::Impl::build_problem(double now) const {
       problem.scenario.uavs[i] = scaled(scenario.uavs[i], uavs[i].known_factor);
   problem.state.time = now;
   // Work in progress reported by beacons counts as done work.
-  std::unordered_map<std::string, std::vector<double>> live;
+  std::unordered_map<std::string, std::vector<WorkIntervals>> live;
   for (std::size_t i = 0; i < uavs.size(); ++i) {
     const agent::Beacon& b = uavs[i].last;
     model::UavState s;
@@ -57,16 +57,17 @@ model::Problem MissionControl::Impl::build_problem(double now) const {
     s.available = !(watchdog && watchdog->lost(i));
     s.ready_time = now;
     const agent::TaskQueue* q = queue_of_report(i);
-    if (s.available && q && b.current_kind == "execute" && b.progress > 0.0 &&
-        b.current_step >= 0 && static_cast<std::size_t>(b.current_step) < q->steps.size()) {
-      const auto task = find(b.current_task);
+    const auto work = s.available && q ? live_work(i) : std::nullopt;
+    if (work) {
+      const auto task = find(work->task);
       if (task && tasks[*task].state == TaskState::open) {
-        const model::Step& step = q->steps[static_cast<std::size_t>(b.current_step)].step;
-        s.current_task = b.current_task;
-        s.current_slot = step.slot;
-        auto& slots = live.try_emplace(b.current_task, tasks[*task].slot_done).first->second;
-        const auto slot = static_cast<std::size_t>(step.slot);
-        if (slot < slots.size()) slots[slot] = std::max(slots[slot], step.offset + b.progress);
+        s.current_task = work->task;
+        s.current_slot = work->slot;
+        // Counted only where it joins the covered prefix: a piece at a later offset cannot be
+        // expressed as progress (the planner plans it again from the prefix).
+        auto& slots = live.try_emplace(work->task, tasks[*task].slot_work).first->second;
+        const auto slot = static_cast<std::size_t>(work->slot);
+        if (slot < slots.size()) slots[slot].add(work->from, work->to);
       }
     }
     problem.state.uavs.push_back(std::move(s));
@@ -88,8 +89,10 @@ model::Problem MissionControl::Impl::build_problem(double now) const {
     double done = task_done(k);
     if (auto it = live.find(t.task.id); it != live.end()) {
       done = std::numeric_limits<double>::infinity();
-      for (std::size_t slot = 0; slot < it->second.size(); ++slot)
-        if (counts(k, slot) || it->second[slot] > kTol) done = std::min(done, it->second[slot]);
+      for (std::size_t slot = 0; slot < it->second.size(); ++slot) {
+        const double prefix = it->second[slot].covered_prefix();
+        if (counts(k, slot) || prefix > kTol) done = std::min(done, prefix);
+      }
       done = std::isfinite(done) ? std::min(done, t.task.duration) : 0.0;
     }
     if (done > kTol)
@@ -113,6 +116,9 @@ void MissionControl::Impl::replan(double now) {
   for (const auto& u : uavs) version = std::max(version, u.last.plan_version);
   for (const auto& u : uavs) version = std::max(version, u.counted_version);
   const model::Problem problem = build_problem(now);
+  // Work in progress the plan counts as done is re-based by it: remember where each run began.
+  for (std::size_t i = 0; i < uavs.size(); ++i)
+    if (auto work = live_work(i)) uavs[i].continuing = std::move(work);
   planner::PlannerOptions options = config.planner_options;
   options.clock = {};  // no wall clock inside mission control
   options.plan_version = ++version;

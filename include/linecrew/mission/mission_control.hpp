@@ -18,6 +18,7 @@
 #include "linecrew/mission/mission_config.hpp"
 #include "linecrew/mission/records.hpp"
 #include "linecrew/mission/summary.hpp"
+#include "linecrew/mission/work_intervals.hpp"
 #include "linecrew/model/plan.hpp"
 #include "linecrew/model/problem.hpp"
 #include "linecrew/model/scenario.hpp"
@@ -35,10 +36,15 @@ struct TaskStatus {
   std::string reason;         ///< failed / cancelled: why
   bool unassignable = false;  ///< the plan in force could not place it
   std::string unassignable_reason;
-  double finished_at = 0.0;       ///< done: when the work ended
-  int failures = 0;               ///< controller failures counted
-  std::vector<double> slot_done;  ///< work offset reached per crew slot (outcomes only)
-  bool held = false;              ///< unconfirmed work of a lost UAV, not planned for now
+  double finished_at = 0.0;  ///< done: when the work ended
+  int failures = 0;          ///< controller failures counted
+  /// Progress per crew slot: the offset up to which its work is covered from 0 (outcomes only;
+  /// `slot_work[slot].covered_prefix()`).
+  std::vector<double> slot_done;
+  /// Completed work per crew slot as intervals of offsets: pieces of one slot worked at once by
+  /// several UAVs at different offsets count only once the gap before them is filled.
+  std::vector<WorkIntervals> slot_work;
+  bool held = false;  ///< unconfirmed work of a lost UAV, not planned for now
 };
 
 /// Answers "what is UAV `uav` (index in the scenario) doing right now?" right before a plan is
