@@ -2,6 +2,9 @@
 #include "linecrew/sim/simulated_controller.hpp"
 
 #include <algorithm>
+#include <utility>
+
+#include "linecrew/check/timeline.hpp"
 
 namespace linecrew::sim {
 namespace {
@@ -85,6 +88,11 @@ bool SimulatedController::at_station(const model::Vec3& at) const {
   return false;
 }
 
+void SimulatedController::carry(double rest) {
+  // At most one step: a command that ends at once (already there) does not pile steps up.
+  carry_ = std::clamp(rest, 0.0, step_);
+}
+
 void SimulatedController::finish(bool ok, std::string reason) {
   status_ = ok ? CommandStatus::succeeded : CommandStatus::failed;
   failure_reason_ = std::move(reason);
@@ -95,8 +103,10 @@ void SimulatedController::drain(double energy) {
   energy *= body.drain_factor;
   body.charge -= energy;
   body.energy_used += energy;
+  // Rounding of a flight planned to exactly 0 is not a fall (one tolerance: check::kTolerance).
+  if (body.charge < 0.0 && body.charge >= -check::kTolerance) body.charge = 0.0;
   if (body.charge < body.min_charge) body.min_charge = body.charge;
-  if (body.charge <= 0.0 && !body.landed && body.alive) {
+  if (body.charge < -check::kTolerance && !body.landed && body.alive) {
     // Out of energy in the air: the UAV goes down and is gone for the mission.
     body.depleted = true;
     fail_permanently();
@@ -122,10 +132,13 @@ double SimulatedController::move_toward(const model::Vec3& target, double dt) {
 void SimulatedController::advance(double dt) {
   UavBody& body = world_->uavs[index_];
   if (!body.alive) return;
+  step_ = dt;
   const model::Uav& spec = *body.spec;
   const battery::BatteryModel& battery = *world_->battery;
   if (status_ != CommandStatus::running) {
-    // No command: hover where it is (or stay landed), which is what a real autopilot does.
+    // No command: hover where it is (or stay landed), which is what a real autopilot does; the
+    // rest of the step in which the last command ended too.
+    dt += std::exchange(carry_, 0.0);
     if (!body.landed) {
       body.hover_wait += dt;
       drain(battery.hover_energy(spec, dt));
@@ -134,24 +147,31 @@ void SimulatedController::advance(double dt) {
     }
     return;
   }
+  // The next command started right away: it runs from where the last one ended within its
+  // step, so the plan's timeline does not slip by a step at every command.
+  dt += std::exchange(carry_, 0.0);
   elapsed_ += dt;
   switch (command_.kind) {
     case CommandKind::go_to: {
       if (body.landed) body.landed = false;  // take off
       const double moving = move_toward(command_.target, dt);
-      drain(battery.travel_energy(spec, moving) + battery.hover_energy(spec, dt - moving));
-      if ((command_.target - body.position).norm() <= tolerance_ &&
-          status_ == CommandStatus::running)
+      if ((command_.target - body.position).norm() <= tolerance_) {
+        drain(battery.travel_energy(spec, moving));
         finish(true);
+        carry(dt - moving);
+      } else {
+        drain(battery.travel_energy(spec, moving) + battery.hover_energy(spec, dt - moving));
+      }
       break;
     }
     case CommandKind::take_image: {
-      // The duration is the step's work; the last partial step is charged only for its share.
+      // The duration is the step's work: it ends at its exact time within the step.
       const double used = std::min(dt, std::max(0.0, command_.duration - (elapsed_ - dt)));
-      drain(battery.work_energy(spec, used) + battery.hover_energy(spec, dt - used));
-      if (elapsed_ >= command_.duration - 1e-9 && status_ == CommandStatus::running) {
+      drain(battery.work_energy(spec, used));
+      if (elapsed_ >= command_.duration - 1e-9) {
         world_->images.push_back({index_, command_.target});
         finish(true);
+        carry(dt - used);
       }
       break;
     }
@@ -178,9 +198,9 @@ void SimulatedController::advance(double dt) {
       }
       const double work = dt - moving;
       const double used = std::min(work, std::max(0.0, command_.duration - (elapsed_ - work)));
-      drain(battery.travel_energy(spec, moving) + battery.work_energy(spec, used) +
-            battery.hover_energy(spec, work - used));
-      if (elapsed_ >= command_.duration - 1e-9 && status_ == CommandStatus::running) {
+      drain(battery.travel_energy(spec, moving) + battery.work_energy(spec, used));
+      if (elapsed_ >= command_.duration - 1e-9) {
+        carry(work - used);
         if (!body.has_tool || body.tool != command_.tool) {
           finish(false, "tool not carried");
         } else {
@@ -193,8 +213,11 @@ void SimulatedController::advance(double dt) {
     }
     case CommandKind::pick_tool:
     case CommandKind::drop_tool: {
-      drain(battery.hover_energy(spec, dt));  // tool handling hovers at the depot
-      if (elapsed_ >= command_.duration - 1e-9 && status_ == CommandStatus::running) {
+      // Tool handling hovers at the depot, and ends at its exact time within the step.
+      const double used = std::min(dt, std::max(0.0, command_.duration - (elapsed_ - dt)));
+      drain(battery.hover_energy(spec, used));
+      if (elapsed_ >= command_.duration - 1e-9) {
+        carry(dt - used);
         if (command_.kind == CommandKind::pick_tool) {
           body.has_tool = true;
           body.tool = command_.tool;

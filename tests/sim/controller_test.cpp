@@ -1,4 +1,5 @@
-// The simulated controller alone: landing with and without a station under the UAV.
+// The simulated controller alone: landing with and without a station under the UAV, work that
+// ends at its exact time within a world step, the depletion tolerance.
 #include <gtest/gtest.h>
 
 #include "linecrew/battery/battery_model.hpp"
@@ -25,6 +26,9 @@ model::Scenario one_uav(double charge) {
   uav.battery.capacity = 600.0;
   uav.initial_charge = charge;
   uav.battery.reserve = 60.0;
+  uav.battery.travel_rate = 1.0;
+  uav.battery.hover_rate = 0.5;
+  uav.battery.work_rate = 2.0;
   scenario.uavs.push_back(uav);
   return scenario;
 }
@@ -81,6 +85,89 @@ TEST_F(SimController, LandLandsWhereItIsAndSucceedsWithoutCharging) {
   EXPECT_DOUBLE_EQ(world.uavs[0].charge, before);
   run(controller, 100);  // landed, with no command: nothing drains
   EXPECT_DOUBLE_EQ(world.uavs[0].charge, before);
+}
+
+TEST_F(SimController, AnImageEndsAtItsExactTimeAndTheRestOfTheStepGoesToTheNextCommand) {
+  sim::SimulatedController controller(world, 0);
+  agent::Command image;
+  image.kind = CommandKind::take_image;
+  image.target = world.uavs[0].position;
+  image.duration = 0.25;
+  controller.start(image);
+  run(controller, 3);  // 0.3 s: the image ends 0.05 s before the third step's end
+  ASSERT_EQ(controller.poll().status, CommandStatus::succeeded);
+  EXPECT_NEAR(world.uavs[0].charge, 300.0 - 2.0 * 0.25, 1e-12);  // work only, no hover yet
+  // The next command, started at the next tick, runs those 0.05 s too: 0.15 s of travel.
+  agent::Command go;
+  go.kind = CommandKind::go_to;
+  go.target = model::Vec3(0, 0, 20);
+  controller.start(go);
+  run(controller, 1);
+  EXPECT_NEAR(world.uavs[0].position.x(), 50.0 - 5.0 * 0.15, 1e-9);
+  EXPECT_NEAR(world.uavs[0].charge, 300.0 - 0.5 - 1.0 * 0.15, 1e-12);
+}
+
+TEST_F(SimController, WithoutANextCommandTheRestOfTheStepIsAHover) {
+  sim::SimulatedController controller(world, 0);
+  agent::Command image;
+  image.kind = CommandKind::take_image;
+  image.target = world.uavs[0].position;
+  image.duration = 0.25;
+  controller.start(image);
+  run(controller, 4);  // the fourth step idles: its 0.1 s and the third's last 0.05 s hover
+  EXPECT_NEAR(world.uavs[0].charge, 300.0 - 2.0 * 0.25 - 0.5 * 0.15, 1e-12);
+  EXPECT_NEAR(world.uavs[0].hover_wait, 0.15, 1e-12);
+}
+
+TEST_F(SimController, AFlightEndsAtItsArrivalAndTheNextCommandGetsTheRest) {
+  sim::SimulatedController controller(world, 0);
+  agent::Command go;
+  go.kind = CommandKind::go_to;
+  go.target = model::Vec3(48.7, 0, 20);  // 1.3 m: 0.26 s at 5 m/s
+  controller.start(go);
+  run(controller, 3);
+  ASSERT_EQ(controller.poll().status, CommandStatus::succeeded);
+  EXPECT_NEAR(world.uavs[0].charge, 300.0 - 0.26, 1e-12);
+  agent::Command image;
+  image.kind = CommandKind::take_image;
+  image.target = world.uavs[0].position;
+  image.duration = 0.14;  // 0.04 s carried + 0.1 s: done in one step
+  controller.start(image);
+  run(controller, 1);
+  EXPECT_EQ(controller.poll().status, CommandStatus::succeeded);
+}
+
+TEST_F(SimController, ACommandEndingAtOnceCarriesAtMostOneStep) {
+  sim::SimulatedController controller(world, 0);
+  agent::Command stay;
+  stay.kind = CommandKind::go_to;
+  stay.target = world.uavs[0].position;  // already there
+  for (int k = 0; k < 5; ++k) {
+    controller.start(stay);
+    run(controller, 1);
+  }
+  agent::Command go;
+  go.kind = CommandKind::go_to;
+  go.target = model::Vec3(0, 0, 20);
+  controller.start(go);
+  run(controller, 1);
+  EXPECT_NEAR(world.uavs[0].position.x(), 50.0 - 5.0 * 0.2, 1e-9);  // its step + one carried
+}
+
+TEST_F(SimController, RoundingBelowZeroIsNoFallButAnyRealShortfallIs) {
+  sim::SimulatedController controller(world, 0);
+  world.uavs[0].charge = 0.05 + 1e-9;  // a hover of 0.1 s costs 0.05
+  run(controller, 1);
+  EXPECT_TRUE(world.uavs[0].alive);
+  EXPECT_FALSE(world.uavs[0].depleted);
+  world.uavs[0].charge = 0.05 - 1e-9;  // 1e-9 short: rounding, within check::kTolerance
+  run(controller, 1);
+  EXPECT_TRUE(world.uavs[0].alive);
+  EXPECT_DOUBLE_EQ(world.uavs[0].charge, 0.0);
+  EXPECT_GE(world.uavs[0].min_charge, 0.0);
+  run(controller, 1);  // 0.05 short: it falls
+  EXPECT_TRUE(world.uavs[0].depleted);
+  EXPECT_FALSE(world.uavs[0].alive);
 }
 
 }  // namespace

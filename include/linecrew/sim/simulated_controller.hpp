@@ -17,6 +17,10 @@ namespace linecrew::sim {
 /// charging and never succeeds; `land` lands where the UAV is and succeeds.
 /// Energy: travel rate while moving, work rate during take_image / monitor / hand-over, hover
 /// rate while holding airborne or handling a tool; nothing while landed; all × drain factor.
+/// A flight, image, hand-over or tool handling ends at its exact time within a world step; the
+/// rest of that step goes to the next command started at the next control tick (or to a hover
+/// when none is), so the plan's timeline does not slip by a step per command. A charge within
+/// check::kTolerance below 0 is rounding (set to 0); below that, airborne, the UAV falls.
 class SimulatedController final : public agent::Controller {
  public:
   /// A UAV within this distance (m) of a station's position is on its pad and can charge.
@@ -43,6 +47,9 @@ class SimulatedController final : public agent::Controller {
 
  private:
   void finish(bool ok, std::string reason = {});
+  /// The command ended `rest` seconds before the end of its step: the next command (or the
+  /// hover with none) gets that time in its first step.
+  void carry(double rest);
   bool at_station(const model::Vec3& at) const;
   void drain(double energy);
   /// Move toward `target` for at most `dt`; returns seconds spent moving.
@@ -54,10 +61,12 @@ class SimulatedController final : public agent::Controller {
   agent::Command command_;
   agent::CommandStatus status_ = agent::CommandStatus::idle;
   std::string failure_reason_;
-  double elapsed_ = 0.0;                              // seconds since the command started
-  double charge_start_ = 0.0;                         // land_and_charge: charge at landing
-  double charge_total_ = 0.0;                         // land_and_charge: total duration
-  bool at_station_ = false;                           // land_and_charge: on a station's pad
+  double elapsed_ = 0.0;       // seconds since the command started
+  double charge_start_ = 0.0;  // land_and_charge: charge at landing
+  double charge_total_ = 0.0;  // land_and_charge: total duration
+  double carry_ = 0.0;         // seconds left of the step in which the last command ended
+  double step_ = 0.0;          // the world step being advanced
+  bool at_station_ = false;    // land_and_charge: on a station's pad
   model::Vec3 monitor_offset_ = model::Vec3::Zero();  // monitor: viewpoint relative to the worker
   int worker_ = -1;                                   // monitor / hand-over: worker index
   int armed_ = 0;
