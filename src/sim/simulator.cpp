@@ -12,6 +12,7 @@
 #include "linecrew/sim/behavior_tree_agent.hpp"
 #include "linecrew/sim/events_json.hpp"
 #include "linecrew/sim/trace_records.hpp"
+#include "linecrew/sim/world_event.hpp"
 #include "sim_metrics.hpp"
 
 namespace linecrew::sim {
@@ -238,13 +239,7 @@ void Simulator::Impl::apply_event(const Event& event, double t) {
           control_.receive(mission::CrewRequest(body), t);
           drain();
         } else if constexpr (std::is_same_v<T, WorkerMove>) {
-          const int wi = world_.worker_index(body.worker);
-          if (wi >= 0) {
-            WorkerBody& w = world_.workers[static_cast<std::size_t>(wi)];
-            w.path = body.path;
-            w.next = 0;
-            w.speed = body.speed;
-          }
+          apply_world_event(world_, nullptr, event);
         } else {
           const int ui = world_.uav_index(body.uav);
           if (ui >= 0) apply_fault(static_cast<std::size_t>(ui), event);
@@ -254,36 +249,18 @@ void Simulator::Impl::apply_event(const Event& event, double t) {
 }
 
 void Simulator::Impl::apply_fault(std::size_t u, const Event& event) {
-  UavBody& b = world_.uavs[u];
   UavLink& link = links_[u];
-  std::visit(
-      [&](const auto& body) {
-        using T = std::decay_t<decltype(body)>;
-        if constexpr (std::is_same_v<T, BatteryDrop>) {
-          b.charge -= body.amount;
-          b.fault_energy += body.amount;
-          b.min_charge = std::min(b.min_charge, b.charge);
-          link.faulted = true;
-          if (b.charge <= 0.0 && !b.landed && b.alive) {
-            b.depleted = true;
-            link.controller->fail_permanently();
-            fail_link(link);
-          }
-        } else if constexpr (std::is_same_v<T, DrainFactor>) {
-          b.drain_factor *= body.factor;
-          link.faulted = true;
-        } else if constexpr (std::is_same_v<T, CommDropout>) {
-          link.down_until = std::max(link.down_until, body.until);
-        } else if constexpr (std::is_same_v<T, UavFailure>) {
-          link.controller->fail_permanently();
-          fail_link(link);
-        } else if constexpr (std::is_same_v<T, TaskFailure>) {
-          link.controller->arm_failure(
-              body.task.empty() ? std::vector<model::Vec3>{} : task_places(control_, body.task),
-              body.reason);
-        }
-      },
-      event.body);
+  if (const auto* dropout = std::get_if<CommDropout>(&event.body)) {
+    link.down_until = std::max(link.down_until, dropout->until);  // the link's, not the world's
+    return;
+  }
+  const auto* failure = std::get_if<TaskFailure>(&event.body);
+  const std::vector<model::Vec3> places = failure && !failure->task.empty()
+                                              ? task_places(control_, failure->task)
+                                              : std::vector<model::Vec3>{};
+  const WorldEventEffect effect = apply_world_event(world_, link.controller.get(), event, places);
+  if (effect.battery_fault) link.faulted = true;
+  if (effect.uav_down) fail_link(link);
 }
 
 bool Simulator::Impl::step() {
