@@ -175,13 +175,16 @@ class Simulator::Impl {
   void hear_beacons(double t);
   void advance_world();
   void trace_states(double t);
+  /// A `worker` line per walking worker (and one when they stop), every state period.
+  void trace_workers(double t);
   bool state_due(std::size_t i, double t, const std::string& bt, const std::string& kind,
-                 const std::string& task);
+                 const std::string& task, std::uint64_t version);
   /// What a compact trace compares to decide that a UAV's state changed.
   struct StateKey {
     std::string bt, kind, task, tool;
     agent::CommandKind command = agent::CommandKind::hold;
     bool landed = false, alive = true;
+    std::uint64_t version = 0;  // plan version of the queue it holds
     bool operator==(const StateKey&) const = default;
   };
   struct LastState {
@@ -203,6 +206,7 @@ class Simulator::Impl {
   WorldState world_;
   std::vector<UavLink> links_;
   std::vector<model::Vec3> worker_reported_;
+  std::vector<bool> worker_traced_walking_;  // walking at the last worker line
   MissionMetrics metrics_;
   std::size_t next_event_ = 0;
   std::uint64_t step_ = 0;
@@ -287,7 +291,10 @@ bool Simulator::Impl::step() {
   if (beacon_tick) hear_beacons(t);
   control_.tick(t);  // watchdog, held work, replans
   drain();
-  if (tracing() && step_ % state_every_ == 0) trace_states(t);
+  if (tracing() && step_ % state_every_ == 0) {
+    trace_states(t);
+    trace_workers(t);
+  }
   advance_world();
   ++step_;
   if (over(now())) finish(now());
@@ -376,10 +383,12 @@ void Simulator::Impl::advance_world() {
 
 /// Compact traces write a UAV's state when its discrete state changed, or after a gap.
 bool Simulator::Impl::state_due(std::size_t i, double t, const std::string& bt,
-                                const std::string& kind, const std::string& task) {
+                                const std::string& kind, const std::string& task,
+                                std::uint64_t version) {
   if (config_.trace_level == TraceLevel::full) return true;
   const UavBody& b = world_.uavs[i];
-  StateKey key{bt, kind, task, b.tool, links_[i].controller->command().kind, b.landed, b.alive};
+  StateKey key{bt,       kind,    task,   b.tool, links_[i].controller->command().kind,
+               b.landed, b.alive, version};
   LastState& last = last_state_[i];
   if (last.written && key == last.key && t - last.time < config_.compact_state_period - kTol)
     return false;
@@ -393,7 +402,7 @@ void Simulator::Impl::trace_states(double t) {
     agent::Beacon beacon;
     if (b.alive) beacon = links_[i].agent->beacon(t);
     if (!state_due(i, t, b.alive ? beacon.bt_status : "failed", beacon.current_kind,
-                   beacon.current_task))
+                   beacon.current_task, beacon.plan_version))
       continue;
     TraceLine line(t, "state");
     line.field("uav", scenario_.uavs[i].id);
@@ -407,6 +416,22 @@ void Simulator::Impl::trace_states(double t) {
       if (!beacon.current_task.empty()) line.field("task", beacon.current_task);
     }
     line.field("command", agent::to_string(links_[i].controller->command().kind));
+    if (b.alive) line.field("version", beacon.plan_version);  // the queue it holds
+    write(std::move(line).finish());
+  }
+}
+
+void Simulator::Impl::trace_workers(double t) {
+  worker_traced_walking_.resize(world_.workers.size(), false);
+  for (std::size_t w = 0; w < world_.workers.size(); ++w) {
+    const WorkerBody& worker = world_.workers[w];
+    const bool walking = worker.next < worker.path.size();
+    if (!walking && !worker_traced_walking_[w]) continue;
+    worker_traced_walking_[w] = walking;
+    TraceLine line(t, "worker");
+    line.field("worker", worker.id);
+    line.vec3("pos", round3(worker.position.x()), round3(worker.position.y()),
+              round3(worker.position.z()));
     write(std::move(line).finish());
   }
 }
