@@ -47,6 +47,8 @@ else()
 endif()
 configure_file(cmake/mission_tree.cpp.in ${LINECREW_GENERATED_DIR}/mission_tree.cpp @ONLY)
 list(APPEND LINECREW_SOURCES ${LINECREW_GENERATED_DIR}/mission_tree.cpp)
+# The replay page's script, styles and template (src/viz/viewer/), compiled in likewise.
+include(cmake/LinecrewViewerAssets.cmake)
 
 add_library(linecrew ${LINECREW_SOURCES})
 add_library(linecrew::linecrew ALIAS linecrew)

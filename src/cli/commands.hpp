@@ -27,5 +27,7 @@ void add_plan_command(CLI::App& app, int& exit_code);
 void add_generate_command(CLI::App& app, int& exit_code);
 /// `linecrew simulate SCENARIO [--events EVENTS] [--seed N] [--dt S] [-o TRACE] [--summary]`
 void add_simulate_command(CLI::App& app, int& exit_code);
+/// `linecrew view SCENARIO TRACE|PLAN [-o mission.html]`: the replay page (src/cli/view.cpp).
+void add_view_command(CLI::App& app, int& exit_code);
 
 }  // namespace linecrew::cli

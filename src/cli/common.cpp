@@ -67,6 +67,15 @@ model::Problem load_problem(const std::filesystem::path& scenario_path,
   return problem;
 }
 
+bool looks_like_trace(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string first;
+  while (std::getline(in, first) && first.find_first_not_of(" \t\r") == std::string::npos) {
+  }
+  const auto json = nlohmann::json::parse(first, nullptr, /*allow_exceptions=*/false);
+  return json.is_object() && json.contains("type");
+}
+
 CLI::Option* add_objective_option(CLI::App& command, std::string& name) {
   name = kObjectiveNames[0];
   return command

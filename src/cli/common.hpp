@@ -42,6 +42,10 @@ model::FleetState read_fleet_state_file(const std::filesystem::path& path,
 model::Problem load_problem(const std::filesystem::path& scenario_path,
                             const std::filesystem::path& state_path);
 
+/// Whether `path` holds a simulator trace (JSON lines whose first non-blank line is an object
+/// with a "type" field) rather than a plan (one JSON document without one). Reads one line.
+bool looks_like_trace(const std::filesystem::path& path);
+
 /// Names accepted by --objective.
 inline constexpr const char* kObjectiveNames[] = {"default", "makespan"};
 /// Register `--objective default|makespan` on `command`, storing into `name` (default "default").

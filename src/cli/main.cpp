@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   linecrew::cli::add_plan_command(app, exit_code);
   linecrew::cli::add_generate_command(app, exit_code);
   linecrew::cli::add_simulate_command(app, exit_code);
+  linecrew::cli::add_view_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

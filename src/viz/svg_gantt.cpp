@@ -91,21 +91,22 @@ std::string_view legend_name(BarKind kind) {
   }
 }
 
-struct Layout {
-  double x0 = 0, x1 = 0, t0 = 0, t1 = 1;
-  double x(double t) const { return x0 + (t - t0) / (t1 - t0) * (x1 - x0); }
-};
-
 }  // namespace
+
+GanttAxis gantt_axis(const GanttChart& chart, const GanttStyle& style) {
+  const double width = std::max(style.width, style.label_width + 200.0);
+  GanttAxis axis;
+  axis.x0 = style.label_width;
+  axis.x1 = width - kRightMargin;
+  axis.t0 = chart.t0;
+  axis.t1 = chart.t1 > chart.t0 ? chart.t1 : chart.t0 + 1.0;
+  return axis;
+}
 
 std::string render_gantt_svg(const GanttChart& chart, const GanttStyle& style) {
   const double width = std::max(style.width, style.label_width + 200.0);
   const double fs = style.font_size;
-  Layout L;
-  L.x0 = style.label_width;
-  L.x1 = width - kRightMargin;
-  L.t0 = chart.t0;
-  L.t1 = chart.t1 > chart.t0 ? chart.t1 : chart.t0 + 1.0;
+  const GanttAxis L = gantt_axis(chart, style);
 
   std::string body;
   double y = kMargin;

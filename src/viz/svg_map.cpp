@@ -113,46 +113,54 @@ struct Viewpoint {
   std::string label;
 };
 
-}  // namespace
-
-std::string render_map_svg(const model::Scenario& scenario, const MapOverlay& overlay) {
-  const auto& world = scenario.world;
-
-  // What will be drawn, from the scenario's actions and bare tasks.
+/// What render_map_svg draws from the scenario's actions and bare tasks.
+struct Marks {
   std::vector<Waypoint> waypoints;
   std::vector<Viewpoint> viewpoints;
+};
+
+Marks collect_marks(const model::Scenario& scenario) {
+  Marks marks;
   auto add_tasks = [&](const std::vector<model::Task>& tasks) {
     std::string last_action;
     for (const auto& task : tasks) {
       if (task.kind == model::TaskKind::inspect) {
-        waypoints.push_back({task.position, task.action_id == last_action ? "" : task.action_id});
+        marks.waypoints.push_back(
+            {task.position, task.action_id == last_action ? "" : task.action_id});
         last_action = task.action_id;
       } else if (task.kind == model::TaskKind::monitor) {
         for (std::size_t k = 0; k < task.viewpoints.size(); ++k) {
-          viewpoints.push_back({task.viewpoints[k], task.position, k == 0 ? task.action_id : ""});
+          marks.viewpoints.push_back(
+              {task.viewpoints[k], task.position, k == 0 ? task.action_id : ""});
         }
       }
     }
   };
   for (const auto& action : scenario.actions) {
     try {
-      add_tasks(model::lower(action, world));
+      add_tasks(model::lower(action, scenario.world));
     } catch (const std::invalid_argument&) {
       // An action naming an unknown worker has no place to draw; the validator reports it.
     }
   }
   add_tasks(scenario.tasks);
+  return marks;
+}
 
+/// The view fitting everything drawn (and the overlay's extent), padded, scaled to the width.
+MapFrame fit_frame(const model::Scenario& scenario, const Marks& marks, const MapOverlay& overlay) {
+  const auto& world = scenario.world;
   std::vector<model::Vec3> points;
   for (const auto& s : world.stations) points.push_back(s.position);
   for (const auto& d : world.depots) points.push_back(d.position);
   for (const auto& w : world.workers) points.push_back(w.position);
   for (const auto& t : world.towers) points.push_back(t.position);
   for (const auto& u : scenario.uavs) points.push_back(u.start_position);
-  for (const auto& w : waypoints) points.push_back(w.p);
-  for (const auto& v : viewpoints) points.push_back(v.p);
+  for (const auto& w : marks.waypoints) points.push_back(w.p);
+  for (const auto& v : marks.viewpoints) points.push_back(v.p);
   for (const auto& path : overlay.paths)
     points.insert(points.end(), path.points.begin(), path.points.end());
+  points.insert(points.end(), overlay.extent.begin(), overlay.extent.end());
   if (points.empty()) points.push_back(model::Vec3::Zero());
 
   double min_x = points[0].x(), max_x = min_x, min_y = points[0].y(), max_y = min_y;
@@ -173,14 +181,43 @@ std::string render_map_svg(const model::Scenario& scenario, const MapOverlay& ov
   const double map_w = width - 2 * kMargin;
   const double dx = max_x - min_x, dy = max_y - min_y;
   const double scale = std::min(map_w / dx, 1.3 * map_w / dy);
-  const double map_h = dy * scale;
   const double title_h = 30;
+  MapFrame f;
+  f.min_x = min_x;
+  f.max_x = max_x;
+  f.min_y = min_y;
+  f.max_y = max_y;
+  f.scale = scale;
+  f.ox = kMargin + (map_w - dx * scale) / 2;
+  f.oy = kMargin + title_h;
+  f.frame_width = dx * scale;
+  f.frame_height = dy * scale;
+  return f;
+}
+
+}  // namespace
+
+MapFrame map_frame(const model::Scenario& scenario, const MapOverlay& overlay) {
+  return fit_frame(scenario, collect_marks(scenario), overlay);
+}
+
+std::string render_map_svg(const model::Scenario& scenario, const MapOverlay& overlay) {
+  const auto& world = scenario.world;
+  const Marks marks = collect_marks(scenario);
+  const auto& waypoints = marks.waypoints;
+  const auto& viewpoints = marks.viewpoints;
+  const MapFrame frame = fit_frame(scenario, marks, overlay);
+  const double width = std::max(300.0, overlay.width);
+  const double scale = frame.scale;
+  const double min_x = frame.min_x, max_x = frame.max_x, min_y = frame.min_y, max_y = frame.max_y;
+  const double dx = max_x - min_x, dy = max_y - min_y;
+  const double map_h = frame.frame_height;
   View v;
   v.min_x = min_x;
   v.max_y = max_y;
   v.scale = scale;
-  v.ox = kMargin + (map_w - dx * scale) / 2;
-  v.oy = kMargin + title_h;
+  v.ox = frame.ox;
+  v.oy = frame.oy;
 
   std::string body;
   const std::string title = overlay.title.empty() ? scenario.name : overlay.title;
@@ -302,6 +339,7 @@ std::string render_map_svg(const model::Scenario& scenario, const MapOverlay& ov
                   d.id + (tools.empty() ? "" : ": " + tools), label_style);
   }
   for (const auto& w : world.workers) {
+    if (!overlay.workers) break;
     body += worker_glyph(v.px(w.position), v.py(w.position));
     body += label(v.px(w.position), v.py(w.position) + 12, 7, w.id,
                   label_style + " font-weight=\"bold\"");

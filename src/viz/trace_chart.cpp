@@ -54,18 +54,24 @@ std::string optional_string(const json& j, std::size_t line, const char* key) {
   return it->get<std::string>();
 }
 
-TraceState parse_state(const json& j, std::size_t line, double t) {
-  TraceState s;
-  s.t = t;
-  s.uav = string(j, line, "uav");
+model::Vec3 position(const json& j, std::size_t line) {
   const json& pos = member(j, line, "pos");
   if (!pos.is_array() || pos.size() != 3) fail(line, "/pos", "must be an array of 3 numbers");
+  model::Vec3 p = model::Vec3::Zero();
   for (std::size_t k = 0; k < 3; ++k) {
     if (!pos[k].is_number() || !std::isfinite(pos[k].get<double>())) {
       fail(line, "/pos/" + std::to_string(k), "must be a finite number");
     }
-    s.pos[static_cast<Eigen::Index>(k)] = pos[k].get<double>();
+    p[static_cast<Eigen::Index>(k)] = pos[k].get<double>();
   }
+  return p;
+}
+
+TraceState parse_state(const json& j, std::size_t line, double t) {
+  TraceState s;
+  s.t = t;
+  s.uav = string(j, line, "uav");
+  s.pos = position(j, line);
   s.charge = number(j, line, "charge");
   const json& landed = member(j, line, "landed");
   if (!landed.is_boolean()) fail(line, "/landed", "must be a boolean");
@@ -75,18 +81,136 @@ TraceState parse_state(const json& j, std::size_t line, double t) {
   s.kind = optional_string(j, line, "kind");
   s.task = optional_string(j, line, "task");
   s.command = string(j, line, "command");
+  s.active = optional_string(j, line, "active");
   return s;
 }
 
-BarKind activity(const TraceState& s, const TraceState* next) {
-  const std::string_view c = s.command;
-  if (c == "take_image") return BarKind::inspect;
-  if (c == "monitor") return BarKind::monitor;
-  if (c == "hand_over_tool") return BarKind::deliver;
-  if (c == "pick_tool" || c == "drop_tool") return BarKind::tool;
-  if (c == "land_and_charge") return BarKind::recharge;
-  if (c == "go_to" && next && (next->pos - s.pos).norm() > 0.01) return BarKind::travel;
-  return s.landed ? BarKind::wait : BarKind::hover;
+std::optional<std::uint64_t> optional_count(const json& j, std::size_t line, const char* key) {
+  const auto it = j.find(key);
+  if (it == j.end()) return std::nullopt;
+  if (!it->is_number_unsigned()) {
+    fail(line, std::string("/") + key, "must be a non-negative integer");
+  }
+  return it->get<std::uint64_t>();
+}
+
+std::optional<double> optional_number(const json& j, std::size_t line, const char* key) {
+  if (!j.contains(key)) return std::nullopt;
+  return number(j, line, key);
+}
+
+TraceReplan parse_replan(const json& j, std::size_t line, double t) {
+  TraceReplan r;
+  r.t = t;
+  const json& v = member(j, line, "version");
+  if (!v.is_number_unsigned()) fail(line, "/version", "must be a non-negative integer");
+  r.version = v.get<std::uint64_t>();
+  const json& triggers = member(j, line, "triggers");
+  if (!triggers.is_array()) fail(line, "/triggers", "must be an array");
+  for (std::size_t k = 0; k < triggers.size(); ++k) {
+    if (!triggers[k].is_string()) fail(line, "/triggers/" + std::to_string(k), "must be a string");
+    r.triggers.push_back(triggers[k].get<std::string>());
+  }
+  r.steps = optional_count(j, line, "steps");
+  r.unassignable = optional_count(j, line, "unassignable");
+  return r;
+}
+
+/// The summary of an `end` record; absent or odd members are left out (the viewer says so).
+TraceEnd parse_end(const json& j, std::size_t line) {
+  TraceEnd end;
+  const auto it = j.find("summary");
+  if (it == j.end()) return end;
+  if (!it->is_object()) fail(line, "/summary", "must be an object");
+  const json& s = *it;
+  auto real = [&](const char* key) -> std::optional<double> {
+    const auto m = s.find(key);
+    if (m == s.end() || !m->is_number()) return std::nullopt;
+    return m->get<double>();
+  };
+  end.mission_time = real("mission_time");
+  end.energy_used = real("energy_used");
+  end.distance = real("distance");
+  if (const auto m = s.find("replans"); m != s.end() && m->is_number_unsigned()) {
+    end.replans = m->get<std::uint64_t>();
+  }
+  const auto tasks = s.find("tasks");
+  if (tasks == s.end() || !tasks->is_array()) return end;
+  for (const json& task : *tasks) {
+    if (!task.is_object()) continue;
+    TraceTaskFate f;
+    f.task = task.value("task", std::string());
+    f.fate = task.value("fate", std::string());
+    f.reason = task.value("reason", std::string());
+    if (const auto at = task.find("finished_at"); at != task.end() && at->is_number()) {
+      f.t = at->get<double>();
+    }
+    end.tasks.push_back(std::move(f));
+  }
+  return end;
+}
+
+/// Records that only the viewer's event log reads.
+std::optional<TraceNote> parse_note(const json& j, std::size_t line, double t,
+                                    const std::string& type) {
+  TraceNote note;
+  note.t = t;
+  note.type = type;
+  if (type == "event") {
+    note.kind = string(j, line, "kind");
+    for (const char* key : {"action", "uav", "worker"}) {
+      if (j.contains(key)) note.subject = optional_string(j, line, key);
+    }
+  } else if (type == "uav_lost" || type == "uav_back" || type == "uav_reconnected") {
+    note.subject = string(j, line, "uav");
+  } else if (type == "battery_fault") {
+    note.subject = string(j, line, "uav");
+    const auto charge = optional_number(j, line, "charge");
+    const auto planned = optional_number(j, line, "planned");
+    if (charge && planned) {
+      note.detail =
+          "charge " + detail::num(*charge, 1) + ", plan expected " + detail::num(*planned, 1);
+    }
+  } else if (type == "outcome") {
+    note.kind = optional_string(j, line, "outcome");
+    if (note.kind == "success") return std::nullopt;  // task records tell what succeeded
+    note.subject = optional_string(j, line, "uav");
+    note.detail = optional_string(j, line, "task");
+    const std::string reason = optional_string(j, line, "reason");
+    if (!reason.empty()) note.detail += (note.detail.empty() ? "" : ": ") + reason;
+  } else if (type == "violation") {
+    note.detail = optional_string(j, line, "message");
+  } else if (type == "image") {
+    note.subject = optional_string(j, line, "uav");
+    note.detail = optional_string(j, line, "task");
+  } else {
+    return std::nullopt;
+  }
+  return note;
+}
+
+/// Files one record of `type` into `data`.
+void parse_record(const json& j, std::size_t line, double t, const std::string& type,
+                  TraceData& data) {
+  if (type == "state") {
+    data.states.push_back(parse_state(j, line, t));
+  } else if (type == "replan") {
+    data.replans.push_back(parse_replan(j, line, t));
+  } else if (type == "task") {
+    data.fates.push_back(
+        {t, string(j, line, "task"), string(j, line, "fate"), optional_string(j, line, "reason")});
+  } else if (type == "beacon") {
+    const auto version = optional_count(j, line, "version");
+    data.beacons.push_back({t, string(j, line, "uav"), version.value_or(0)});
+  } else if (type == "worker") {
+    data.workers.push_back({t, string(j, line, "worker"), position(j, line)});
+  } else if (type == "end") {
+    data.has_end = true;
+    data.end_time = t;
+    data.end = parse_end(j, line);
+  } else if (auto note = parse_note(j, line, t, type)) {
+    data.notes.push_back(std::move(*note));
+  }
 }
 
 bool is_work(BarKind k) {
@@ -118,6 +242,17 @@ struct BarRef {
 
 }  // namespace
 
+BarKind trace_activity(const TraceState& s, const TraceState* next) {
+  const std::string_view c = s.command;
+  if (c == "take_image") return BarKind::inspect;
+  if (c == "monitor") return BarKind::monitor;
+  if (c == "hand_over_tool") return BarKind::deliver;
+  if (c == "pick_tool" || c == "drop_tool") return BarKind::tool;
+  if (c == "land_and_charge") return BarKind::recharge;
+  if (c == "go_to" && next && (next->pos - s.pos).norm() > 0.01) return BarKind::travel;
+  return s.landed ? BarKind::wait : BarKind::hover;
+}
+
 TraceData parse_trace(std::istream& in) {
   TraceData data;
   std::string text;
@@ -134,28 +269,7 @@ TraceData parse_trace(std::istream& in) {
     if (!any) data.first_time = data.end_time = t;
     any = true;
     data.end_time = std::max(data.end_time, t);
-    if (type == "state") {
-      data.states.push_back(parse_state(j, line, t));
-    } else if (type == "replan") {
-      TraceReplan r;
-      r.t = t;
-      const json& v = member(j, line, "version");
-      if (!v.is_number_unsigned()) fail(line, "/version", "must be a non-negative integer");
-      r.version = v.get<std::uint64_t>();
-      const json& triggers = member(j, line, "triggers");
-      if (!triggers.is_array()) fail(line, "/triggers", "must be an array");
-      for (std::size_t k = 0; k < triggers.size(); ++k) {
-        if (!triggers[k].is_string())
-          fail(line, "/triggers/" + std::to_string(k), "must be a string");
-        r.triggers.push_back(triggers[k].get<std::string>());
-      }
-      data.replans.push_back(std::move(r));
-    } else if (type == "task") {
-      data.fates.push_back({t, string(j, line, "task"), string(j, line, "fate")});
-    } else if (type == "end") {
-      data.has_end = true;
-      data.end_time = t;
-    }
+    parse_record(j, line, t, type, data);
   }
   if (in.bad()) throw io::InputError("", "cannot read the trace");
   if (!any) throw io::InputError("", "empty trace");
@@ -218,7 +332,7 @@ GanttChart gantt_from_trace(const model::Scenario& scenario, const TraceData& tr
         if (s.bt == "failed") break;  // the UAV is down: nothing more to draw
         const TraceState* next = i + 1 < samples.size() ? samples[i + 1] : nullptr;
         const double end = next ? next->t : trace.end_time;
-        const BarKind kind = activity(s, next);
+        const BarKind kind = trace_activity(s, next);
         std::string task = is_work(kind) ? s.task : std::string();
         if (!row.bars.empty()) {
           GanttBar& last = row.bars.back();

@@ -24,6 +24,19 @@ struct GanttStyle {
 /// ...) or, for hover, a reference to the SVG's hatch pattern ("url(#lc-hatch)").
 std::string_view bar_fill(BarKind kind);
 
+/// Where render_gantt_svg(chart, style) draws time: t at x = x0 + (t - t0) / (t1 - t0) · (x1 - x0)
+/// pixels from the picture's left edge.
+struct GanttAxis {
+  double x0 = 0.0;
+  double x1 = 1.0;
+  double t0 = 0.0;
+  double t1 = 1.0;
+  double x(double t) const { return x0 + (t - t0) / (t1 - t0) * (x1 - x0); }
+};
+
+/// The time axis render_gantt_svg(chart, style) uses.
+GanttAxis gantt_axis(const GanttChart& chart, const GanttStyle& style = {});
+
 /// Render `chart`: one row per UAV (id and type at the left), bars coloured by kind
 /// (Okabe–Ito palette) with a legend, action ids inside bars that fit, relay hand-overs as
 /// arrows between rows at the cut, synchronised starts as dashed lines spanning the coalition,
