@@ -6,7 +6,8 @@
 //
 // Prints the summary and writes to the current directory: powerline_scenario.json,
 // powerline_events.json, powerline_trace.jsonl, powerline_plan_gantt.svg (the first plan),
-// powerline_execution_gantt.svg (what was flown), powerline_map.svg (flown paths).
+// powerline_execution_gantt.svg (what was flown), powerline_map.svg (flown paths) and
+// powerline_mission.html (the replay page: open it in a browser).
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -18,6 +19,7 @@
 #include "linecrew/sim/events_json.hpp"
 #include "linecrew/sim/simulator.hpp"
 #include "linecrew/viz/gantt.hpp"
+#include "linecrew/viz/html_viewer.hpp"
 #include "linecrew/viz/svg_gantt.hpp"
 #include "linecrew/viz/svg_map.hpp"
 #include "linecrew/viz/trace_chart.hpp"
@@ -142,9 +144,11 @@ int main() {
   viz::MapOverlay overlay = viz::paths_from_trace(scenario, flown);
   overlay.title = scenario.name + " - flown paths";
   std::ofstream("powerline_map.svg") << viz::render_map_svg(scenario, overlay);
+  std::ofstream("powerline_mission.html") << viz::render_viewer_html(scenario, flown);
   std::printf(
       "\nwrote powerline_scenario.json, powerline_events.json, powerline_trace.jsonl,\n"
-      "      powerline_plan_gantt.svg, powerline_execution_gantt.svg, powerline_map.svg\n");
+      "      powerline_plan_gantt.svg, powerline_execution_gantt.svg, powerline_map.svg,\n"
+      "      powerline_mission.html (open it in a browser to replay the mission)\n");
   const bool all_accounted = summary.tasks_done + summary.tasks_failed +
                                  summary.tasks_unassignable + summary.tasks_cancelled ==
                              static_cast<int>(summary.tasks.size());

@@ -39,3 +39,12 @@ endif()
 if(TARGET linecrew_tests_viz)
   target_link_libraries(linecrew_tests_viz PRIVATE tinyxml2::tinyxml2)
 endif()
+
+# The replay page in headless Chromium (label "browser"; skipped, saying why, without node or
+# Debian's chromium). Screenshots and generated pages go to build/browser/.
+if(LINECREW_BUILD_CLI AND LINECREW_BUILD_EXAMPLES)
+  add_test(NAME browser_viewer
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run_browser_tests.sh
+                   $<TARGET_FILE:linecrew_cli> $<TARGET_FILE:powerline_mission> ${PROJECT_BINARY_DIR}/browser)
+  set_tests_properties(browser_viewer PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 900)
+endif()

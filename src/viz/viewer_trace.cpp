@@ -138,8 +138,10 @@ std::optional<json> note_entry(const TraceNote& n) {
         "battery fault on " + n.subject + (n.detail.empty() ? "" : " (" + n.detail + ")"));
   }
   if (n.type == "outcome") {
+    // A halted step was taken away by a replan or the agent's emergency protocol; a failed one
+    // is a controller failure (a fault the retry limit counts).
     return detail::log_entry(
-        n.t, "task", n.subject,
+        n.t, n.kind == "failed" ? "fault" : "step", n.subject,
         n.subject + ": step " + n.kind + (n.detail.empty() ? "" : " - " + n.detail));
   }
   if (n.type == "violation")

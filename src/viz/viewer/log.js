@@ -6,7 +6,7 @@ LC.CATEGORY_TEXT = {
   fault: "faults",
   replan: "replans",
   task: "task fates",
-  step: "plan steps",
+  step: "steps (planned, halted)",
   end: "end",
 };
 
@@ -15,14 +15,21 @@ LC.Log = class {
     this.list = list;
     this.entries = data.events.map((e, i) => this.makeEntry(e, i, onSeek));
     this.times = data.events.map((e) => e[0]);
-    this.current = -1;
+    this.current = -1;  // the highlighted entry
+    this.drawn = null;  // the entry index the past / future classes were drawn for
     const categories = [...new Set(data.events.map((e) => e[1]))];
+    // In traces, steps taken away by replans are many and rarely interesting: shown on demand.
+    const hidden = data.source === "trace" ? ["step"] : [];
     for (const category of categories) {
       const box = LC.el("input", { type: "checkbox", "data-category": category });
-      box.checked = true;
-      box.addEventListener("change", () => {
+      box.checked = !hidden.includes(category);
+      const apply = () => {
         for (const e of this.entries) if (e.category === category) e.li.hidden = !box.checked;
-      });
+        this.drawn = null;
+        if (this.t !== undefined) this.update(this.t);
+      };
+      box.addEventListener("change", apply);
+      if (!box.checked) apply();
       const label = LC.el("label");
       label.append(box, document.createTextNode(" " + (LC.CATEGORY_TEXT[category] || category)));
       filters.appendChild(label);
@@ -67,17 +74,22 @@ LC.Log = class {
   }
 
   update(t) {
+    this.t = t;
     const index = this.indexAt(t);
-    if (index === this.current) return;
-    const lo = Math.min(index, this.current);
-    const hi = Math.max(index, this.current);
+    if (index === this.drawn) return;
+    const full = this.drawn === null;
+    const lo = full ? 0 : Math.min(index, this.drawn) + 1;
+    const hi = full ? this.entries.length - 1 : Math.max(index, this.drawn);
     for (let i = Math.max(0, lo); i <= hi && i < this.entries.length; i++) {
       this.entries[i].li.classList.toggle("lc-future", i > index);
     }
+    this.drawn = index;
+    let visible = index;
+    while (visible >= 0 && this.entries[visible].li.hidden) visible--;  // the latest shown entry
     if (this.current >= 0) this.entries[this.current].li.classList.remove("lc-current");
-    this.current = index;
-    if (index >= 0) {
-      const li = this.entries[index].li;
+    this.current = visible;
+    if (visible >= 0) {
+      const li = this.entries[visible].li;
       li.classList.add("lc-current");
       // Keep the latest entry in view inside the log only (never scroll the page).
       const top = li.offsetTop;  // the list is the offset parent (position: relative)

@@ -44,6 +44,7 @@ LC.start = function () {
     play: () => player.play(),
     pause: () => player.pause(),
     ready: true,
+    readyMs: performance.now(),  // since navigation start: the load-time measure
   };
   document.documentElement.setAttribute("data-lc-ready", "true");
 };
