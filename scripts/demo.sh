@@ -9,3 +9,6 @@ if [ -x build/examples/powerline_mission ]; then
 else
   ./build/linecrew demo
 fi
+if [ -f out/powerline_mission.html ]; then
+  echo "replay: open out/powerline_mission.html in a browser (one self-contained file)"
+fi
