@@ -151,7 +151,8 @@ LC.Map = class {
     }
     for (const m of this.uavs) {
       const p = LC.interpolate(m.uav.pos, 4, t);
-      if (!p) { m.g.setAttribute("visibility", "hidden"); continue; }
+      m.g.setAttribute("visibility", p ? "visible" : "hidden");
+      if (!p) continue;
       const s = status(m.uav);
       if (s.state !== m.state) {
         if (m.shape) m.shape.remove();
