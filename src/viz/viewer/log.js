@@ -13,7 +13,12 @@ LC.CATEGORY_TEXT = {
 LC.Log = class {
   constructor(list, filters, data, onSeek) {
     this.list = list;
-    this.entries = data.events.map((e, i) => this.makeEntry(e, i, onSeek));
+    this.entries = data.events.map((e) => this.makeEntry(e));
+    // One listener for every entry: a click on an entry's button jumps to its time.
+    list.addEventListener("click", (event) => {
+      const li = event.target.closest("li.lc-event");
+      if (li && list.contains(li)) onSeek(Number(li.dataset.t));
+    });
     this.times = data.events.map((e) => e[0]);
     this.current = -1;  // the highlighted entry
     this.drawn = null;  // the entry index the past / future classes were drawn for
@@ -36,7 +41,7 @@ LC.Log = class {
     }
   }
 
-  makeEntry(event, index, onSeek) {
+  makeEntry(event) {
     const [t, category, uav, text] = event;
     const li = LC.el("li", { class: "lc-event lc-future", "data-t": String(t), "data-category": category });
     if (uav) li.setAttribute("data-uav", uav);
@@ -44,7 +49,6 @@ LC.Log = class {
     button.append(LC.el("span", { class: "lc-t" }, LC.formatTime(t)),
       LC.el("span", { class: "lc-cat lc-cat-" + category }, category),
       LC.el("span", { class: "lc-text" }, text));
-    button.addEventListener("click", () => onSeek(t));
     li.appendChild(button);
     this.list.appendChild(li);
     return { li, category, t };

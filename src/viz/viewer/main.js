@@ -1,7 +1,12 @@
 // Builds the page from the embedded data and ties the views to the cursor. A failure is shown
 // on the page (and reported on the console) instead of leaving a blank page.
 LC.start = function () {
+  // Milliseconds each stage of the start took (shown to scripts as lcViewer.timings).
+  const timings = {};
+  let mark = performance.now();
+  const lap = (name) => { const now = performance.now(); timings[name] = now - mark; mark = now; };
   const data = LC.readData();
+  lap("data");
   if (data.format !== "linecrew-viewer") throw new Error("the embedded data is not linecrew viewer data");
   document.getElementById("lc-title").textContent = data.title;
   const source = data.source === "plan" ? "planned timeline (no faults)" : "simulated execution";
@@ -19,9 +24,13 @@ LC.start = function () {
   let player = null;
   const seek = (t) => player.seek(t);
   const map = new LC.Map(document.getElementById("lc-map"), document.getElementById("lc-map-legend"), data);
+  lap("map");
   const gantt = new LC.Gantt(document.getElementById("lc-gantt"), data, seek);
+  lap("gantt");
   const uavs = new LC.Uavs(document.getElementById("lc-uavs"), data, seek);
+  lap("uavs");
   const log = new LC.Log(document.getElementById("lc-log"), document.getElementById("lc-log-filters"), data, seek);
+  lap("log");
   const status = (uav) => LC.uavStatus(data, uav, player.t);
   player = new LC.Player(data, (t, playing) => {
     map.update(t, status);
@@ -36,15 +45,18 @@ LC.start = function () {
   document.getElementById("lc-zoom-in").addEventListener("click", () => setZoom(zoom * 2));
   document.getElementById("lc-zoom-out").addEventListener("click", () => setZoom(zoom / 2));
   player.seek(data.t0);
+  lap("first frame");
   // For scripts and tests: read-only access plus the same seek the controls use.
   window.lcViewer = {
     data,
     seek: (t) => player.seek(t),
     time: () => player.t,
+    playing: () => player.playing,
     play: () => player.play(),
     pause: () => player.pause(),
     ready: true,
     readyMs: performance.now(),  // since navigation start: the load-time measure
+    timings,
   };
   document.documentElement.setAttribute("data-lc-ready", "true");
 };
