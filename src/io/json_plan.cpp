@@ -1,12 +1,16 @@
 // Plan and fleet-state JSON, plus text and file helpers. Plans are checked for shape only:
 // whether the steps make sense against a problem is the validator's job (check/validator.hpp),
 // so a wrong plan loads and gets a full violation report instead of a single input error.
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
 #include "json_enums.hpp"
 #include "linecrew/io/json.hpp"
 #include "linecrew/io/json_reader.hpp"
+#include "linecrew/io/limits.hpp"
+#include "linecrew/io/output.hpp"
 
 namespace linecrew::io {
 
@@ -18,6 +22,11 @@ using nlohmann::json;
 
 namespace {
 
+// Plan times are derived from inputs over many steps: a wider bound than input times.
+double plan_time(const JsonCursor& c) {
+  return c.number_in(-limits::kMaxPlanTime, limits::kMaxPlanTime);
+}
+
 model::Step parse_step(const JsonCursor& c) {
   c.expect_object();
   model::Step s;
@@ -27,8 +36,8 @@ model::Step parse_step(const JsonCursor& c) {
     case model::StepKind::execute:
       s.task = c.at("task").as_id();
       if (const auto v = c.find("slot")) s.slot = static_cast<int>(v->integer(0, INT32_MAX));
-      if (const auto v = c.find("offset")) s.offset = v->non_negative();
-      s.length = c.at("length").non_negative();
+      if (const auto v = c.find("offset")) s.offset = v->non_negative(limits::kMaxPlanTime);
+      s.length = c.at("length").non_negative(limits::kMaxPlanTime);
       break;
     case model::StepKind::recharge:
       s.station = c.at("station").as_id();
@@ -41,8 +50,8 @@ model::Step parse_step(const JsonCursor& c) {
       if (const auto v = c.find("station")) s.station = v->as_id();
       break;
   }
-  s.start = c.at("start").as_number();
-  s.end = c.at("end").as_number();
+  s.start = plan_time(c.at("start"));
+  s.end = plan_time(c.at("end"));
   c.has("timeline");  // derived data written by to_json_with_timeline: accepted, ignored
   c.finish();
   return s;
@@ -71,15 +80,15 @@ model::UavState parse_uav_state(const JsonCursor& c, double time) {
   c.expect_object();
   model::UavState s;
   s.uav = c.at("uav").as_id();
-  s.position = c.at("position").as_vec3();
-  s.charge = c.at("charge").non_negative();
+  s.position = c.at("position").position();
+  s.charge = c.at("charge").non_negative(limits::kMaxEnergy);
   if (const auto v = c.find("tool")) s.tool = v->as_id();
   s.available = c.optional<bool>("available", true);
   s.landed = c.optional<bool>("landed", false);
   // Absent: ready now. A UAV cannot be ready before the state's time.
   s.ready_time = time;
   if (const auto v = c.find("ready_time")) {
-    s.ready_time = v->as_number();
+    s.ready_time = v->time();
     if (s.ready_time < time) v->fail("must be >= time (" + format_number(time) + ")");
   }
   if (const auto v = c.find("current_task")) s.current_task = v->as_id();
@@ -95,7 +104,7 @@ model::TaskProgress parse_progress(const JsonCursor& c) {
   c.expect_object();
   model::TaskProgress p;
   p.task = c.at("task").as_id();
-  if (const auto v = c.find("done")) p.done = v->non_negative();
+  if (const auto v = c.find("done")) p.done = v->duration();
   p.finished = c.optional<bool>("finished", false);
   c.finish();
   return p;
@@ -147,7 +156,7 @@ model::Plan plan_from_json(const json& value) {
   c.expect_object();
   model::Plan p;
   if (const auto v = c.find("version")) p.version = v->unsigned_integer();
-  if (const auto v = c.find("start_time")) p.start_time = v->as_number();
+  if (const auto v = c.find("start_time")) p.start_time = plan_time(*v);
   for (const auto& item : c.array("uavs")) p.uavs.push_back(parse_uav_plan(item));
   for (const auto& item : c.optional_array("unassignable"))
     p.unassignable.push_back(parse_unassignable(item));
@@ -177,7 +186,7 @@ model::FleetState fleet_state_from_json(const json& value) {
   const JsonCursor c(value);
   c.expect_object();
   model::FleetState s;
-  s.time = c.at("time").as_number();
+  s.time = c.at("time").time();
   IdRegistry uavs, tasks;
   for (const auto& item : c.array("uavs")) {
     s.uavs.push_back(parse_uav_state(item, s.time));
@@ -272,8 +281,16 @@ json parse_json_text(const std::string& text) {
 }
 
 json read_json_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError("", path.string() + ": is a directory, not a file");
+  errno = 0;
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("", "cannot open file \"" + path.string() + "\"");
+  if (!in) {
+    const int error = errno;
+    throw InputError("", "cannot open file \"" + path.string() + "\"" +
+                             (error != 0 ? std::string(": ") + std::strerror(error) : ""));
+  }
   std::ostringstream buffer;
   buffer << in.rdbuf();
   try {
@@ -284,10 +301,7 @@ json read_json_file(const std::filesystem::path& path) {
 }
 
 void write_json_file(const std::filesystem::path& path, const json& value) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw InputError("", "cannot write file \"" + path.string() + "\"");
-  out << value.dump(2) << '\n';
-  if (!out) throw InputError("", "cannot write file \"" + path.string() + "\"");
+  write_output(path, value.dump(2) + '\n');
 }
 
 model::Scenario load_scenario(const std::filesystem::path& path) {

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "linecrew/io/limits.hpp"
+
 namespace linecrew::io {
 
 using nlohmann::json;
@@ -35,6 +37,17 @@ std::string format_number(double value) {
   // "600.0" reads better as "600" in messages; keep exponents and other fractions as printed.
   if (text.size() > 2 && text.compare(text.size() - 2, 2, ".0") == 0) text.resize(text.size() - 2);
   return text;
+}
+
+std::string format_bound(double value) {
+  const double magnitude = std::fabs(value);
+  if (magnitude >= 1e4 || (magnitude > 0 && magnitude <= 1e-4)) {
+    const int exponent = static_cast<int>(std::lround(std::log10(magnitude)));
+    if (std::pow(10.0, exponent) == magnitude) {
+      return std::string(value < 0 ? "-" : "") + "1e" + std::to_string(exponent);
+    }
+  }
+  return format_number(value);
 }
 
 JsonCursor::JsonCursor(const json& value, std::string pointer)
@@ -93,6 +106,42 @@ double JsonCursor::non_negative() const {
   return v;
 }
 
+double JsonCursor::number_in(double lo, double hi) const {
+  const double v = as_number();
+  if (v < lo) fail("must be >= " + format_bound(lo));
+  if (v > hi) fail("must be <= " + format_bound(hi));
+  return v;
+}
+
+double JsonCursor::positive(double hi) const {
+  const double v = positive();
+  if (v > hi) fail("must be <= " + format_bound(hi));
+  return v;
+}
+
+double JsonCursor::positive(double lo, double hi) const {
+  positive();
+  return number_in(lo, hi);
+}
+
+double JsonCursor::non_negative(double hi) const {
+  const double v = non_negative();
+  if (v > hi) fail("must be <= " + format_bound(hi));
+  return v;
+}
+
+double JsonCursor::time() const {
+  return number_in(-limits::kMaxTime, limits::kMaxTime);
+}
+
+double JsonCursor::duration() const {
+  return non_negative(limits::kMaxTime);
+}
+
+double JsonCursor::positive_duration() const {
+  return positive(limits::kMaxTime);
+}
+
 std::int64_t JsonCursor::integer(std::int64_t lo, std::int64_t hi) const {
   std::int64_t v = 0;
   if (value_->is_number_unsigned()) {
@@ -133,6 +182,19 @@ model::Vec3 JsonCursor::as_vec3() const {
   for (std::size_t i = 0; i < 3; ++i) {
     v[static_cast<Eigen::Index>(i)] =
         JsonCursor((*value_)[i], append_pointer(pointer_, i)).as_number();
+  }
+  return v;
+}
+
+model::Vec3 JsonCursor::position() const {
+  const model::Vec3 v = as_vec3();
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double c = v[static_cast<Eigen::Index>(i)];
+    if (std::fabs(c) > limits::kMaxCoordinate) {
+      throw InputError(append_pointer(pointer_, i),
+                       std::string(c < 0 ? "must be >= -" : "must be <= ") +
+                           format_bound(limits::kMaxCoordinate));
+    }
   }
   return v;
 }

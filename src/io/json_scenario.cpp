@@ -3,10 +3,14 @@
 // unknown fields are rejected and every reference must resolve, so planners can trust a
 // loaded scenario without re-checking it.
 #include <string>
+#include <string_view>
+#include <unordered_set>
+#include <vector>
 
 #include "json_enums.hpp"
 #include "linecrew/io/json.hpp"
 #include "linecrew/io/json_reader.hpp"
+#include "linecrew/io/limits.hpp"
 
 namespace linecrew::io {
 
@@ -26,7 +30,7 @@ model::Station parse_station(const JsonCursor& c) {
   c.expect_object();
   model::Station s;
   s.id = c.at("id").as_id();
-  s.position = c.at("position").as_vec3();
+  s.position = c.at("position").position();
   c.finish();
   return s;
 }
@@ -35,7 +39,7 @@ model::Worker parse_worker(const JsonCursor& c) {
   c.expect_object();
   model::Worker w;
   w.id = c.at("id").as_id();
-  w.position = c.at("position").as_vec3();
+  w.position = c.at("position").position();
   c.finish();
   return w;
 }
@@ -51,7 +55,7 @@ model::World parse_world(const JsonCursor& c) {
     item.expect_object();
     model::ToolDepot d;
     d.id = item.at("id").as_id();
-    d.position = item.at("position").as_vec3();
+    d.position = item.at("position").position();
     for (const auto& tool : item.optional_array("tools")) {
       d.tools.push_back(tool.as_id());
       // Each tool type lives at exactly one depot: that is where planners send UAVs for it.
@@ -73,8 +77,8 @@ model::World parse_world(const JsonCursor& c) {
     item.expect_object();
     model::Tower t;
     t.id = item.at("id").as_id();
-    t.position = item.at("position").as_vec3();
-    if (const auto h = item.find("height")) t.height = h->positive();
+    t.position = item.at("position").position();
+    if (const auto h = item.find("height")) t.height = h->positive(limits::kMaxCoordinate);
     item.finish();
     towers.add(t.id, item.pointer());
     world.towers.push_back(std::move(t));
@@ -98,19 +102,20 @@ model::World parse_world(const JsonCursor& c) {
 model::BatterySpec parse_battery(const JsonCursor& c) {
   c.expect_object();
   model::BatterySpec b;
-  if (const auto v = c.find("capacity")) b.capacity = v->positive();
+  if (const auto v = c.find("capacity")) b.capacity = v->positive(limits::kMaxEnergy);
   if (const auto v = c.find("reserve")) {
-    b.reserve = v->non_negative();
+    b.reserve = v->non_negative(limits::kMaxEnergy);
     if (!(b.reserve < b.capacity))
       v->fail("must be < capacity (" + format_number(b.capacity) + ")");
   } else if (!(b.reserve < b.capacity)) {
     c.fail("reserve (" + format_number(b.reserve) + ") must be < capacity");
   }
-  if (const auto v = c.find("travel_rate")) b.travel_rate = v->non_negative();
-  if (const auto v = c.find("hover_rate")) b.hover_rate = v->non_negative();
-  if (const auto v = c.find("work_rate")) b.work_rate = v->non_negative();
-  if (const auto v = c.find("recharge_fixed_time")) b.recharge_fixed_time = v->non_negative();
-  if (const auto v = c.find("recharge_rate")) b.recharge_rate = v->positive();
+  if (const auto v = c.find("travel_rate")) b.travel_rate = v->non_negative(limits::kMaxRate);
+  if (const auto v = c.find("hover_rate")) b.hover_rate = v->non_negative(limits::kMaxRate);
+  if (const auto v = c.find("work_rate")) b.work_rate = v->non_negative(limits::kMaxRate);
+  if (const auto v = c.find("recharge_fixed_time")) b.recharge_fixed_time = v->duration();
+  if (const auto v = c.find("recharge_rate"))
+    b.recharge_rate = v->positive(limits::kMinRechargeRate, limits::kMaxRechargeRate);
   c.finish();
   return b;
 }
@@ -129,17 +134,20 @@ model::Uav parse_uav(const JsonCursor& c, const model::World& world) {
   u.id = c.at("id").as_id();
   u.type = c.optional<std::string>("type", "");
   const JsonCursor caps = c.at("capabilities");
-  for (const auto& cap : caps.items()) {
-    std::string tag = cap.as_id();
-    if (u.has_capability(tag)) cap.fail("duplicate capability \"" + tag + "\"");
-    u.capabilities.push_back(std::move(tag));
+  const std::vector<JsonCursor> tags = caps.items();
+  u.capabilities.reserve(tags.size());        // no reallocation: `seen` views stay valid
+  std::unordered_set<std::string_view> seen;  // hashing keeps long tag lists linear
+  for (const auto& cap : tags) {
+    u.capabilities.push_back(cap.as_id());
+    if (!seen.insert(u.capabilities.back()).second)
+      cap.fail("duplicate capability \"" + u.capabilities.back() + "\"");
   }
   if (!u.has_capability("inspect") && !u.has_capability("monitor") &&
       !u.has_capability("deliver")) {
     caps.fail("must include at least one of inspect, monitor, deliver");
   }
-  if (const auto v = c.find("speed")) u.speed = v->positive();
-  if (const auto v = c.find("start_position")) u.start_position = v->as_vec3();
+  if (const auto v = c.find("speed")) u.speed = v->positive(limits::kMinSpeed, limits::kMaxSpeed);
+  if (const auto v = c.find("start_position")) u.start_position = v->position();
   const JsonCursor home = c.at("home_station");
   u.home_station = home.as_id();
   if (!world.find_station(u.home_station)) home.fail("unknown station \"" + u.home_station + "\"");
@@ -162,7 +170,7 @@ model::ObjectiveWeights parse_weights(const JsonCursor& c) {
   c.expect_object();
   model::ObjectiveWeights w;
   const auto read = [&c](const char* key, double& field) {
-    if (const auto v = c.find(key)) field = v->non_negative();
+    if (const auto v = c.find(key)) field = v->non_negative(limits::kMaxWeight);
   };
   read("makespan", w.makespan);
   read("weighted_completion", w.weighted_completion);
@@ -179,14 +187,14 @@ model::ObjectiveWeights parse_weights(const JsonCursor& c) {
 model::TypeCostTable parse_type_costs(const JsonCursor& c) {
   c.expect_object();
   model::TypeCostTable table;  // given explicitly: replaces the paper defaults entirely
-  if (const auto v = c.find("default")) table.default_cost = v->non_negative();
+  if (const auto v = c.find("default")) table.default_cost = v->non_negative(limits::kMaxTypeCost);
   if (const auto types = c.find("types")) {
     for (const auto& [type, row] : types->members()) {
       auto& costs = table.costs[type];
       for (const auto& [kind_name, value] : row.members()) {
         const model::TaskKind kind =
             parse_enum(JsonCursor(json(kind_name), value.pointer()), kTaskKinds, "task kind");
-        costs[kind] = value.non_negative();
+        costs[kind] = value.non_negative(limits::kMaxTypeCost);
       }
     }
   }
@@ -218,17 +226,17 @@ model::Action parse_action(const JsonCursor& c) {
   model::Action a;
   a.id = c.at("id").as_id();
   const auto kind = parse_enum(c.at("kind"), kActionKinds, "action kind");
-  if (const auto v = c.find("priority")) a.priority = v->positive();
-  if (const auto v = c.find("arrival_time")) a.arrival_time = v->as_number();
-  if (const auto v = c.find("deadline")) a.deadline = v->as_number();
+  if (const auto v = c.find("priority")) a.priority = v->positive(limits::kMaxPriority);
+  if (const auto v = c.find("arrival_time")) a.arrival_time = v->time();
+  if (const auto v = c.find("deadline")) a.deadline = v->time();
   // Only the fields of this kind are looked up, so the other kinds' fields fail in finish().
   switch (kind) {
     case model::ActionKind::inspect: {
       model::InspectRequest r;
       const JsonCursor waypoints = c.at("waypoints");
-      for (const auto& wp : waypoints.items()) r.waypoints.push_back(wp.as_vec3());
+      for (const auto& wp : waypoints.items()) r.waypoints.push_back(wp.position());
       if (r.waypoints.empty()) waypoints.fail("must not be empty");
-      if (const auto v = c.find("time_per_waypoint")) r.time_per_waypoint = v->positive();
+      if (const auto v = c.find("time_per_waypoint")) r.time_per_waypoint = v->positive_duration();
       a.request = std::move(r);
       break;
     }
@@ -237,9 +245,10 @@ model::Action parse_action(const JsonCursor& c) {
       r.worker = c.at("worker").as_id();
       if (const auto v = c.find("crew_size"))
         r.crew_size = static_cast<int>(v->integer(1, kMaxCrewSize));
-      if (const auto v = c.find("standoff")) r.standoff = v->positive();
-      if (const auto v = c.find("height")) r.height = v->as_number();
-      if (const auto v = c.find("duration")) r.duration = v->positive();
+      if (const auto v = c.find("standoff")) r.standoff = v->positive(limits::kMaxCoordinate);
+      if (const auto v = c.find("height"))
+        r.height = v->number_in(-limits::kMaxCoordinate, limits::kMaxCoordinate);
+      if (const auto v = c.find("duration")) r.duration = v->positive_duration();
       a.request = std::move(r);
       break;
     }
@@ -247,7 +256,7 @@ model::Action parse_action(const JsonCursor& c) {
       model::DeliverRequest r;
       r.tool = c.at("tool").as_id();
       r.worker = c.at("worker").as_id();
-      if (const auto v = c.find("handover_time")) r.handover_time = v->positive();
+      if (const auto v = c.find("handover_time")) r.handover_time = v->positive_duration();
       a.request = std::move(r);
       break;
     }
@@ -264,12 +273,12 @@ model::Task parse_task(const JsonCursor& c) {
   t.kind = parse_enum(c.at("kind"), kTaskKinds, "task kind");
   t.capability =
       c.has("capability") ? c.at("capability").as_id() : std::string(model::to_string(t.kind));
-  t.position = c.at("position").as_vec3();
-  t.duration = c.at("duration").positive();
+  t.position = c.at("position").position();
+  t.duration = c.at("duration").positive_duration();
   if (const auto v = c.find("crew_size"))
     t.crew_size = static_cast<int>(v->integer(1, kMaxCrewSize));
   if (const auto v = c.find("viewpoints")) {
-    for (const auto& p : v->items()) t.viewpoints.push_back(p.as_vec3());
+    for (const auto& p : v->items()) t.viewpoints.push_back(p.position());
     if (t.viewpoints.size() != static_cast<std::size_t>(t.crew_size)) {
       v->fail("expected crew_size (" + std::to_string(t.crew_size) + ") viewpoints, got " +
               std::to_string(t.viewpoints.size()));
@@ -277,11 +286,11 @@ model::Task parse_task(const JsonCursor& c) {
   }
   if (const auto v = c.find("hard_crew")) t.hard_crew = v->as_bool();
   if (const auto v = c.find("split")) t.split = parse_enum(*v, kSplitPolicies, "split policy");
-  if (const auto v = c.find("fragment_overhead")) t.fragment_overhead = v->non_negative();
-  if (const auto v = c.find("min_fragment")) t.min_fragment = v->non_negative();
-  if (const auto v = c.find("priority")) t.priority = v->positive();
-  if (const auto v = c.find("arrival_time")) t.arrival_time = v->as_number();
-  if (const auto v = c.find("deadline")) t.deadline = v->as_number();
+  if (const auto v = c.find("fragment_overhead")) t.fragment_overhead = v->duration();
+  if (const auto v = c.find("min_fragment")) t.min_fragment = v->duration();
+  if (const auto v = c.find("priority")) t.priority = v->positive(limits::kMaxPriority);
+  if (const auto v = c.find("arrival_time")) t.arrival_time = v->time();
+  if (const auto v = c.find("deadline")) t.deadline = v->time();
   if (const auto v = c.find("tool")) t.tool = v->as_id();
   if (const auto v = c.find("worker")) t.worker = v->as_id();
   if (const auto v = c.find("waypoint_index"))
@@ -357,6 +366,18 @@ json type_costs_json(const model::TypeCostTable& t) {
 
 }  // namespace
 
+void check_action_references(const model::World& world, const model::Action& action,
+                             const std::string& pointer) {
+  static const json kNoValue;  // the cursors below only carry pointers for the messages
+  const JsonCursor worker(kNoValue, append_pointer(pointer, "worker"));
+  if (const auto* m = std::get_if<model::MonitorRequest>(&action.request)) {
+    check_worker(world, worker, m->worker);
+  } else if (const auto* d = std::get_if<model::DeliverRequest>(&action.request)) {
+    check_tool(world, JsonCursor(kNoValue, append_pointer(pointer, "tool")), d->tool);
+    check_worker(world, worker, d->worker);
+  }
+}
+
 model::Action action_from_json(const json& value, const std::string& pointer) {
   return parse_action(JsonCursor(value, pointer));
 }
@@ -421,7 +442,7 @@ model::Scenario scenario_from_json(const json& value) {
   c.expect_object();
   model::Scenario s;
   s.name = c.optional<std::string>("name", "");
-  if (const auto v = c.find("start_time")) s.start_time = v->as_number();
+  if (const auto v = c.find("start_time")) s.start_time = v->time();
   s.world = parse_world(c.object("world"));
 
   IdRegistry uavs;
@@ -435,12 +456,7 @@ model::Scenario scenario_from_json(const json& value) {
   for (const auto& item : c.optional_array("actions")) {
     model::Action a = parse_action(item);
     actions.add(a.id, item.pointer());
-    if (const auto* m = std::get_if<model::MonitorRequest>(&a.request)) {
-      check_worker(s.world, item.at("worker"), m->worker);
-    } else if (const auto* d = std::get_if<model::DeliverRequest>(&a.request)) {
-      check_tool(s.world, item.at("tool"), d->tool);
-      check_worker(s.world, item.at("worker"), d->worker);
-    }
+    check_action_references(s.world, a, item.pointer());
     for (const auto& id : lowered_ids(a)) tasks.add(id, item.pointer());
     s.actions.push_back(std::move(a));
   }
@@ -459,7 +475,7 @@ model::Scenario scenario_from_json(const json& value) {
 
   if (const auto v = c.find("weights")) s.weights = parse_weights(*v);
   if (const auto v = c.find("type_costs")) s.type_costs = parse_type_costs(*v);
-  if (const auto v = c.find("tool_handling_time")) s.tool_handling_time = v->non_negative();
+  if (const auto v = c.find("tool_handling_time")) s.tool_handling_time = v->duration();
   c.finish();
   return s;
 }

@@ -9,6 +9,7 @@
 
 #include "linecrew/io/json.hpp"
 #include "linecrew/io/json_reader.hpp"
+#include "linecrew/io/limits.hpp"
 #include "linecrew/model/lowering.hpp"
 
 namespace linecrew::sim {
@@ -34,7 +35,7 @@ EventKind parse_kind(const JsonCursor& c) {
 Event parse_event(const JsonCursor& c) {
   c.expect_object();
   Event event;
-  event.time = c.at("time").non_negative();
+  event.time = c.at("time").number_in(0.0, io::limits::kMaxTime);
   switch (parse_kind(c.at("kind"))) {
     case EventKind::new_action:
       event.body =
@@ -48,13 +49,15 @@ Event parse_event(const JsonCursor& c) {
       event.body = CancelAction{c.at("action").as_id()};
       break;
     case EventKind::battery_drop:
-      event.body = BatteryDrop{c.at("uav").as_id(), c.at("amount").positive()};
+      event.body =
+          BatteryDrop{c.at("uav").as_id(), c.at("amount").positive(io::limits::kMaxEnergy)};
       break;
     case EventKind::drain_factor:
-      event.body = DrainFactor{c.at("uav").as_id(), c.at("factor").positive()};
+      event.body =
+          DrainFactor{c.at("uav").as_id(), c.at("factor").positive(io::limits::kMaxDrainFactor)};
       break;
     case EventKind::comm_dropout: {
-      CommDropout dropout{c.at("uav").as_id(), c.at("until").non_negative()};
+      CommDropout dropout{c.at("uav").as_id(), c.at("until").number_in(0.0, io::limits::kMaxTime)};
       if (dropout.until < event.time) c.at("until").fail("must not be before time");
       event.body = dropout;
       break;
@@ -74,9 +77,10 @@ Event parse_event(const JsonCursor& c) {
       WorkerMove move;
       move.worker = c.at("worker").as_id();
       const JsonCursor path = c.at("path");
-      for (const auto& point : path.items()) move.path.push_back(point.as_vec3());
+      for (const auto& point : path.items()) move.path.push_back(point.position());
       if (move.path.empty()) path.fail("must not be empty");
-      if (const auto speed = c.find("speed")) move.speed = speed->positive();
+      if (const auto speed = c.find("speed"))
+        move.speed = speed->positive(io::limits::kMinSpeed, io::limits::kMaxSpeed);
       event.body = move;
       break;
     }
@@ -170,6 +174,8 @@ void check_event_references(const model::Scenario& scenario, const EventTimeline
   for (std::size_t i = 0; i < timeline.events.size(); ++i) {
     const Event& event = timeline.events[i];
     if (const auto* added = std::get_if<NewAction>(&event.body)) {
+      io::check_action_references(scenario.world, added->action,
+                                  "/events/" + std::to_string(i) + "/action");
       const std::string at = "/events/" + std::to_string(i) + "/action/id";
       const auto [it, inserted] = action_known.emplace(added->action.id, event.time);
       if (!inserted) {
@@ -178,6 +184,8 @@ void check_event_references(const model::Scenario& scenario, const EventTimeline
       }
       for (const auto& task : model::lower(added->action, scenario.world)) tasks.insert(task.id);
     } else if (const auto* updated = std::get_if<UpdateAction>(&event.body)) {
+      io::check_action_references(scenario.world, updated->action,
+                                  "/events/" + std::to_string(i) + "/action");
       for (const auto& task : model::lower(updated->action, scenario.world)) tasks.insert(task.id);
     }
   }

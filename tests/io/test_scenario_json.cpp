@@ -76,9 +76,9 @@ TEST(ScenarioJson, DoublesRoundTripExactly) {
                             1.0 / 3.0,
                             std::nextafter(1.0, 2.0),
                             5e-324,
-                            1.7976931348623157e308,
+                            std::nextafter(1e7, 0.0),  // just inside the coordinate bound
                             -2.2250738585072014e-308,
-                            123456789.123456789,
+                            1234567.891234567,
                             -0.0};
   for (const double v : awkward) {
     model::Scenario t = s;

@@ -8,6 +8,7 @@
 
 #include "io_test_support.hpp"
 #include "linecrew/io/json.hpp"
+#include "linecrew/io/limits.hpp"
 
 namespace linecrew::io {
 namespace {
@@ -99,6 +100,51 @@ TEST(Schemas, FleetStateMatchesWriter) {
   EXPECT_EQ(keys(j), properties(s, ""));
   EXPECT_EQ(keys(j.at("uavs").at(0)), properties(s, "uav_state"));
   EXPECT_EQ(keys(j.at("progress").at(0)), properties(s, "progress"));
+}
+
+// The schemas state the loaders' numeric bounds (include/linecrew/io/limits.hpp); changing one
+// without the other fails here even where python3-jsonschema is not installed.
+TEST(Schemas, NumericBoundsAreTheLoadersLimits) {
+  const json s = schema("scenario");
+  const json& defs = s.at("$defs");
+  const auto max = [](const json& node) { return node.at("maximum").get<double>(); };
+  const auto min = [](const json& node) { return node.at("minimum").get<double>(); };
+  EXPECT_EQ(max(s.at("properties").at("start_time")), limits::kMaxTime);
+  EXPECT_EQ(min(s.at("properties").at("start_time")), -limits::kMaxTime);
+  EXPECT_EQ(max(defs.at("vec3").at("items")), limits::kMaxCoordinate);
+  EXPECT_EQ(min(defs.at("vec3").at("items")), -limits::kMaxCoordinate);
+  const json& battery = defs.at("battery").at("properties");
+  EXPECT_EQ(max(battery.at("capacity")), limits::kMaxEnergy);
+  EXPECT_EQ(max(battery.at("travel_rate")), limits::kMaxRate);
+  EXPECT_EQ(min(battery.at("recharge_rate")), limits::kMinRechargeRate);
+  EXPECT_EQ(max(battery.at("recharge_rate")), limits::kMaxRechargeRate);
+  EXPECT_EQ(max(battery.at("recharge_fixed_time")), limits::kMaxTime);
+  const json& uav = defs.at("uav").at("properties");
+  EXPECT_EQ(min(uav.at("speed")), limits::kMinSpeed);
+  EXPECT_EQ(max(uav.at("speed")), limits::kMaxSpeed);
+  for (const char* kind : {"inspect_action", "monitor_action", "deliver_action", "task"}) {
+    SCOPED_TRACE(kind);
+    const json& p = defs.at(kind).at("properties");
+    EXPECT_EQ(max(p.at("priority")), limits::kMaxPriority);
+    EXPECT_EQ(max(p.at("arrival_time")), limits::kMaxTime);
+    EXPECT_EQ(min(p.at("deadline")), -limits::kMaxTime);
+  }
+  for (const auto& [name, weight] : defs.at("weights").at("properties").items()) {
+    EXPECT_EQ(max(weight), limits::kMaxWeight) << name;
+  }
+  EXPECT_EQ(max(defs.at("type_costs").at("properties").at("default")), limits::kMaxTypeCost);
+
+  const json plan = schema("plan");
+  EXPECT_EQ(max(plan.at("properties").at("start_time")), limits::kMaxPlanTime);
+  EXPECT_EQ(max(plan.at("$defs").at("execute_step").at("properties").at("length")),
+            limits::kMaxPlanTime);
+  const json state = schema("fleet_state");
+  EXPECT_EQ(max(state.at("properties").at("time")), limits::kMaxTime);
+  EXPECT_EQ(max(state.at("$defs").at("uav_state").at("properties").at("charge")),
+            limits::kMaxEnergy);
+  const json events = schema("events");
+  EXPECT_EQ(max(events.at("properties").at("events").at("items").at("properties").at("time")),
+            limits::kMaxTime);
 }
 
 }  // namespace

@@ -33,6 +33,12 @@ nlohmann::json to_json(const model::FleetState& state);
 void check_fleet_state(const model::Problem& problem, const model::FleetState& state);
 
 model::Action action_from_json(const nlohmann::json& json, const std::string& pointer = "");
+/// The worker and tool `action` names exist in `world` (a worker for monitor and deliver, a
+/// depot keeping the tool for deliver); throws InputError at `<pointer>/worker` or
+/// `<pointer>/tool`. The scenario loader checks its actions so; event timelines their added and
+/// updated ones.
+void check_action_references(const model::World& world, const model::Action& action,
+                             const std::string& pointer);
 nlohmann::json to_json(const model::Action& action);
 model::Task task_from_json(const nlohmann::json& json, const std::string& pointer = "");
 nlohmann::json to_json(const model::Task& task);
@@ -41,7 +47,8 @@ nlohmann::json to_json(const model::Task& task);
 nlohmann::json parse_json_text(const std::string& text);
 /// Read a file; a missing file or a syntax error is an InputError mentioning the path.
 nlohmann::json read_json_file(const std::filesystem::path& path);
-/// Write with 2-space indentation and a trailing newline (stable bytes: keys sorted by nlohmann).
+/// Write with 2-space indentation and a trailing newline (stable bytes: keys sorted by nlohmann),
+/// atomically through io::Output ("-" is standard output); throws io::OutputError.
 void write_json_file(const std::filesystem::path& path, const nlohmann::json& json);
 
 model::Scenario load_scenario(const std::filesystem::path& path);

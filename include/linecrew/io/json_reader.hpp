@@ -50,11 +50,27 @@ class JsonCursor {
   double as_number() const;
   double positive() const;      ///< finite and > 0
   double non_negative() const;  ///< finite and >= 0
+  /// In [lo, hi]: "must be >= lo" / "must be <= hi" (bounds printed as 1e9, 0.001, ...).
+  double number_in(double lo, double hi) const;
+  /// In (0, hi]: "must be > 0" / "must be <= hi".
+  double positive(double hi) const;
+  /// In [lo, hi] with lo > 0: "must be > 0" for values <= 0, then as number_in.
+  double positive(double lo, double hi) const;
+  /// In [0, hi]: "must be >= 0" / "must be <= hi".
+  double non_negative(double hi) const;
+  /// An absolute time: within ±limits::kMaxTime (linecrew/io/limits.hpp).
+  double time() const;
+  /// A duration: in [0, limits::kMaxTime].
+  double duration() const;
+  /// A duration > 0: in (0, limits::kMaxTime].
+  double positive_duration() const;
   /// An integer in [lo, hi]; integral floats such as 2.0 are accepted, as JSON Schema does.
   std::int64_t integer(std::int64_t lo, std::int64_t hi) const;
   std::uint64_t unsigned_integer() const;
   /// `[x, y, z]`: exactly three finite numbers.
   model::Vec3 as_vec3() const;
+  /// A position: as_vec3 with every coordinate within ±limits::kMaxCoordinate.
+  model::Vec3 position() const;
 
   /// Generic conversion: T is one of std::string, bool, double, int, std::int64_t,
   /// std::uint64_t, model::Vec3.
@@ -140,6 +156,9 @@ inline model::Vec3 JsonCursor::as<model::Vec3>() const {
 
 /// Format a number for messages: shortest round-trip text, no trailing zeros.
 std::string format_number(double value);
+/// Format a bound for messages: powers of ten from 1e4 up and down to 1e-4 as "1e9" / "1e-6",
+/// everything else as format_number.
+std::string format_bound(double value);
 
 /// Tracks ids of one kind (e.g. UAVs) with where each was first declared, for
 /// `duplicate id "U1" (first at /uavs/0)` errors.
