@@ -193,10 +193,7 @@ std::string render_gantt_svg(const GanttChart& chart, const GanttStyle& style) {
   const int max_ticks = std::max(2, static_cast<int>((L.x1 - L.x0) / 70.0));
   const double step = detail::time_step(span, max_ticks);
   const bool clock = span > 600.0;
-  std::vector<double> ticks;
-  for (double k = std::ceil(L.t0 / step - 1e-9); k * step <= L.t1 + 1e-9 * step; k += 1.0) {
-    ticks.push_back(k * step);
-  }
+  const std::vector<double> ticks = detail::axis_ticks(L.t0, L.t1, step, max_ticks);
 
   // Row backgrounds and labels.
   for (std::size_t i = 0; i < chart.rows.size(); ++i) {

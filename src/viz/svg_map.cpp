@@ -194,12 +194,12 @@ std::string render_map_svg(const model::Scenario& scenario, const MapOverlay& ov
   // Grid every nice step, faint, so distances can be read off anywhere.
   const double grid = detail::nice_step(std::max(dx, dy), 8);
   body += "<g class=\"grid\" stroke=\"#E6E6E6\" stroke-width=\"0.75\">\n";
-  for (double gx = std::ceil(min_x / grid) * grid; gx <= max_x; gx += grid) {
+  for (const double gx : detail::axis_ticks(min_x, max_x, grid, 8)) {
     const double x = v.px(model::Vec3(gx, 0, 0));
     body += "<line x1=\"" + num(x) + "\" y1=\"" + num(fy) + "\" x2=\"" + num(x) + "\" y2=\"" +
             num(fy + fh) + "\"/>\n";
   }
-  for (double gy = std::ceil(min_y / grid) * grid; gy <= max_y; gy += grid) {
+  for (const double gy : detail::axis_ticks(min_y, max_y, grid, 8)) {
     const double y = v.py(model::Vec3(0, gy, 0));
     body += "<line x1=\"" + num(fx) + "\" y1=\"" + num(y) + "\" x2=\"" + num(fx + fw) + "\" y2=\"" +
             num(y) + "\"/>\n";

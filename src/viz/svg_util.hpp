@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace linecrew::viz::detail {
 
@@ -12,9 +13,14 @@ namespace linecrew::viz::detail {
 /// "0.00" and trailing zeros kept so output bytes are stable.
 std::string num(double value, int decimals = 2);
 
-/// `text` with &, <, >, " and ' replaced by XML entities; control characters other than
-/// tab/newline dropped (they are not allowed in XML 1.0).
+/// `text` with &, <, >, " and ' replaced by XML entities and CR as `&#13;`; what XML 1.0
+/// cannot carry (C0 controls other than tab / newline / CR, U+FFFE, U+FFFF, bytes that are not
+/// UTF-8) replaced by U+FFFD, so the document is always well-formed.
 std::string escape(std::string_view text);
+
+/// Multiples of `step` in [t0, t1] (within 1e-9 steps), at most 2 × max_ticks + 2 of them and
+/// strictly increasing: a bounded loop even where adding one step no longer changes a double.
+std::vector<double> axis_ticks(double t0, double t1, double step, int max_ticks);
 
 /// The smallest 1/2/5 × 10^k step so that `span` holds at most `max_ticks` steps.
 double nice_step(double span, int max_ticks);

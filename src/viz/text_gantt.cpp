@@ -3,7 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
+#include "linecrew/io/terminal_text.hpp"
 #include "svg_util.hpp"
 
 namespace linecrew::viz {
@@ -56,9 +59,12 @@ int rank(BarKind kind) {
 }  // namespace
 
 std::string render_gantt_text(const GanttChart& chart, int width) {
+  // Row labels as a terminal may show them: ids from files with control characters escaped.
+  std::vector<std::string> labels_of_rows;
   std::size_t label_width = 3;
   for (const auto& row : chart.rows) {
-    label_width = std::max(label_width, row.uav.size() + 1 + row.type.size());
+    labels_of_rows.push_back(io::terminal_safe(row.uav + (row.type.empty() ? "" : " " + row.type)));
+    label_width = std::max(label_width, labels_of_rows.back().size());
   }
   label_width = std::min<std::size_t>(label_width, 28);
   const int cells = std::max(10, width - static_cast<int>(label_width) - 4);
@@ -68,16 +74,16 @@ std::string render_gantt_text(const GanttChart& chart, int width) {
   const std::string pad(label_width + 2, ' ');
 
   std::string out;
-  if (!chart.title.empty()) out += chart.title + "\n";
+  if (!chart.title.empty()) out += io::terminal_safe(chart.title) + "\n";
 
   // Ruler: tick marks at nice times, labels left-aligned on their tick when they fit.
-  const double step = detail::time_step(t1 - t0, std::max(2, cells / 12));
+  const int max_ticks = std::max(2, cells / 12);
+  const double step = detail::time_step(t1 - t0, max_ticks);
   const bool clock = t1 - t0 > 600.0;
   std::string marks(static_cast<std::size_t>(cells), ' ');
   std::string labels(static_cast<std::size_t>(cells) + 2, ' ');
   std::size_t free_from = 0;
-  for (double k = std::ceil(t0 / step - 1e-9); k * step <= t1 + 1e-9 * step; k += 1.0) {
-    const double t = k * step;
+  for (const double t : detail::axis_ticks(t0, t1, step, max_ticks)) {
     auto col = static_cast<std::size_t>(std::lround((t - t0) / dt));
     col = std::min(col, static_cast<std::size_t>(cells - 1));
     marks[col] = '|';
@@ -91,7 +97,8 @@ std::string render_gantt_text(const GanttChart& chart, int width) {
   out += pad + " " + labels + "\n";
   out += pad + "+" + marks + "+\n";
 
-  for (const auto& row : chart.rows) {
+  for (std::size_t r = 0; r < chart.rows.size(); ++r) {
+    const GanttRow& row = chart.rows[r];
     std::string line(static_cast<std::size_t>(cells), ' ');
     for (int c = 0; c < cells; ++c) {
       const double a = t0 + c * dt;
@@ -110,8 +117,12 @@ std::string render_gantt_text(const GanttChart& chart, int width) {
         }
       }
     }
-    std::string label = row.uav + (row.type.empty() ? "" : " " + row.type);
-    if (label.size() > label_width) label.resize(label_width);
+    std::string label = labels_of_rows[r];
+    if (label.size() > label_width) {
+      std::size_t cut = label_width;  // never inside a UTF-8 sequence
+      while (cut > 0 && (static_cast<unsigned char>(label[cut]) & 0xc0) == 0x80) --cut;
+      label.resize(cut);
+    }
     label.resize(label_width, ' ');
     out += label + "  |" + line + "|\n";
   }

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "linecrew/io/input_error.hpp"
+#include "linecrew/io/limits.hpp"
 #include "linecrew/model/problem.hpp"
 #include "svg_util.hpp"
 
@@ -22,6 +23,11 @@ namespace {
 using nlohmann::json;
 
 constexpr double kTol = 1e-6;
+
+// Trace numbers are derived (clock, positions, charge): the plan bound of io::limits applies,
+// so time axes and pictures only ever see representable values.
+constexpr double kMaxTraceNumber = io::limits::kMaxPlanTime;
+constexpr const char* kTraceBoundReason = "must be within +-1e15";
 
 [[noreturn]] void fail(std::size_t line, const std::string& pointer, const std::string& reason) {
   throw io::InputError("line " + std::to_string(line) + ": " + pointer, reason);
@@ -38,6 +44,7 @@ double number(const json& j, std::size_t line, const char* key) {
   if (!v.is_number()) fail(line, std::string("/") + key, "must be a number");
   const double d = v.get<double>();
   if (!std::isfinite(d)) fail(line, std::string("/") + key, "must be finite");
+  if (std::fabs(d) > kMaxTraceNumber) fail(line, std::string("/") + key, kTraceBoundReason);
   return d;
 }
 
@@ -64,6 +71,8 @@ TraceState parse_state(const json& j, std::size_t line, double t) {
     if (!pos[k].is_number() || !std::isfinite(pos[k].get<double>())) {
       fail(line, "/pos/" + std::to_string(k), "must be a finite number");
     }
+    if (std::fabs(pos[k].get<double>()) > kMaxTraceNumber)
+      fail(line, "/pos/" + std::to_string(k), kTraceBoundReason);
     s.pos[static_cast<Eigen::Index>(k)] = pos[k].get<double>();
   }
   s.charge = number(j, line, "charge");
