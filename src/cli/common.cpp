@@ -1,11 +1,17 @@
 // Shared plumbing of the subcommands (see common.hpp).
 #include "common.hpp"
 
+#include <cerrno>
+#include <cmath>
+#include <cstring>
 #include <fstream>
+#include <functional>
+#include <optional>
 #include <ostream>
 #include <sstream>
 
 #include "linecrew/io/json.hpp"
+#include "linecrew/io/json_reader.hpp"
 
 namespace linecrew::cli {
 namespace {
@@ -20,39 +26,64 @@ auto with_path(const std::filesystem::path& path, Fn&& fn) -> decltype(fn()) {
   }
 }
 
-// Read the file, reporting unreadable files and syntax errors without repeating the path
-// (io::read_json_file puts it in the reason for library callers; here the prefix has it).
-nlohmann::json read_json(const std::filesystem::path& path) {
-  return with_path(path, [&] {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw io::InputError("", "cannot open file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return io::parse_json_text(text.str());
-  });
+// Why `path` cannot be read as an input file, or "" when it can be opened.
+std::string unreadable_reason(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return "is a directory, not a file";
+  return "";
 }
 
 }  // namespace
 
+std::ifstream open_input_stream(const std::filesystem::path& path) {
+  const std::string reason = unreadable_reason(path);
+  if (!reason.empty()) throw FileInputError{path, io::InputError("", reason)};
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    const int error = errno;
+    throw FileInputError{
+        path, io::InputError("", error != 0 ? std::string("cannot open: ") + std::strerror(error)
+                                            : "cannot open")};
+  }
+  return in;
+}
+
+// Read the file, reporting unreadable files and syntax errors without repeating the path
+// (io::read_json_file puts it in the reason for library callers; here the prefix has it).
+nlohmann::json read_json_input(const std::filesystem::path& path) {
+  std::ifstream in = open_input_stream(path);
+  return with_path(path, [&] {
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) throw io::InputError("", "cannot read");
+    return io::parse_json_text(text.str());
+  });
+}
+
 void print_input_error(std::ostream& err, const FileInputError& e) {
-  err << "error: " << e.path.string() << ": ";
-  if (!e.error.pointer().empty()) err << e.error.pointer() << ": ";
-  err << e.error.reason() << '\n';
+  std::string message = e.path.string() + ": ";
+  if (!e.error.pointer().empty()) message += e.error.pointer() + ": ";
+  print_error(err, message + e.error.reason());
+}
+
+void print_error(std::ostream& err, std::string_view message) {
+  err << "error: " << io::terminal_safe(message) << '\n';
 }
 
 model::Scenario read_scenario_file(const std::filesystem::path& path) {
-  const nlohmann::json json = read_json(path);
+  const nlohmann::json json = read_json_input(path);
   return with_path(path, [&] { return io::scenario_from_json(json); });
 }
 
 model::Plan read_plan_file(const std::filesystem::path& path) {
-  const nlohmann::json json = read_json(path);
+  const nlohmann::json json = read_json_input(path);
   return with_path(path, [&] { return io::plan_from_json(json); });
 }
 
 model::FleetState read_fleet_state_file(const std::filesystem::path& path,
                                         const model::Problem& problem) {
-  const nlohmann::json json = read_json(path);
+  const nlohmann::json json = read_json_input(path);
   return with_path(path, [&] {
     model::FleetState state = io::fleet_state_from_json(json);
     io::check_fleet_state(problem, state);
@@ -81,24 +112,60 @@ model::ObjectiveWeights objective_weights(const std::string& name,
   return name == "makespan" ? model::ObjectiveWeights::makespan_only() : scenario.weights;
 }
 
-CLI::Validator positive() {
+namespace {
+
+// `text` as a finite number, or the reason it is not one.
+std::optional<double> finite_number(const std::string& text) {
+  double value = 0.0;
+  if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+CLI::Validator number_check(std::function<std::string(double)> check, std::string description,
+                            std::string name) {
   return CLI::Validator(
-      [](const std::string& text) {
-        double value = 0.0;
-        const bool number = CLI::detail::lexical_cast(text, value);
-        return number && value > 0.0 ? std::string() : "must be a number > 0, got " + text;
+      [check = std::move(check)](const std::string& text) {
+        const std::optional<double> value = finite_number(text);
+        if (!value) return "must be a finite number, got " + text;
+        const std::string problem = check(*value);
+        return problem.empty() ? problem : problem + ", got " + text;
       },
-      "> 0", "positive");
+      std::move(description), std::move(name));
+}
+
+}  // namespace
+
+CLI::Validator positive() {
+  return number_check([](double v) { return v > 0.0 ? "" : std::string("must be a number > 0"); },
+                      "> 0", "positive");
 }
 
 CLI::Validator non_negative() {
-  return CLI::Validator(
-      [](const std::string& text) {
-        double value = 0.0;
-        const bool number = CLI::detail::lexical_cast(text, value);
-        return number && value >= 0.0 ? std::string() : "must be a number >= 0, got " + text;
+  return number_check([](double v) { return v >= 0.0 ? "" : std::string("must be a number >= 0"); },
+                      ">= 0", "non-negative");
+}
+
+CLI::Validator number_in(double lo, double hi) {
+  const std::string range = "[" + io::format_number(lo) + ", " + io::format_number(hi) + "]";
+  return number_check(
+      [lo, hi](double v) {
+        if (v < lo) return "must be a number >= " + io::format_number(lo);
+        if (v > hi) return "must be a number <= " + io::format_number(hi);
+        return std::string();
       },
-      ">= 0", "non-negative");
+      range, "range");
+}
+
+CLI::Validator whole_number_in(double lo, double hi) {
+  const std::string range = "[" + io::format_number(lo) + ", " + io::format_number(hi) + "]";
+  return number_check(
+      [lo, hi](double v) {
+        if (v != std::floor(v)) return std::string("must be a whole number");
+        if (v < lo) return "must be a number >= " + io::format_number(lo);
+        if (v > hi) return "must be a number <= " + io::format_number(hi);
+        return std::string();
+      },
+      range, "whole");
 }
 
 }  // namespace linecrew::cli

@@ -2,17 +2,24 @@
 // Shared plumbing of the subcommands: loading input files with uniform error reporting and
 // choosing objective weights. Errors are reported as
 //   error: <file>: <pointer>: <reason>     (bad content)
-//   error: <file>: <reason>                (unreadable file, syntax error)
-// and make the subcommand exit with kBadInput.
+//   error: <file>: <reason>                (unreadable file, directory, syntax error)
+//   error: <path>: <reason>                (an output that cannot be written)
+// with every piece passed through io::terminal_safe, and make the subcommand exit with
+// kBadInput. Outputs go through io::Output (linecrew/io/output.hpp).
 
 #include <filesystem>
+#include <fstream>
 #include <ostream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "linecrew/io/input_error.hpp"
+#include "linecrew/io/output.hpp"
+#include "linecrew/io/terminal_text.hpp"
 #include "linecrew/model/fleet_state.hpp"
 #include "linecrew/model/plan.hpp"
 #include "linecrew/model/problem.hpp"
@@ -28,6 +35,15 @@ struct FileInputError {
 
 /// Print `error: <file>: <pointer>: <reason>` (or without the pointer for file-level errors).
 void print_input_error(std::ostream& err, const FileInputError& e);
+/// Print `error: <message>` with control characters escaped (io::terminal_safe).
+void print_error(std::ostream& err, std::string_view message);
+
+/// The parsed JSON of an input file; throws FileInputError ("is a directory", "cannot open:
+/// <reason>", syntax errors with line and column), naming the path once.
+nlohmann::json read_json_input(const std::filesystem::path& path);
+/// An opened input stream for inputs read piece by piece (traces); throws FileInputError for
+/// a directory or a file that cannot be opened.
+std::ifstream open_input_stream(const std::filesystem::path& path);
 
 /// Read a scenario file; throws FileInputError.
 model::Scenario read_scenario_file(const std::filesystem::path& path);
@@ -49,24 +65,36 @@ CLI::Option* add_objective_option(CLI::App& command, std::string& name);
 /// The weights `--objective name` selects: the scenario's weights, or makespan only.
 model::ObjectiveWeights objective_weights(const std::string& name, const model::Scenario& scenario);
 
-/// Option checks with plain messages ("must be > 0"; CLI11's own ranges print 1.8e308).
+/// Option checks with plain messages ("must be > 0"; CLI11's own ranges print 1.8e308). Every
+/// check also refuses inf and nan ("must be a finite number").
 CLI::Validator positive();
 CLI::Validator non_negative();
+/// A finite number in [lo, hi]: "must be a number >= lo, got X" / "<= hi".
+CLI::Validator number_in(double lo, double hi);
+/// A whole number in [lo, hi] (for counts and limits).
+CLI::Validator whole_number_in(double lo, double hi);
+/// Longest duration an option may name, seconds (the loaders' time bound, docs/model.md).
+inline constexpr double kMaxOptionSeconds = 1e9;
 
-/// Run `body` (returning an exit code); a FileInputError is printed on `err` and gives kBadInput,
-/// as does a request the library refuses with std::invalid_argument (e.g. a scenario beyond the
-/// exact planner's size limits).
+/// Run `body` (returning an exit code); errors it throws are printed on `err` and give
+/// kBadInput: a FileInputError, an output that cannot be written (io::OutputError), an
+/// io::InputError without a file, and a request the library refuses with
+/// std::invalid_argument (e.g. a scenario beyond the exact planner's size limits).
 template <typename Body>
 int run_reporting_input_errors(std::ostream& err, Body&& body) {
+  constexpr int bad_input = 2;  // kBadInput; spelled out so this header needs no commands.hpp
   try {
     return body();
   } catch (const FileInputError& e) {
     print_input_error(err, e);
-    return 2;  // kBadInput; spelled out so this header does not need commands.hpp
+  } catch (const io::OutputError& e) {
+    print_error(err, e.what());
+  } catch (const io::InputError& e) {
+    print_error(err, e.what());
   } catch (const std::invalid_argument& e) {
-    err << "error: " << e.what() << '\n';
-    return 2;
+    print_error(err, e.what());
   }
+  return bad_input;
 }
 
 }  // namespace linecrew::cli

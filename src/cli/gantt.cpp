@@ -30,7 +30,7 @@ struct GanttOptions {
 /// A simulator trace is JSON lines whose first line is an object with a "type" field; a plan
 /// is one JSON document without one. Only the first line is read.
 bool looks_like_trace(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in = open_input_stream(path);
   std::string first;
   while (std::getline(in, first) && first.find_first_not_of(" \t\r") == std::string::npos) {
   }
@@ -40,8 +40,7 @@ bool looks_like_trace(const std::string& path) {
 
 /// The execution chart of a trace file; throws FileInputError.
 viz::GanttChart read_trace_chart(const model::Scenario& scenario, const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileInputError{path, io::InputError("", "cannot open")};
+  std::ifstream in = open_input_stream(path);
   try {
     return viz::gantt_from_trace(scenario, in);
   } catch (const io::InputError& e) {
@@ -49,28 +48,15 @@ viz::GanttChart read_trace_chart(const model::Scenario& scenario, const std::str
   }
 }
 
-bool write_text(const std::string& path, const std::string& content) {
-  if (path.empty() || path == "-") {
-    std::cout << content;
-    return static_cast<bool>(std::cout);
-  }
-  std::ofstream out(path, std::ios::binary);
-  out << content;
-  return static_cast<bool>(out);
-}
-
 int run_gantt(const GanttOptions& o) {
-  const bool trace = looks_like_trace(o.input);
   return run_reporting_input_errors(std::cerr, [&] {
     const model::Problem problem = load_problem(o.scenario, o.state);
+    const bool trace = looks_like_trace(o.input);
+    io::Output out(o.output);
     const viz::GanttChart chart = trace ? read_trace_chart(problem.scenario, o.input)
                                         : viz::gantt_from_plan(problem, read_plan_file(o.input));
-    const std::string content =
-        o.text ? viz::render_gantt_text(chart, o.width) : viz::render_gantt_svg(chart);
-    if (!write_text(o.output, content)) {
-      std::cerr << "error: " << o.output << ": cannot write\n";
-      return int{kBadInput};
-    }
+    out.write(o.text ? viz::render_gantt_text(chart, o.width) : viz::render_gantt_svg(chart));
+    out.commit();
     return int{kOk};
   });
 }

@@ -19,22 +19,23 @@ void add_generate_command(CLI::App& app, int& exit_code) {
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("generate", "Write a random scenario (same seed, same file)");
-  cmd->add_option("--uavs", args->options.uavs, "number of UAVs")->check(positive());
-  cmd->add_option("--tasks", args->options.tasks, "number of lowered tasks")->check(positive());
+  cmd->add_option("--uavs", args->options.uavs, "number of UAVs")->check(whole_number_in(1, 10000));
+  cmd->add_option("--tasks", args->options.tasks, "number of lowered tasks")
+      ->check(whole_number_in(1, 1000000));
   cmd->add_option("--seed", args->options.seed, "random seed");
   cmd->add_option("--arrival-spread", args->options.arrival_spread,
-                  "actions arrive in [0, S] seconds");
+                  "actions arrive in [0, S] seconds")
+      ->check(number_in(0.0, kMaxOptionSeconds));
   cmd->add_flag("--loose-batteries", args->loose, "large batteries (fewer recharges)");
   cmd->add_option("-o,--output", args->output, "write here instead of stdout");
   cmd->callback([args, &exit_code] {
-    args->options.tight_batteries = !args->loose;
-    const nlohmann::json json = io::to_json(planner::generate_scenario(args->options));
-    if (args->output.empty()) {
-      std::cout << json.dump(2) << "\n";
-    } else {
-      io::write_json_file(args->output, json);
-    }
-    exit_code = kOk;
+    exit_code = run_reporting_input_errors(std::cerr, [&] {
+      io::Output out(args->output);  // opened first: a bad path fails before generating
+      args->options.tight_batteries = !args->loose;
+      out.write(io::to_json(planner::generate_scenario(args->options)).dump(2) + "\n");
+      out.commit();
+      return int{kOk};
+    });
   });
 }
 

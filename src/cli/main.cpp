@@ -1,29 +1,13 @@
-// The `linecrew` command-line tool: a thin front end over the library.
+// The `linecrew` command-line tool: a thin front end over the library (src/cli/app.cpp).
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "app.hpp"
 #include "commands.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"linecrew: plan and execute UAV missions for power-line crews"};
-  app.require_subcommand(1);
   int exit_code = linecrew::cli::kOk;
-  linecrew::cli::add_validate_command(app, exit_code);
-  linecrew::cli::add_bt_command(app, exit_code);
-  linecrew::cli::add_gantt_command(app, exit_code);
-  linecrew::cli::add_map_command(app, exit_code);
-  linecrew::cli::add_plan_command(app, exit_code);
-  linecrew::cli::add_generate_command(app, exit_code);
-  linecrew::cli::add_simulate_command(app, exit_code);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : linecrew::cli::kBadInput;
-  } catch (const std::exception& e) {
-    // Last resort: a failure no subcommand anticipated is reported, never a crash.
-    std::cerr << "linecrew: internal error: " << e.what() << '\n';
-    return linecrew::cli::kInternalError;
-  }
-  return exit_code;
+  linecrew::cli::configure_app(app, exit_code);
+  return linecrew::cli::run_app(app, exit_code, argc, argv, std::cout, std::cerr);
 }

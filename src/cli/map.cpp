@@ -24,11 +24,11 @@ struct MapOptions {
 int run_map(const MapOptions& o) {
   return run_reporting_input_errors(std::cerr, [&] {
     const model::Problem problem = load_problem(o.scenario, "");
+    io::Output out(o.output);
     viz::MapOverlay overlay;
     if (!o.plan.empty()) overlay = viz::paths_from_plan(problem, read_plan_file(o.plan));
     if (!o.trace.empty()) {
-      std::ifstream in(o.trace, std::ios::binary);
-      if (!in) throw FileInputError{o.trace, io::InputError("", "cannot open")};
+      std::ifstream in = open_input_stream(o.trace);
       try {
         overlay = viz::paths_from_trace(problem.scenario, in);
       } catch (const io::InputError& e) {
@@ -36,17 +36,8 @@ int run_map(const MapOptions& o) {
       }
     }
     overlay.width = o.width;
-    const std::string svg = viz::render_map_svg(problem.scenario, overlay);
-    if (o.output.empty() || o.output == "-") {
-      std::cout << svg;
-      return std::cout ? int{kOk} : int{kBadInput};
-    }
-    std::ofstream out(o.output, std::ios::binary);
-    out << svg;
-    if (!out) {
-      std::cerr << "error: " << o.output << ": cannot write\n";
-      return int{kBadInput};
-    }
+    out.write(viz::render_map_svg(problem.scenario, overlay));
+    out.commit();
     return int{kOk};
   });
 }

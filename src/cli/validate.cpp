@@ -38,36 +38,39 @@ int run_validate(const ValidateOptions& o) {
   return run_reporting_input_errors(std::cerr, [&] {
     const model::Problem problem = load_problem(o.scenario, o.state);
     const model::Plan plan = read_plan_file(o.plan);
+    io::Output stdout_text("-");
+    std::ostream& out = stdout_text.stream();
     const auto violations = check::validate(problem, plan);
     const auto weights = objective_weights(o.objective, problem.scenario);
     const check::ObjectiveBreakdown objective = check::evaluate(problem, plan, weights);
     if (o.json) {
-      nlohmann::json out = {{"feasible", violations.empty()},
-                            {"objective", breakdown_json(objective)},
-                            {"objective_name", o.objective},
-                            {"violations", nlohmann::json::array()}};
+      nlohmann::json report = {{"feasible", violations.empty()},
+                               {"objective", breakdown_json(objective)},
+                               {"objective_name", o.objective},
+                               {"violations", nlohmann::json::array()}};
       for (const auto& v : violations) {
-        out["violations"].push_back({{"rule", std::string(check::to_string(v.rule))},
-                                     {"uav", v.uav},
-                                     {"step", v.step},
-                                     {"task", v.task},
-                                     {"message", v.message},
-                                     {"description", check::describe(v)}});
+        report["violations"].push_back({{"rule", std::string(check::to_string(v.rule))},
+                                        {"uav", v.uav},
+                                        {"step", v.step},
+                                        {"task", v.task},
+                                        {"message", v.message},
+                                        {"description", check::describe(v)}});
       }
-      std::cout << out.dump(2) << '\n';
+      out << report.dump(2) << '\n';
     } else {
-      for (const auto& v : violations) std::cout << check::describe(v) << '\n';
-      std::cout << (violations.empty()
-                        ? "feasible"
-                        : "infeasible: " + std::to_string(violations.size()) + " violation(s)")
-                << '\n';
-      std::cout << "objective (" << o.objective << "): total " << objective.total << '\n';
+      for (const auto& v : violations) out << io::terminal_safe(check::describe(v)) << '\n';
+      out << (violations.empty()
+                  ? "feasible"
+                  : "infeasible: " + std::to_string(violations.size()) + " violation(s)")
+          << '\n';
+      out << "objective (" << o.objective << "): total " << objective.total << '\n';
       const nlohmann::json terms = breakdown_json(objective);
       for (auto it = terms.begin(); it != terms.end(); ++it) {
         if (it.key() != "total")
-          std::cout << "  " << it.key() << ": " << it.value().get<double>() << '\n';
+          out << "  " << it.key() << ": " << it.value().get<double>() << '\n';
       }
     }
+    stdout_text.commit();
     return violations.empty() ? int{kOk} : int{kInfeasible};
   });
 }

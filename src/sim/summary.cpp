@@ -3,6 +3,8 @@
 
 #include <sstream>
 
+#include "linecrew/io/terminal_text.hpp"
+
 namespace linecrew::sim {
 
 std::string_view to_string(TaskFate fate) {
@@ -76,15 +78,16 @@ std::string format_summary(const Summary& s) {
       << s.tasks_unassignable << " unassignable, " << s.tasks_cancelled << " cancelled\n";
   for (const auto& t : s.tasks)
     if (t.fate != TaskFate::done)
-      out << "  " << t.task << ": " << to_string(t.fate) << " (" << t.reason << ")\n";
+      out << "  " << io::terminal_safe(t.task) << ": " << to_string(t.fate) << " ("
+          << io::terminal_safe(t.reason) << ")\n";
   out << "energy " << s.energy_used << ", distance " << s.distance << " m, waiting " << s.waiting
       << " s\n";
   out << "replans " << s.replans << ":";
   for (const auto& [name, count] : s.triggers) out << " " << name << "=" << count;
   out << "\n";
   for (const auto& u : s.uavs) {
-    out << "  " << u.uav << ": min charge " << u.min_charge << ", distance " << u.distance << " m"
-        << (u.failed ? ", failed" : "") << (u.lost ? ", lost" : "") << "\n";
+    out << "  " << io::terminal_safe(u.uav) << ": min charge " << u.min_charge << ", distance "
+        << u.distance << " m" << (u.failed ? ", failed" : "") << (u.lost ? ", lost" : "") << "\n";
   }
   return out.str();
 }

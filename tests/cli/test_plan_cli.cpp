@@ -26,7 +26,7 @@ TEST_F(PlanCli, ExactPlannerBeyondItsSizeSaysSoAndExitsTwo) {
 
 TEST_F(PlanCli, OutOfRangeOptionValuesNameTheOptionPlainly) {
   EXPECT_EQ(run("generate --uavs 0 --tasks 3"), 2);
-  EXPECT_NE(err.find("--uavs: must be a number > 0, got 0"), std::string::npos) << err;
+  EXPECT_NE(err.find("--uavs: must be a number >= 1, got 0"), std::string::npos) << err;
   ASSERT_EQ(run("generate --uavs 2 --tasks 3 -o " + file("s.json")), 0) << err;
   EXPECT_EQ(run("plan " + file("s.json") + " --time-limit -1"), 2);
   EXPECT_NE(err.find("--time-limit: must be a number >= 0, got -1"), std::string::npos) << err;

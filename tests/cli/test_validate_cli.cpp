@@ -56,7 +56,7 @@ TEST_F(ValidateCli, MalformedInputExitsTwoWithPointer) {
                      ": /uavs/1/battery/capacity: must be > 0\n");
   code = run("validate " + path("scenarios/two_uavs.json") + " /nonexistent/plan.json");
   EXPECT_EQ(code, 2);
-  EXPECT_EQ(err, "error: /nonexistent/plan.json: cannot open file\n");
+  EXPECT_EQ(err, "error: /nonexistent/plan.json: cannot open: No such file or directory\n");
   code = run("validate " + path("scenarios/two_uavs.json") + " " +
              path("plans/two_uavs_plan.json") + " --objective fast");
   EXPECT_EQ(code, 2);

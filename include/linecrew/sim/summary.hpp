@@ -65,7 +65,7 @@ struct Summary {
 };
 
 nlohmann::json to_json(const Summary& summary);
-/// A few human-readable lines.
+/// A few human-readable lines; ids pass through io::terminal_safe (no raw control characters).
 std::string format_summary(const Summary& summary);
 
 }  // namespace linecrew::sim
