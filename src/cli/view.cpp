@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "linecrew/io/output.hpp"
 #include "linecrew/viz/html_viewer.hpp"
 #include "linecrew/viz/trace_chart.hpp"
 
@@ -23,8 +24,7 @@ struct ViewOptions {
 
 /// The trace of `path`, parsed; throws FileInputError.
 viz::TraceData read_trace_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileInputError{path, io::InputError("", "cannot open")};
+  std::ifstream in = open_input_stream(path);
   try {
     return viz::parse_trace(in);
   } catch (const io::InputError& e) {
@@ -32,31 +32,17 @@ viz::TraceData read_trace_file(const std::string& path) {
   }
 }
 
-bool write_page(const std::string& path, const std::string& page) {
-  if (path == "-") {
-    std::cout << page;
-    return static_cast<bool>(std::cout.flush());
-  }
-  std::ofstream out(path, std::ios::binary);
-  out << page;
-  out.close();
-  return static_cast<bool>(out);
-}
-
 int run_view(const ViewOptions& o) {
   return run_reporting_input_errors(std::cerr, [&] {
     const model::Problem problem = load_problem(o.scenario, "");
+    const bool trace = looks_like_trace(o.input);
+    io::Output out(o.output);  // a bad -o fails before the work
     viz::ViewerOptions options;
     options.title = o.title;
     options.max_points = o.max_points;
-    const std::string page =
-        looks_like_trace(o.input)
-            ? viz::render_viewer_html(problem.scenario, read_trace_file(o.input), options)
-            : viz::render_viewer_html(problem, read_plan_file(o.input), options);
-    if (!write_page(o.output, page)) {
-      std::cerr << "error: " << o.output << ": cannot write\n";
-      return int{kBadInput};
-    }
+    out.write(trace ? viz::render_viewer_html(problem.scenario, read_trace_file(o.input), options)
+                    : viz::render_viewer_html(problem, read_plan_file(o.input), options));
+    out.commit();
     return int{kOk};
   });
 }

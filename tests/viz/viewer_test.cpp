@@ -349,7 +349,7 @@ TEST_F(ViewCli, BadTraceLinesAndBadOutputsExitTwo) {
   std::ofstream(dir / "t.jsonl") << mission_trace();
   EXPECT_EQ(run("view " + file("s.json") + " " + file("t.jsonl") + " -o " + file("no/such/x.html")),
             2);
-  EXPECT_NE(err.find("cannot write"), std::string::npos) << err;
+  EXPECT_NE(err.find("x.html"), std::string::npos) << err;
 }
 
 }  // namespace
