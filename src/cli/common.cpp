@@ -98,6 +98,11 @@ model::Problem load_problem(const std::filesystem::path& scenario_path,
   return problem;
 }
 
+viz::TraceData read_trace_file(const std::filesystem::path& path) {
+  std::ifstream in = open_input_stream(path);
+  return with_path(path, [&] { return viz::parse_trace(in); });
+}
+
 bool looks_like_trace(const std::filesystem::path& path) {
   std::ifstream in = open_input_stream(path);
   std::string first;

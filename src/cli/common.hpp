@@ -24,6 +24,7 @@
 #include "linecrew/model/plan.hpp"
 #include "linecrew/model/problem.hpp"
 #include "linecrew/model/scenario.hpp"
+#include "linecrew/viz/trace_chart.hpp"
 
 namespace linecrew::cli {
 
@@ -57,6 +58,10 @@ model::FleetState read_fleet_state_file(const std::filesystem::path& path,
 /// the path is non-empty; throws FileInputError.
 model::Problem load_problem(const std::filesystem::path& scenario_path,
                             const std::filesystem::path& state_path);
+
+/// The simulator trace of `path`, parsed (viz::parse_trace); throws FileInputError naming the
+/// file and the line.
+viz::TraceData read_trace_file(const std::filesystem::path& path);
 
 /// Whether `path` holds a simulator trace (JSON lines whose first non-blank line is an object
 /// with a "type" field) rather than a plan (one JSON document without one). Reads one line;

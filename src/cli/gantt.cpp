@@ -27,23 +27,14 @@ struct GanttOptions {
   int width = 100;
 };
 
-/// The execution chart of a trace file; throws FileInputError.
-viz::GanttChart read_trace_chart(const model::Scenario& scenario, const std::string& path) {
-  std::ifstream in = open_input_stream(path);
-  try {
-    return viz::gantt_from_trace(scenario, in);
-  } catch (const io::InputError& e) {
-    throw FileInputError{path, e};
-  }
-}
-
 int run_gantt(const GanttOptions& o) {
   return run_reporting_input_errors(std::cerr, [&] {
     const model::Problem problem = load_problem(o.scenario, o.state);
     const bool trace = looks_like_trace(o.input);
     io::Output out(o.output);
-    const viz::GanttChart chart = trace ? read_trace_chart(problem.scenario, o.input)
-                                        : viz::gantt_from_plan(problem, read_plan_file(o.input));
+    const viz::GanttChart chart =
+        trace ? viz::gantt_from_trace(problem.scenario, read_trace_file(o.input))
+              : viz::gantt_from_plan(problem, read_plan_file(o.input));
     out.write(o.text ? viz::render_gantt_text(chart, o.width) : viz::render_gantt_svg(chart));
     out.commit();
     return int{kOk};

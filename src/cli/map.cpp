@@ -27,14 +27,8 @@ int run_map(const MapOptions& o) {
     io::Output out(o.output);
     viz::MapOverlay overlay;
     if (!o.plan.empty()) overlay = viz::paths_from_plan(problem, read_plan_file(o.plan));
-    if (!o.trace.empty()) {
-      std::ifstream in = open_input_stream(o.trace);
-      try {
-        overlay = viz::paths_from_trace(problem.scenario, in);
-      } catch (const io::InputError& e) {
-        throw FileInputError{o.trace, e};
-      }
-    }
+    if (!o.trace.empty())
+      overlay = viz::paths_from_trace(problem.scenario, read_trace_file(o.trace));
     overlay.width = o.width;
     out.write(viz::render_map_svg(problem.scenario, overlay));
     out.commit();

@@ -22,16 +22,6 @@ struct ViewOptions {
   std::size_t max_points = viz::ViewerOptions{}.max_points;
 };
 
-/// The trace of `path`, parsed; throws FileInputError.
-viz::TraceData read_trace_file(const std::string& path) {
-  std::ifstream in = open_input_stream(path);
-  try {
-    return viz::parse_trace(in);
-  } catch (const io::InputError& e) {
-    throw FileInputError{path, e};
-  }
-}
-
 int run_view(const ViewOptions& o) {
   return run_reporting_input_errors(std::cerr, [&] {
     const model::Problem problem = load_problem(o.scenario, "");
