@@ -11,6 +11,8 @@ std::string_view to_string(PlanStatus status) {
       return "heuristic";
     case PlanStatus::optimal:
       return "optimal";
+    case PlanStatus::optimal_in_space:
+      return "optimal_in_space";
     case PlanStatus::feasible_time_limit:
       return "feasible_time_limit";
     case PlanStatus::infeasible:

@@ -48,7 +48,9 @@ void expect_same_optimum(const model::Problem& problem, const std::string& label
       << label;
   EXPECT_NE(result.stats.status, planner::PlanStatus::feasible_time_limit) << label;
   EXPECT_NE(result.stats.status, planner::PlanStatus::no_solution_in_time) << label;
-  EXPECT_NEAR(result.stats.lower_bound, result.stats.objective, 1e-9) << label;
+  // The search proves its space's optimum; the reported bound is one of the model (≤ it).
+  EXPECT_NEAR(exact.last_stats().space_bound, result.stats.objective, 1e-9) << label;
+  EXPECT_LE(result.stats.lower_bound, brute.objective + 1e-9) << label;
   EXPECT_EQ(exact.last_stats().invalid_leaves, 0u) << label;
   EXPECT_EQ(exact.last_stats().bound_violations, 0u) << label;
 }
@@ -206,7 +208,10 @@ TEST(ExactPlanner, GapStopsEarlyWithHonestBound) {
     const auto f = full.plan(problem, {});
     // Stopping at gap G proves (incumbent − bound) / incumbent ≤ G, so incumbent ≤ opt / (1 − G).
     EXPECT_LE(g.stats.objective, f.stats.objective / (1.0 - 0.10) + 1e-6);
-    EXPECT_LE(planner::relative_gap(g.stats.objective, g.stats.lower_bound), 0.10 + 1e-9);
+    // The gap is proven over the searched space; the model's bound is the root bound.
+    EXPECT_LE(planner::relative_gap(g.stats.objective, gapped.last_stats().space_bound),
+              0.10 + 1e-9);
+    EXPECT_LE(g.stats.lower_bound, gapped.last_stats().space_bound + 1e-9);
     EXPECT_LE(g.stats.lower_bound, f.stats.objective + 1e-6);
     EXPECT_LE(g.stats.nodes, f.stats.nodes);
   }

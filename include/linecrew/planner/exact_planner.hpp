@@ -13,12 +13,13 @@
 
 namespace linecrew::planner {
 
-/// Where relay tasks may be cut. Only one rule exists today; it is an enum so that the space
-/// the "optimal" claim refers to is always named explicitly.
+/// Where relay tasks may be cut. One rule exists today; it is an enum so that the space the
+/// statements refer to is always named explicitly.
 enum class RelayCuts {
-  /// A member leaves its slot only when its battery forces it: at the latest instant from which
-  /// it can still reach the station nearest the viewpoint above reserve. (Plans may not strand a
-  /// UAV, so there is no "work down to the reserve" cut.)
+  /// Relay chains (disjoint UAVs per slot): a member leaves its slot only when its battery
+  /// forces it, at the latest instant from which it can still reach the station nearest the
+  /// viewpoint above reserve. Relay tasks no such chains can hold are searched with members
+  /// rotating across slots and cuts on a grid of `ExactOptions::relay_grid` points.
   battery,
 };
 
@@ -32,6 +33,13 @@ struct ExactOptions {
   RelayCuts relay_cuts = RelayCuts::battery;
   /// Most fragments one crew slot of a relay task is cut into (members of its relay chain).
   int max_relay_fragments = 3;
+  /// Rotation relay blocks cut at done + k · remaining / relay_grid, k = 1 .. relay_grid − 1.
+  int relay_grid = 4;
+  /// Most teams working one fragment task in parallel (each team: one UAV per filled slot).
+  int max_fragment_teams = 3;
+  /// Deterministic work budget: stop after this many candidate blocks simulated (0: none).
+  /// Counted everywhere, child generation included; tests use it instead of wall time.
+  std::uint64_t block_limit = 0;
   /// Allow a recharge before a piece when the battery is already full (never useful for the
   /// objective except to wait landed; off by default to keep the space small).
   bool recharge_when_full = false;
@@ -51,15 +59,19 @@ struct ExactStats {
   std::uint64_t pruned_table = 0;      ///< children cut by the transposition table
   std::uint64_t invalid_leaves = 0;    ///< leaves the validator rejected (a solver bug if > 0)
   std::uint64_t bound_violations = 0;  ///< leaves whose own cost exceeded evaluate() (a bug if > 0)
-  double root_bound = 0.0;             ///< lower bound at the root
-  bool incumbent_used = false;         ///< the given incumbent was valid and seeded the search
-  bool limit_hit = false;              ///< stopped by time or node limit
+  double root_bound = 0.0;             ///< lower bound at the root, over the searched space
+  double model_bound = 0.0;            ///< lower bound at the root over every plan of the model
+  double space_bound = 0.0;     ///< what the search proved over its space (= objective if complete)
+  bool incumbent_used = false;  ///< the given incumbent was valid and seeded the search
+  bool limit_hit = false;       ///< stopped by time or node limit
 };
 
-/// Branch and bound behind the Planner interface. Status: optimal (proven over the space),
-/// feasible_time_limit (a limit or the gap stopped it; see lower_bound), infeasible (proven:
-/// no plan in the space covers every task; the best partial plan is returned),
-/// no_solution_in_time (a limit hit before any plan covering every coverable task was found).
+/// Branch and bound behind the Planner interface. Status (docs/exact.md): optimal (the objective
+/// meets a lower bound of the model), optimal_in_space (search complete: no plan of the space is
+/// better; the model may hold better ones), infeasible (complete, and some task no plan of the
+/// model can hold), feasible_time_limit (a limit or the gap stopped it), no_solution_in_time (a
+/// limit hit before a plan covering every coverable task was found). PlannerStats::lower_bound
+/// is always a bound of the model. The time limit bounds the whole run, greedy seed included.
 /// Small instances only: plan() throws std::invalid_argument for more than 64 tasks or 32 UAVs.
 class ExactPlanner final : public Planner {
  public:

@@ -18,10 +18,13 @@ namespace linecrew::planner {
 /// How a planner run ended.
 enum class PlanStatus {
   heuristic,            ///< a feasible plan, no optimality claim (greedy)
-  optimal,              ///< proven optimal over the documented plan space
+  optimal,              ///< proven optimal: the objective meets a lower bound of the model
   feasible_time_limit,  ///< stopped by a limit with a feasible plan (see lower_bound / gap)
-  infeasible,           ///< proven that no plan covers every task
+  infeasible,           ///< proven that no plan of the model covers every task
   no_solution_in_time,  ///< stopped by a limit without any plan
+  /// exact: the search of its documented space is complete and no plan of that space beats the
+  /// returned one; the model may hold better plans (lower_bound is what is proven for it)
+  optimal_in_space,
 };
 
 std::string_view to_string(PlanStatus status);
@@ -57,7 +60,7 @@ struct PlannerOptions {
 struct PlannerStats {
   PlanStatus status = PlanStatus::heuristic;
   double objective = 0.0;    ///< evaluate(problem, plan).total with the weights used
-  double lower_bound = 0.0;  ///< best proven bound (exact); 0 for heuristics
+  double lower_bound = 0.0;  ///< exact: a lower bound true of every plan of the model; 0 heuristics
   std::uint64_t nodes = 0;   ///< search nodes / insertions tried
   std::uint64_t improvement_moves = 0;
   double elapsed_seconds = 0.0;  ///< measured with options.clock (0 without one)
