@@ -1,7 +1,8 @@
 // Time for the exact planner to prove optimality on generated instances (2×4, 3×6, 4×8).
 // Usage: exact_prove [instances_per_size=20] [time_limit_s=60] [max_uavs=4] [min_uavs=2]
 //                    [verbose=0]  (verbose: one line per instance on stderr)
-// Prints one table row per size: instances, proven, median / p90 / max seconds, median nodes.
+// Prints one table row per size: instances, search complete (status optimal, optimal_in_space or
+// infeasible), of which model-optimal (status optimal), median / p90 / max seconds, median nodes.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -31,13 +32,16 @@ int main(int argc, char** argv) {
   const int max_uavs = argc > 3 ? std::atoi(argv[3]) : 4;
   const int min_uavs = argc > 4 ? std::atoi(argv[4]) : 2;
   const bool verbose = argc > 5 && std::atoi(argv[5]) != 0;
-  std::printf("| size | instances | proven optimal | median s | p90 s | max s | median nodes |\n");
-  std::printf("|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| size | instances | search complete | model-optimal | median s | p90 s | max s | median "
+      "nodes |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
   for (int uavs = min_uavs; uavs <= max_uavs; ++uavs) {
     const int tasks = 2 * uavs;
     std::vector<double> seconds;
     std::vector<double> nodes;
     int proven = 0;
+    int model_optimal = 0;
     for (int i = 0; i < count; ++i) {
       const auto problem = model::make_problem(planner::generate_scenario(
           {.uavs = uavs, .tasks = tasks, .seed = static_cast<std::uint64_t>(i + 1)}));
@@ -52,8 +56,10 @@ int main(int argc, char** argv) {
       if (!check::is_feasible(problem, result.plan))
         std::printf("INVALID plan at seed %d\n", i + 1);
       const bool done = result.stats.status == planner::PlanStatus::optimal ||
+                        result.stats.status == planner::PlanStatus::optimal_in_space ||
                         result.stats.status == planner::PlanStatus::infeasible;
       proven += done ? 1 : 0;
+      model_optimal += result.stats.status == planner::PlanStatus::optimal ? 1 : 0;
       if (verbose) {
         const auto& st = exact.last_stats();
         std::fprintf(stderr,
@@ -69,9 +75,9 @@ int main(int argc, char** argv) {
       seconds.push_back(result.stats.elapsed_seconds);
       nodes.push_back(static_cast<double>(result.stats.nodes));
     }
-    std::printf("| %dx%d | %d | %d | %.3f | %.3f | %.3f | %.0f |\n", uavs, tasks, count, proven,
-                percentile(seconds, 0.5), percentile(seconds, 0.9), percentile(seconds, 1.0),
-                percentile(nodes, 0.5));
+    std::printf("| %dx%d | %d | %d | %d | %.3f | %.3f | %.3f | %.0f |\n", uavs, tasks, count,
+                proven, model_optimal, percentile(seconds, 0.5), percentile(seconds, 0.9),
+                percentile(seconds, 1.0), percentile(nodes, 0.5));
     std::fflush(stdout);
   }
   return 0;

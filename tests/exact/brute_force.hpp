@@ -17,7 +17,11 @@ struct BruteForceResult {
 };
 
 /// Minimum of evaluate() over every plan of the space: every order of the tasks, every crew /
-/// relay chain / recharge choice per task, or leaving the task out.
-BruteForceResult brute_force(const model::Problem& problem, int max_relay_fragments = 3);
+/// relay chain / recharge choice per task, every list of fragment teams (any slot set, any team
+/// order; rounds through the timeline, water level by bisection), or leaving the task out.
+/// Not enumerated: rotation blocks (relay tasks the chains cannot hold; such a task is only
+/// tried with chains here, so the enumerator is no oracle for problems that have one).
+BruteForceResult brute_force(const model::Problem& problem, int max_relay_fragments = 3,
+                             int max_fragment_teams = 3);
 
 }  // namespace linecrew::testing

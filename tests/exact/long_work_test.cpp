@@ -158,3 +158,100 @@ TEST(ExactTimeLimit, BlockBudgetStopsChildGeneration) {
 
 }  // namespace
 }  // namespace linecrew
+
+namespace linecrew {
+namespace {
+
+model::Problem long_family(int uavs, int tasks, std::uint64_t seed, double overhead = 0.0,
+                           double min_fragment = 0.0) {
+  planner::GeneratorOptions g;
+  g.family = planner::ScenarioFamily::long_work;
+  g.uavs = uavs;
+  g.tasks = tasks;
+  g.seed = seed;
+  g.fragment_overhead = overhead;
+  g.min_fragment = min_fragment;
+  return model::make_problem(planner::generate_scenario(g));
+}
+
+TEST(ExactLongFamily, EveryLeafValidOwnCostExactAndNeverWorseThanGreedy) {
+  // The constructions of the space (fragment teams, rotation chains) must only build plans the
+  // validator accepts and cost them as evaluate() does, at every leaf.
+  auto greedy = planner::make_planner("greedy");
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    for (auto [u, t] : {std::pair{2, 2}, std::pair{2, 3}, std::pair{3, 3}}) {
+      const double overhead = seed % 3 == 0 ? 20.0 : 0.0;
+      const double min_fragment = seed % 4 == 0 ? 200.0 : 0.0;
+      const auto problem = long_family(u, t, seed, overhead, min_fragment);
+      const std::string label =
+          std::to_string(u) + "x" + std::to_string(t) + " seed " + std::to_string(seed);
+      for (bool makespan : {false, true}) {
+        planner::PlannerOptions options;
+        options.weights =
+            makespan ? model::ObjectiveWeights::makespan_only() : problem.scenario.weights;
+        options.node_limit = 20000;
+        planner::ExactOptions space_only;
+        space_only.seed_with_greedy = false;
+        space_only.evaluate_every_leaf = true;
+        planner::ExactPlanner exact(space_only);
+        const auto e = exact.plan(problem, options);
+        EXPECT_EQ(violations_text(problem, e.plan), "") << label;
+        EXPECT_EQ(exact.last_stats().invalid_leaves, 0u) << label;
+        EXPECT_EQ(exact.last_stats().bound_violations, 0u) << label;
+        EXPECT_NEAR(e.stats.objective, check::evaluate(problem, e.plan, *options.weights).total,
+                    1e-6 * std::max(1.0, e.stats.objective))
+            << label;
+        const auto g = greedy->plan(problem, options);
+        const double greedy_value = check::evaluate(problem, g.plan, *options.weights).total;
+        // The model's bound holds for the greedy plan too.
+        EXPECT_LE(e.stats.lower_bound, greedy_value + 1e-6) << label;
+        planner::ExactPlanner seeded;
+        const auto s = seeded.plan(problem, options);
+        EXPECT_EQ(violations_text(problem, s.plan), "") << label;
+        EXPECT_LE(s.stats.objective, greedy_value + 1e-6) << label;
+        if (!exact.last_stats().limit_hit && !seeded.last_stats().limit_hit) {
+          EXPECT_LE(s.stats.objective, e.stats.objective + 1e-6) << label;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace linecrew
+
+#include "brute_force.hpp"
+
+namespace linecrew {
+namespace {
+
+TEST(ExactLongFamily, MatchesBruteForceOnFragmentTeams) {
+  // The brute force enumerates fragment teams naively through the timeline (it has no rotation
+  // blocks, so relay tasks are turned into fragment tasks here).
+  int compared = 0;
+  for (std::uint64_t seed = 1; seed <= 16; ++seed) {
+    const int tasks = 2;  // three tasks cost the naive enumerator ~10 s each
+    auto problem = long_family(2, tasks, seed, seed % 3 == 0 ? 20.0 : 0.0);
+    for (auto& task : problem.tasks) {
+      if (task.split == model::SplitPolicy::relay) task.split = model::SplitPolicy::fragment;
+    }
+    if (seed % 2 == 0) problem.scenario.weights = model::ObjectiveWeights::makespan_only();
+    planner::ExactOptions space_only;
+    space_only.seed_with_greedy = false;
+    space_only.evaluate_every_leaf = true;
+    planner::ExactPlanner exact(space_only);
+    const auto e = exact.plan(problem, {});
+    const auto brute = testing::brute_force(problem);
+    const std::string label = "seed " + std::to_string(seed);
+    EXPECT_EQ(violations_text(problem, e.plan), "") << label;
+    EXPECT_NEAR(e.stats.objective, brute.objective, 1e-6 * std::max(1.0, std::abs(brute.objective)))
+        << label;
+    EXPECT_LE(e.stats.lower_bound, brute.objective + 1e-9) << label;
+    EXPECT_EQ(exact.last_stats().bound_violations, 0u) << label;
+    ++compared;
+  }
+  EXPECT_EQ(compared, 16);
+}
+
+}  // namespace
+}  // namespace linecrew

@@ -39,6 +39,15 @@ void Search::enumerate_chain_rec(int t, std::array<Member, 16>& chain, int size,
     for (int o = 0; o < n_options; ++o) {
       Member& m = chain[static_cast<std::size_t>(size)];
       m = {u, options[static_cast<std::size_t>(o)], rotation ? grid : -1};
+      if (rotation && !rotation_member_ok(info, chain, size, prev_cut, grid)) {
+        // Cannot end the work here; it may still hand over at an earlier grid point.
+        for (int cut = prev_cut + 1; cut < grid; ++cut) {
+          chain[static_cast<std::size_t>(size)].cut = cut;
+          if (rotation_member_ok(info, chain, size, prev_cut, cut))
+            enumerate_chain_rec(t, chain, size + 1, cap, level);
+        }
+        continue;
+      }
       ChainRef ref;
       ref.first = static_cast<std::uint32_t>(level.members.size());
       ref.count = static_cast<std::uint32_t>(size + 1);
@@ -54,7 +63,8 @@ void Search::enumerate_chain_rec(int t, std::array<Member, 16>& chain, int size,
       // Rotation chains: this member ends at a later grid point, the next one takes over.
       for (int cut = prev_cut + 1; cut < grid; ++cut) {
         chain[static_cast<std::size_t>(size)].cut = cut;
-        enumerate_chain_rec(t, chain, size + 1, cap, level);
+        if (rotation_member_ok(info, chain, size, prev_cut, cut))
+          enumerate_chain_rec(t, chain, size + 1, cap, level);
       }
     }
   }
@@ -171,7 +181,12 @@ void Search::enumerate_chain_blocks(int t, std::uint32_t chain_begin, std::uint3
     for (const Group& group : groups_) {
       if (disjoint && (used & group.mask)) continue;
       for (std::uint32_t ch = std::max(group.begin, min_chain); ch < group.end; ++ch) {
-        picks[static_cast<std::size_t>(count)] = {next, ch};
+        const Pick pick{next, ch};
+        bool fits = true;
+        for (int p = 0; p < count && fits && !disjoint; ++p)
+          fits = rotation_compatible(info, level, picks[static_cast<std::size_t>(p)], pick);
+        if (!fits) continue;
+        picks[static_cast<std::size_t>(count)] = pick;
         self(self, slots, next + 1, count + 1, used | group.mask, symmetric ? ch + 1 : 0);
       }
     }

@@ -44,6 +44,104 @@ double Search::grid_offset(const TaskInfo& info, int cut) const {
   return info.done + info.remaining * static_cast<double>(cut) / static_cast<double>(grid);
 }
 
+void Search::setup_rotation(TaskInfo& info) const {
+  const std::size_t n = uavs_.size();
+  const std::size_t slots = info.slots.size();
+  info.sortie.assign(n, std::vector<double>(slots, 0.0));
+  info.away.assign(n, std::vector<double>(slots, kInf));
+  for (int u : info.capable) {
+    const model::Uav& uav = *uavs_[u].uav;
+    const double least_recharge =
+        constant_rate_ ? battery_.recharge_duration(uav, uav.battery.capacity) : 0.0;
+    for (std::size_t k = 0; k < slots; ++k) {
+      info.sortie[static_cast<std::size_t>(u)][k] = longest_sortie(u, info.slots[k]);
+      const int station = info.slot_station[k];
+      if (station < 0) continue;
+      const Vec3& st = stations_[static_cast<std::size_t>(station)];
+      // Least time away from slot k before a piece at any slot (back at the nearest one).
+      double back = kInf;
+      for (const auto& vp : info.slots) back = std::min(back, tt(u, st, vp));
+      info.away[static_cast<std::size_t>(u)][k] = tt(u, info.slots[k], st) + least_recharge + back;
+    }
+  }
+}
+
+bool Search::rotation_member_ok(const TaskInfo& info, const std::array<Member, 16>& chain, int size,
+                                int from, int to) const {
+  const int u = chain[static_cast<std::size_t>(size)].uav;
+  const double length = grid_offset(info, to) - grid_offset(info, from);
+  double best_sortie = 0.0;
+  double least_away = kInf;
+  for (std::size_t k = 0; k < info.slots.size(); ++k) {
+    best_sortie = std::max(best_sortie, info.sortie[static_cast<std::size_t>(u)][k]);
+    least_away = std::min(least_away, info.away[static_cast<std::size_t>(u)][k]);
+  }
+  if (length > best_sortie + kEps) return false;
+  for (int i = size - 1; i >= 0; --i) {
+    if (chain[static_cast<std::size_t>(i)].uav != u) continue;
+    return grid_offset(info, from) - grid_offset(info, chain[static_cast<std::size_t>(i)].cut) >=
+           least_away - kEps;
+  }
+  return true;
+}
+
+bool Search::rotation_compatible(const TaskInfo& info, const Level& level, const Pick& a,
+                                 const Pick& b) const {
+  const ChainRef& ca = level.chains[a.chain];
+  const ChainRef& cb = level.chains[b.chain];
+  if (!(ca.mask & cb.mask)) return true;
+  const int grid = std::max(2, exact_.relay_grid);
+  int begin_a = 0;
+  for (std::uint32_t i = 0; i < ca.count; ++i) {
+    const Member& ma = level.members[ca.first + i];
+    const int end_a = i + 1 == ca.count ? grid : ma.cut;
+    int begin_b = 0;
+    for (std::uint32_t j = 0; j < cb.count; ++j) {
+      const Member& mb = level.members[cb.first + j];
+      const int end_b = j + 1 == cb.count ? grid : mb.cut;
+      if (ma.uav == mb.uav) {
+        const auto u = static_cast<std::size_t>(ma.uav);
+        const bool a_first = begin_a < begin_b;
+        const double gap = a_first ? grid_offset(info, begin_b) - grid_offset(info, end_a)
+                                   : grid_offset(info, begin_a) - grid_offset(info, end_b);
+        const double away = info.away[u][static_cast<std::size_t>(a_first ? a.slot : b.slot)];
+        if (gap < away - kEps) return false;
+      }
+      begin_b = end_b;
+    }
+    begin_a = end_a;
+  }
+  return true;
+}
+
+bool Search::rotation_possible(int t) const {
+  const TaskInfo& info = tasks_[static_cast<std::size_t>(t)];
+  Level level;
+  enumerate_chains(t, level);
+  const int needed = info.task->hard_crew ? info.task->crew_size : 1;
+  std::array<Pick, 32> picks{};
+  long budget = 2'000'000;  // past it, assume some block exists
+  auto rec = [&](auto& self, int slot, int count) -> bool {
+    if (--budget < 0) return true;
+    if (count == needed) {
+      const BlockSpec block{t, picks.data(), count, 0};
+      return rotation_static_ok(block, level);
+    }
+    if (slot >= info.task->crew_size) return false;
+    for (std::uint32_t ch = 0; ch < level.chains.size(); ++ch) {
+      const Pick pick{slot, ch};
+      bool fits = true;
+      for (int p = 0; p < count && fits; ++p)
+        fits = rotation_compatible(info, level, picks[static_cast<std::size_t>(p)], pick);
+      if (!fits) continue;
+      picks[static_cast<std::size_t>(count)] = pick;
+      if (self(self, slot + 1, count + 1)) return true;
+    }
+    return !info.task->hard_crew && self(self, slot + 1, count);  // soft: this slot unfilled
+  };
+  return rec(rec, 0, 0);
+}
+
 bool Search::rotation_static_ok(const BlockSpec& block, const Level& level) const {
   // Necessary conditions checked before any simulation: a UAV's stints do not overlap and leave
   // room for the flight to the station, a recharge and the flight back; only a UAV's first

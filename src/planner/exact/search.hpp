@@ -72,6 +72,10 @@ struct TaskInfo {
   std::vector<Vec3> slots;
   std::vector<int> slot_station;      ///< station nearest each viewpoint (relay returns)
   std::vector<double> slot_min_dist;  ///< distance from the nearest other place (travel bound)
+  /// Rotation tasks: longest sortie of each UAV (index: UAV) at each slot, and the least time
+  /// away between two of its pieces (flights to and from the nearest station, shortest recharge).
+  std::vector<std::vector<double>> sortie;
+  std::vector<std::vector<double>> away;
   double min_type_cost = 0.0;
   /// Left out before the search. `proven`: no plan of the model can hold it (reason true of the
   /// model); otherwise no plan of the searched space can (reason `other`).
@@ -228,6 +232,17 @@ class Search {
   double run_rotation(const BlockSpec& block, const Level& level, double x, SimResult& out,
                       bool record);
   bool rotation_static_ok(const BlockSpec& block, const Level& level) const;
+  void setup_rotation(TaskInfo& info) const;
+  /// Whether any rotation block passes the state-independent checks (a necessary condition for
+  /// the task to be placed at any node of the search).
+  bool rotation_possible(int t) const;
+  /// Rotation chains: a member's piece [from, to) (grid indices) fits some slot's sortie, and a
+  /// reappearing member had time away since its previous piece in the chain.
+  bool rotation_member_ok(const TaskInfo& info, const std::array<Member, 16>& chain, int size,
+                          int from, int to) const;
+  /// Two rotation chains on two slots share no UAV at overlapping or too-close times.
+  bool rotation_compatible(const TaskInfo& info, const Level& level, const Pick& a,
+                           const Pick& b) const;
   double grid_offset(const TaskInfo& info, int cut) const;
   bool simulate_fragment(const BlockSpec& block, const Level& level, SimResult& out, bool record);
   bool fragment_prefixes(FragmentRun& run, bool record);

@@ -239,7 +239,19 @@ void Search::setup() {
     throw std::invalid_argument("exact planner: at most 64 tasks (this problem has " +
                                 std::to_string(tasks_.size()) + "); use the greedy planner");
   }
-  for (auto& info : tasks_) classify(info);
+  for (std::size_t t = 0; t < tasks_.size(); ++t) {
+    TaskInfo& info = tasks_[t];
+    classify(info);
+    if (info.kind != BlockKind::rotation || info.forced_out) continue;
+    setup_rotation(info);
+    if (!rotation_possible(static_cast<int>(t))) {
+      info.forced_out = true;  // outside the space, not proven for the model
+      info.reason = model::UnassignableReason::other;
+      info.detail = "exact: outside the searched space (no relay rotation on the grid of " +
+                    std::to_string(std::max(2, exact_.relay_grid)) + " cut points with at most " +
+                    std::to_string(fragment_cap(info)) + " members per slot holds it)";
+    }
+  }
   setup_costs();
   initial_cursors_ = cursors_;
   setup_energy_limits();
