@@ -67,9 +67,10 @@ void Search::fallback_plan() {
 
 PlanStatus Search::status(double lower_bound) const {
   const double tol = 1e-9 * std::max(1.0, std::abs(best_));
+  // Meeting a bound of the model proves optimality, even when a limit stopped the search.
+  if (proven_out_ == 0 && best_ <= lower_bound + tol) return PlanStatus::optimal;
   if (abort_) return best_full_ ? PlanStatus::feasible_time_limit : PlanStatus::no_solution_in_time;
   if (proven_out_ > 0) return PlanStatus::infeasible;  // some task no plan of the model holds
-  if (best_ <= lower_bound + tol) return PlanStatus::optimal;  // meets a bound of the model
   const double space_bound = std::min({best_, gap_bound_, open_bound_});
   if (space_bound < best_ - tol) return PlanStatus::feasible_time_limit;  // stopped by the gap
   return PlanStatus::optimal_in_space;
