@@ -221,11 +221,6 @@ void Search::setup() {
     station_ids_.push_back(st.id);
   }
   constant_rate_ = dynamic_cast<const battery::ConstantRateBattery*>(&battery_) != nullptr;
-  if (problem_.scenario.uavs.size() > 32) {
-    throw std::invalid_argument("exact planner: at most 32 UAVs (this problem has " +
-                                std::to_string(problem_.scenario.uavs.size()) +
-                                "); use the greedy planner");
-  }
   setup_uavs();
   find_twins();
   std::vector<std::string> seen;
@@ -238,6 +233,11 @@ void Search::setup() {
   if (tasks_.size() > 64) {
     throw std::invalid_argument("exact planner: at most 64 tasks (this problem has " +
                                 std::to_string(tasks_.size()) + "); use the greedy planner");
+  }
+  if (problem_.scenario.uavs.size() > 32) {
+    throw std::invalid_argument("exact planner: at most 32 UAVs (this problem has " +
+                                std::to_string(problem_.scenario.uavs.size()) +
+                                "); use the greedy planner");
   }
   for (std::size_t t = 0; t < tasks_.size(); ++t) {
     TaskInfo& info = tasks_[t];
