@@ -84,15 +84,6 @@ std::pair<std::uint64_t, std::uint64_t> Search::state_key() const {
   return {h, g};
 }
 
-double Search::open_bound() const {
-  double lb = std::min(best_, gap_bound_);
-  for (std::size_t d = 0; d < active_; ++d) {
-    const Level& level = levels_[d];
-    if (level.index < level.children.size()) lb = std::min(lb, level.children[level.index].bound);
-  }
-  return lb;
-}
-
 void Search::report_progress() {
   if (!options_.progress) return;
   Progress p;

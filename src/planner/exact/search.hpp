@@ -283,7 +283,6 @@ class Search {
   double cut_threshold() const;
   std::pair<std::uint64_t, std::uint64_t> state_key() const;
   void report_progress();
-  double open_bound() const;
 
   // --- bounds (bound.cpp) -------------------------------------------------------------------
   /// Earliest instant UAV u can be at the viewpoint of `slot` in any plan of the model.
