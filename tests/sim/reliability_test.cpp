@@ -103,7 +103,19 @@ TEST_P(SimReliability, TimedOutWheneverTheCapStopsOpenWork) {
 // sim-hang-frozen-clock (the simulator's side): a dt that cannot advance the clock at the start
 // time or the horizon is refused with a clear error instead of stepping forever.
 TEST(SimReliabilityClock, SimHangFrozenClock) {
-  const auto at_1e16 = io::load_scenario(kCases + "sim-hang-frozen-clock/start_1e16.json");
+  // The loader refuses such a start time (its bound is 1e9, named by pointer); the simulator
+  // must still refuse it when a program builds the scenario itself.
+  const std::string file = kCases + "sim-hang-frozen-clock/start_1e16.json";
+  try {
+    io::load_scenario(file);
+    ADD_FAILURE() << "the loader accepted start_time 1e16";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("/start_time"), std::string::npos) << e.what();
+  }
+  nlohmann::json text = io::read_json_file(file);
+  text["start_time"] = 0;
+  model::Scenario at_1e16 = io::scenario_from_json(text);
+  at_1e16.start_time = 1e16;
   const auto refused = [](model::Scenario scenario, double dt, double max_time) {
     sim::SimConfig config;
     config.dt = dt;
