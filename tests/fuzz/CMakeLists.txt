@@ -12,12 +12,20 @@ target_link_options(linecrew INTERFACE -fsanitize=address,undefined)
 
 set(LINECREW_FUZZ_SECONDS 60 CACHE STRING "Duration of each run_fuzz_* target, in seconds")
 
+# The CLI's subcommands (fuzz_cli parses options with the tool's own app).
+if(TARGET linecrew_cli_core)
+  target_compile_options(linecrew_cli_core PRIVATE ${LINECREW_FUZZ_FLAGS})
+endif()
+
 file(GLOB LINECREW_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
 foreach(source IN LISTS LINECREW_FUZZ_SOURCES)
   get_filename_component(name ${source} NAME_WE)
   string(REGEX REPLACE "^fuzz_" "" corpus_name ${name})
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE linecrew)
+  if(name STREQUAL "fuzz_cli")
+    target_link_libraries(${name} PRIVATE linecrew_cli_core)
+  endif()
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   # New inputs go to the build tree; the seed corpus in the source tree is read only.
