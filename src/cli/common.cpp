@@ -1,9 +1,7 @@
 // Shared plumbing of the subcommands (see common.hpp).
 #include "common.hpp"
 
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <fstream>
 #include <functional>
 #include <optional>
@@ -26,27 +24,10 @@ auto with_path(const std::filesystem::path& path, Fn&& fn) -> decltype(fn()) {
   }
 }
 
-// Why `path` cannot be read as an input file, or "" when it can be opened.
-std::string unreadable_reason(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) return "is a directory, not a file";
-  return "";
-}
-
 }  // namespace
 
 std::ifstream open_input_stream(const std::filesystem::path& path) {
-  const std::string reason = unreadable_reason(path);
-  if (!reason.empty()) throw FileInputError{path, io::InputError("", reason)};
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    const int error = errno;
-    throw FileInputError{
-        path, io::InputError("", error != 0 ? std::string("cannot open: ") + std::strerror(error)
-                                            : "cannot open")};
-  }
-  return in;
+  return with_path(path, [&] { return io::open_input_file(path); });
 }
 
 // Read the file, reporting unreadable files and syntax errors without repeating the path

@@ -280,20 +280,25 @@ json parse_json_text(const std::string& text) {
   }
 }
 
-json read_json_file(const std::filesystem::path& path) {
+std::ifstream open_input_file(const std::filesystem::path& path) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError("", path.string() + ": is a directory, not a file");
+  if (std::filesystem::is_directory(path, ec)) throw InputError("", "is a directory, not a file");
   errno = 0;
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     const int error = errno;
-    throw InputError("", "cannot open file \"" + path.string() + "\"" +
-                             (error != 0 ? std::string(": ") + std::strerror(error) : ""));
+    throw InputError("", error != 0 ? std::string("cannot open: ") + std::strerror(error)
+                                    : std::string("cannot open"));
   }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
+  return in;
+}
+
+json read_json_file(const std::filesystem::path& path) {
   try {
+    std::ifstream in = open_input_file(path);
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    if (in.bad()) throw InputError("", "cannot read");
     return parse_json_text(buffer.str());
   } catch (const InputError& e) {
     throw InputError(e.pointer(), path.string() + ": " + e.reason());

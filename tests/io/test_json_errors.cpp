@@ -211,5 +211,16 @@ TEST(JsonErrors, NumberOverflowIsAnInputError) {
   testing::expect_input_error([] { parse_json_text("{\"name\": 1e99999}"); }, "",
                               "number overflow");
 }
+
+TEST(JsonErrors, UnreadableInputFilesSayWhy) {
+  using testing::expect_input_error;
+  const std::filesystem::path dir = testing::data_dir() / "scenarios";
+  expect_input_error([&] { read_json_file(dir); }, "",
+                     dir.string() + ": is a directory, not a file");
+  expect_input_error([&] { load_scenario(dir / "missing.json"); }, "",
+                     (dir / "missing.json").string() + ": cannot open: No such file or directory");
+  expect_input_error([&] { open_input_file(dir); }, "", "is a directory, not a file");
+}
+
 }  // namespace
 }  // namespace linecrew::io

@@ -3,6 +3,7 @@
 /// errors. Schemas are shipped in schemas/ (installed to share/linecrew/schemas).
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -45,7 +46,11 @@ nlohmann::json to_json(const model::Task& task);
 
 /// Parse text; syntax errors become InputError with pointer "" and the parser's position.
 nlohmann::json parse_json_text(const std::string& text);
-/// Read a file; a missing file or a syntax error is an InputError mentioning the path.
+/// Open an input file for reading; InputError with pointer "" and reason "is a directory, not
+/// a file" or "cannot open: <system reason>" otherwise (the caller names the path).
+std::ifstream open_input_file(const std::filesystem::path& path);
+/// Read a file; a missing file, a directory or a syntax error is an InputError whose reason
+/// starts with the path.
 nlohmann::json read_json_file(const std::filesystem::path& path);
 /// Write with 2-space indentation and a trailing newline (stable bytes: keys sorted by nlohmann),
 /// atomically through io::Output ("-" is standard output); throws io::OutputError.
