@@ -5,23 +5,18 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include "linecrew/io/json.hpp"
 #include "linecrew/io/output.hpp"
+#include "support/cli_runner.hpp"
 
 namespace linecrew::io {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using linecrew::testing::slurp;
 
 class OutputTest : public ::testing::Test {
  protected:
