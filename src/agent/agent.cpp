@@ -32,8 +32,9 @@ struct AgentBehaviorManager::Impl {
 
   void apply(const TaskQueue& next);
   void trigger_emergency(const std::string& reason);
-  /// The checks of every tick before the tree runs: battery critical, landing margin, link.
-  void check_emergencies();
+  /// The checks of every tick before the tree runs: battery critical, landing margin (and, for
+  /// a queue just applied, whether it keeps the margin from where the UAV really is), link.
+  void check_emergencies(bool fresh_queue);
   /// Chooses or forgets the refuge station and writes the blackboard.
   void prepare();
   /// Ticks the tree; when a step ended during the tick, ticks again (bounded) so the next step's
@@ -124,7 +125,7 @@ void AgentBehaviorManager::receive(const PlannerBeacon& /*beacon*/) {
   impl_->heard = true;
 }
 
-void AgentBehaviorManager::Impl::check_emergencies() {
+void AgentBehaviorManager::Impl::check_emergencies(bool fresh_queue) {
   if (ctx.emergency) return;
   const Sensors s = ctx.sensors();
   const QueuedStep* cur = ctx.current();
@@ -142,6 +143,12 @@ void AgentBehaviorManager::Impl::check_emergencies() {
     short_of_margin =
         recharging ? nearest && ctx.out_of_reach(cur->place) && !ctx.out_of_reach(nearest->second)
                    : ctx.short_of_landing_margin();
+  }
+  // A plan made from an old state (a beacon from before a drop-out) may ask for more than the
+  // battery holds: followed, it would cross the reserve. A plan sending the UAV to a recharge
+  // first is the planner's answer to a short battery already.
+  if (ctx.landing && fresh_queue && !ctx.idle() && !recharging) {
+    short_of_margin = short_of_margin || ctx.queue_slack() < -ctx.margin_noise();
   }
   if (short_of_margin && ctx.margin_reported != ctx.queue.plan_version) {
     ctx.margin_reported = ctx.queue.plan_version;
@@ -196,6 +203,7 @@ bt::Status AgentBehaviorManager::tick(double now) {
       m.config.watchdog_timeout <= 0.0 || now - *m.last_heard <= m.config.watchdog_timeout;
   ctx.paused = m.config.pause_after > 0.0 && now - *m.last_heard > m.config.pause_after;
 
+  const bool fresh_queue = m.pending && m.pending->plan_version > ctx.queue.plan_version;
   if (m.pending) {
     const TaskQueue next = std::move(*m.pending);
     m.pending.reset();
@@ -203,7 +211,7 @@ bt::Status AgentBehaviorManager::tick(double now) {
   }
 
   ctx.update_battery();
-  m.check_emergencies();
+  m.check_emergencies(fresh_queue);
   m.prepare();
   const bool awaiting = ctx.emergency && ctx.link_ok;
   if (awaiting && !m.was_awaiting) m.force_beacon = true;  // report state when the link is back

@@ -362,6 +362,36 @@ TEST_F(UnplannedMovement, PlannedStepThatNoLongerKeepsTheMarginSendsTheUavToLand
   EXPECT_EQ(ctrl.started.back().target, kStation);
 }
 
+TEST_F(UnplannedMovement, QueueAskingForMoreThanTheBatteryHoldsIsReportedAtOnce) {
+  // Planned from an old state (a beacon from before a drop-out): 60 s of monitoring, 20 home,
+  // reserve 10 — with 50 left.
+  ctrl.state.position = kWorker;
+  ctrl.state.landed = false;
+  ctrl.state.charge = 50.0;
+  AgentBehaviorManager agent(guarded(), ctrl);
+  agent.receive(make_queue(1, {execute(monitor_task("M1"), 0, 60, kWorker)}));
+  Runner r(agent);
+  r.run_until(0.0);
+  EXPECT_TRUE(agent.emergency());
+  EXPECT_TRUE(has_reason(r.outcomes, "battery critical"));
+  EXPECT_EQ(ctrl.count(K::monitor), 0);
+  EXPECT_EQ(ctrl.started.back().target, kStation);
+}
+
+TEST_F(UnplannedMovement, QueueSendingAShortUavToARechargeIsFollowed) {
+  ctrl.state.position = kWorker;
+  ctrl.state.landed = false;
+  ctrl.state.charge = 25.0;  // below reserve + flight: the planner sends it to recharge first
+  AgentBehaviorManager agent(guarded(), ctrl);
+  agent.receive(make_queue(
+      1, {simple(StepKind::recharge, "S1", kStation, 20, 100), inspect("T1", kWorker, 150, 5)}));
+  Runner r(agent);
+  r.run_until(3.0);
+  EXPECT_FALSE(agent.emergency());
+  EXPECT_EQ(ctrl.started.front().target, kStation);
+  EXPECT_EQ(ctrl.started.back().kind, K::land_and_charge);
+}
+
 TEST_F(UnplannedMovement, NoChecksWithoutABattery) {
   AgentConfig c = guarded();
   c.battery.reset();
