@@ -46,7 +46,7 @@ std::string repeat(const std::string& s, int n) {
   return out;
 }
 
-// 100 nested Sequences exceed tinyxml2's element-depth limit (100): built in code instead.
+// 100 nested Sequences (built in code, as in the first release of this benchmark).
 bt::TreeSpec nested(int depth, const std::string& leaf) {
   bt::TreeBuilder b("B");
   for (int i = 0; i < depth; ++i) b.open("Sequence");
@@ -90,6 +90,25 @@ void BM_ReactiveSequence999PlusRunning(benchmark::State& state) {
 void BM_Parallel1000Success(benchmark::State& state) {
   run(state, from_xml("<Parallel>" + repeat("<Ok/>", 1000) + "</Parallel>"), bt::Status::Success);
 }
+
+// The cost of scripts: every action carries a pre-condition that is false (so it is ticked);
+// compare with BM_Sequence1000Success (no script) and BM_Sequence1000ScriptCondition (one
+// script evaluation per node, no pre-condition).
+bt::Tree with_x(bt::Tree tree) {
+  tree.root_blackboard()->set("x", 1);
+  return tree;
+}
+void BM_Sequence1000SkipIfFalse(benchmark::State& state) {
+  run(state,
+      with_x(from_xml("<Sequence>" + repeat(R"(<Ok _skipIf="x &gt; 3"/>)", 1000) + "</Sequence>")),
+      bt::Status::Success);
+}
+void BM_Sequence1000ScriptCondition(benchmark::State& state) {
+  run(state,
+      with_x(from_xml("<Sequence>" + repeat(R"(<ScriptCondition code="x &lt;= 3"/>)", 1000) +
+                      "</Sequence>")),
+      bt::Status::Success);
+}
 }  // namespace
 
 BENCHMARK(BM_Sequence1000Success);
@@ -97,4 +116,6 @@ BENCHMARK(BM_Nested100Success);
 BENCHMARK(BM_Nested100Running);
 BENCHMARK(BM_ReactiveSequence999PlusRunning);
 BENCHMARK(BM_Parallel1000Success);
+BENCHMARK(BM_Sequence1000SkipIfFalse);
+BENCHMARK(BM_Sequence1000ScriptCondition);
 BENCHMARK_MAIN();

@@ -1,8 +1,12 @@
 // Control nodes. The exact rules are documented in docs/bt.md.
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include "linecrew/bt/controls/fallback.hpp"
 #include "linecrew/bt/controls/if_then_else.hpp"
@@ -13,6 +17,7 @@
 #include "linecrew/bt/controls/sequence.hpp"
 #include "linecrew/bt/controls/sequence_with_memory.hpp"
 #include "linecrew/bt/controls/switch_node.hpp"
+#include "linecrew/bt/controls/try_catch.hpp"
 #include "linecrew/bt/controls/while_do_else.hpp"
 
 namespace linecrew::bt {
@@ -23,7 +28,9 @@ Status Sequence::tick() {
   if (status() == Status::Idle) all_skipped_ = true;
   set_status(Status::Running);
   while (index_ < n) {
-    switch (children_[index_]->execute_tick()) {
+    TreeNode& child = *children_[index_];
+    const Status before = child.status();
+    switch (child.execute_tick()) {
       case Status::Running:
         return Status::Running;
       case Status::Failure:
@@ -33,6 +40,8 @@ Status Sequence::tick() {
       case Status::Success:
         all_skipped_ = false;
         ++index_;
+        // AsyncSequence: a child that finished in the tick it started in yields.
+        if (yield_ && before == Status::Idle && index_ < n) return Status::Running;
         break;
       case Status::Skipped:
       case Status::Idle:  // impossible: execute_tick() rejects IDLE
@@ -56,7 +65,9 @@ Status Fallback::tick() {
   if (status() == Status::Idle) all_skipped_ = true;
   set_status(Status::Running);
   while (index_ < n) {
-    switch (children_[index_]->execute_tick()) {
+    TreeNode& child = *children_[index_];
+    const Status before = child.status();
+    switch (child.execute_tick()) {
       case Status::Running:
         return Status::Running;
       case Status::Success:
@@ -66,6 +77,7 @@ Status Fallback::tick() {
       case Status::Failure:
         all_skipped_ = false;
         ++index_;
+        if (yield_ && before == Status::Idle && index_ < n) return Status::Running;
         break;
       case Status::Skipped:
       case Status::Idle:
@@ -220,7 +232,10 @@ Status Parallel::tick() {
       case Status::Running:
         break;
     }
-    if (successes_ >= success_threshold || (raw_success < 0 && successes_ + skipped >= n)) {
+    // With a negative success_count, children skipped in this tick count as successes against
+    // the resolved threshold (BT.CPP 4.x).
+    if (successes_ >= success_threshold ||
+        (raw_success < 0 && successes_ + skipped >= success_threshold)) {
       halt();
       return Status::Success;
     }
@@ -351,7 +366,7 @@ void WhileDoElse::halt() {
 
 // Switch --------------------------------------------------------------------------------------
 SwitchNode::SwitchNode(NodeConfig config, int cases)
-    : ControlNode(std::move(config)), cases_(cases) {}
+    : ControlNode(config), cases_(cases), enums_(std::move(config.enums)) {}
 
 PortsList SwitchNode::ports_for(int cases) {
   PortsList ports{input_port<std::string>("variable", "value compared with the cases")};
@@ -362,16 +377,37 @@ PortsList SwitchNode::ports_for(int cases) {
 }
 
 namespace {
-bool switch_equal(const std::string& a, const std::string& b) {
-  if (a == b) return true;
-  if (a.empty() || b.empty()) return false;
-  char* end_a = nullptr;
-  char* end_b = nullptr;
-  const double x = std::strtod(a.c_str(), &end_a);
-  const double y = std::strtod(b.c_str(), &end_b);
-  return end_a == a.c_str() + a.size() && end_b == b.c_str() + b.size() && x == y;
+// Complete text -> int: a registered enum name or a decimal integer (no sign '+', no blanks).
+bool switch_int(std::string_view text, const ScriptingEnums* enums, long long& out) {
+  if (enums != nullptr) {
+    if (auto it = enums->find(text); it != enums->end()) {
+      out = it->second;
+      return true;
+    }
+  }
+  const char* end = text.data() + text.size();
+  auto [ptr, ec] = std::from_chars(text.data(), end, out);
+  return ec == std::errc() && ptr == end && !text.empty();
+}
+
+bool switch_real(std::string_view text, double& out) {
+  const char* end = text.data() + text.size();
+  auto [ptr, ec] = std::from_chars(text.data(), end, out);
+  return ec == std::errc() && ptr == end && !text.empty();
 }
 }  // namespace
+
+bool switch_case_matches(std::string_view variable, std::string_view case_value,
+                         const ScriptingEnums* enums) {
+  if (variable == case_value) return true;
+  long long a = 0;
+  long long b = 0;
+  if (switch_int(variable, enums, a) && switch_int(case_value, enums, b) && a == b) return true;
+  double x = 0.0;
+  double y = 0.0;
+  constexpr double kEpsilon = std::numeric_limits<float>::epsilon();
+  return switch_real(variable, x) && switch_real(case_value, y) && std::abs(x - y) <= kEpsilon;
+}
 
 Status SwitchNode::tick() {
   if (static_cast<int>(children_.size()) != cases_ + 1) {
@@ -382,7 +418,7 @@ Status SwitchNode::tick() {
   if (auto variable = get_input<std::string>(std::size_t{0})) {
     for (int i = 0; i < cases_; ++i) {
       auto value = get_input<std::string>(static_cast<std::size_t>(i + 1));
-      if (value && switch_equal(*variable, *value)) {
+      if (value && switch_case_matches(*variable, *value, enums_.get())) {
         match = i;
         break;
       }
@@ -393,6 +429,8 @@ Status SwitchNode::tick() {
   const Status s = children_[static_cast<std::size_t>(match)]->execute_tick();
   if (s == Status::Running) {
     running_ = match;
+  } else if (s == Status::Skipped) {
+    running_ = -1;  // as BT.CPP: a skipped case makes the Switch skipped, nothing to reset
   } else {
     reset_children();
     running_ = -1;
@@ -402,6 +440,69 @@ Status SwitchNode::tick() {
 
 void SwitchNode::halt() {
   running_ = -1;
+  ControlNode::halt();
+}
+
+}  // namespace linecrew::bt
+
+namespace linecrew::bt {
+
+// TryCatch ------------------------------------------------------------------------------------
+PortsList TryCatch::provided_ports() {
+  return {input_port<bool>("catch_on_halt", "run the catch child when halted in the try block")
+              .with_default("false")};
+}
+
+Status TryCatch::run_catch() {
+  const Status s = children_.back()->execute_tick();
+  if (s == Status::Running) return Status::Running;
+  reset_children();
+  index_ = 0;
+  in_catch_ = false;
+  return Status::Failure;  // whatever the catch child returned
+}
+
+Status TryCatch::tick() {
+  if (status() == Status::Idle) {
+    all_skipped_ = true;
+    in_catch_ = false;
+  }
+  set_status(Status::Running);
+  if (in_catch_) return run_catch();
+  const std::size_t try_count = children_.size() - 1;
+  while (index_ < try_count) {
+    switch (children_[index_]->execute_tick()) {
+      case Status::Running:
+        return Status::Running;
+      case Status::Failure:
+        reset_children();
+        index_ = 0;
+        in_catch_ = true;
+        return run_catch();  // the catch child starts in the same tick
+      case Status::Success:
+        all_skipped_ = false;
+        ++index_;
+        break;
+      case Status::Skipped:
+      case Status::Idle:
+        ++index_;
+        break;
+    }
+  }
+  reset_children();
+  index_ = 0;
+  return all_skipped_ ? Status::Skipped : Status::Success;
+}
+
+void TryCatch::halt() {
+  const bool catch_on_halt = get_input<bool>(std::size_t{0}).value_or(false);
+  if (catch_on_halt && !in_catch_ && status() == Status::Running) {
+    for (std::size_t i = 0; i + 1 < children_.size(); ++i) halt_child(i);
+    // Best-effort cleanup: the catch child gets one tick and is halted if still running.
+    if (children_.back()->execute_tick() == Status::Running) halt_child(children_.size() - 1);
+  }
+  index_ = 0;
+  in_catch_ = false;
   ControlNode::halt();
 }
 

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "linecrew/bt/blackboard.hpp"
+#include "linecrew/bt/conditions.hpp"
 #include "linecrew/bt/load_error.hpp"
 #include "linecrew/bt/node.hpp"
 #include "linecrew/bt/observer.hpp"
@@ -120,6 +121,15 @@ double Convert<double>::from_string(std::string_view text) {
 float Convert<float>::from_string(std::string_view text) {
   return static_cast<float>(parse_double(text));
 }
+Status Convert<Status>::from_string(std::string_view text) {
+  const std::optional<Status> s = status_from_string(trim(text));
+  if (!s || *s == Status::Idle) {
+    throw std::invalid_argument("not a status (SUCCESS, FAILURE, SKIPPED or RUNNING): '" +
+                                std::string(text) + "'");
+  }
+  return *s;
+}
+
 bool Convert<bool>::from_string(std::string_view text) {
   const std::string_view t = trim(text);
   if (t == "true" || t == "True" || t == "TRUE" || t == "1") return true;
@@ -188,7 +198,7 @@ std::shared_ptr<Blackboard::Entry> Blackboard::find_entry(std::string_view key) 
     key.remove_prefix(1);
   }
   if (auto it = entries_.find(key); it != entries_.end()) return it->second;
-  if (auto_remap_ && parent_) return parent_->find_entry(key);
+  if (auto_remap_ && parent_ && !is_private_key(key)) return parent_->find_entry(key);
   return nullptr;
 }
 
@@ -199,8 +209,9 @@ std::shared_ptr<Blackboard::Entry> Blackboard::get_or_create_entry(std::string_v
     key.remove_prefix(1);
   }
   if (auto it = entries_.find(key); it != entries_.end()) return it->second;
-  std::shared_ptr<Entry> entry =
-      auto_remap_ && parent_ ? parent_->get_or_create_entry(key) : std::make_shared<Entry>();
+  std::shared_ptr<Entry> entry = auto_remap_ && parent_ && !is_private_key(key)
+                                     ? parent_->get_or_create_entry(key)
+                                     : std::make_shared<Entry>();
   entries_.emplace(std::string(key), entry);
   return entry;
 }
@@ -229,6 +240,79 @@ TreeNode::TreeNode(NodeConfig config)
 }
 
 TreeNode::~TreeNode() = default;
+
+void TreeNode::set_conditions(std::unique_ptr<NodeConditions> conditions) noexcept {
+  conditions_ = std::move(conditions);
+}
+
+namespace {
+/// Runs one condition script; a script error names the node and the attribute.
+template <class Fn>
+auto run_condition(const TreeNode& node, const char* attribute, Script& script, Fn&& fn) {
+  try {
+    return fn(script);
+  } catch (const ScriptRuntimeError& e) {
+    throw ScriptRuntimeError("node '" + node.path() + "' (" + node.type_id() + "), " + attribute +
+                             "=\"" + script.code() + "\": " + e.what());
+  }
+}
+bool condition_true(const TreeNode& node, const char* attribute, std::optional<Script>& s) {
+  return run_condition(node, attribute, *s, [](Script& x) { return x.evaluate_bool(); });
+}
+void run_script(const TreeNode& node, const char* attribute, std::optional<Script>& s) {
+  if (s) run_condition(node, attribute, *s, [](Script& x) { return x.evaluate(); });
+}
+}  // namespace
+
+Status TreeNode::execute_tick_with_conditions() {
+  NodeConditions& c = *conditions_;
+  std::optional<Status> pre;
+  // As BT.CPP: _failureIf, _successIf, _skipIf and _while are checked (in this order, the
+  // first that applies wins) only when the node starts; a RUNNING node checks only _while.
+  if (status_ == Status::Idle) {
+    if (c.failure_if && condition_true(*this, "_failureIf", c.failure_if)) {
+      pre = Status::Failure;
+    } else if (c.success_if && condition_true(*this, "_successIf", c.success_if)) {
+      pre = Status::Success;
+    } else if (c.skip_if && condition_true(*this, "_skipIf", c.skip_if)) {
+      pre = Status::Skipped;
+    } else if (c.while_true && !condition_true(*this, "_while", c.while_true)) {
+      pre = Status::Skipped;
+    }
+  } else if (status_ == Status::Running && c.while_true &&
+             !condition_true(*this, "_while", c.while_true)) {
+    halt_node();
+    pre = Status::Skipped;
+  }
+  Status result = Status::Idle;
+  if (pre) {
+    result = *pre;
+  } else {
+    result = tick();
+    if (result == Status::Idle) throw_idle_returned();
+  }
+  if (result == Status::Success) run_script(*this, "_onSuccess", c.on_success);
+  if (result == Status::Failure) run_script(*this, "_onFailure", c.on_failure);
+  if (is_completed(result)) run_script(*this, "_post", c.post);
+  if (result != Status::Skipped) set_status(result);
+  return result;
+}
+
+void TreeNode::run_on_halted() {
+  run_script(*this, "_onHalted", conditions_->on_halted);
+}
+
+std::optional<Script>* NodeConditions::slot(std::string_view attribute) noexcept {
+  if (attribute == "_failureIf") return &failure_if;
+  if (attribute == "_successIf") return &success_if;
+  if (attribute == "_skipIf") return &skip_if;
+  if (attribute == "_while") return &while_true;
+  if (attribute == "_onSuccess") return &on_success;
+  if (attribute == "_onFailure") return &on_failure;
+  if (attribute == "_post") return &post;
+  if (attribute == "_onHalted") return &on_halted;
+  return nullptr;
+}
 
 const PortBinding* TreeNode::port(std::string_view port_name) const noexcept {
   for (const PortBinding& b : ports_) {

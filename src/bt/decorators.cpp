@@ -1,8 +1,10 @@
 // Decorators and SubTree. The exact rules are documented in docs/bt.md.
+#include <limits>
 #include <stdexcept>
 #include <string>
 
 #include "linecrew/bt/decorators/delay.hpp"
+#include "linecrew/bt/decorators/entry_updated.hpp"
 #include "linecrew/bt/decorators/force_failure.hpp"
 #include "linecrew/bt/decorators/force_running.hpp"
 #include "linecrew/bt/decorators/force_success.hpp"
@@ -85,13 +87,11 @@ PortsList Repeat::provided_ports() {
 
 Status Repeat::tick() {
   const int cycles = require_input<int>("num_cycles");
-  if (status() == Status::Idle) all_skipped_ = cycles != 0;
   bool loop = count_ < cycles || cycles == -1;
   set_status(Status::Running);
   while (loop) {
     const Status before = child_->status();
     const Status s = child_->execute_tick();
-    all_skipped_ = all_skipped_ && s == Status::Skipped;
     switch (s) {
       case Status::Success:
         ++count_;
@@ -113,7 +113,7 @@ Status Repeat::tick() {
     }
   }
   count_ = 0;
-  return all_skipped_ ? Status::Skipped : Status::Success;
+  return Status::Success;
 }
 
 void Repeat::halt() {
@@ -127,7 +127,7 @@ PortsList RetryUntilSuccessful::provided_ports() {
 }
 
 Status RetryUntilSuccessful::tick() {
-  const int attempts = require_input<int>("num_attempts");
+  int attempts = require_input<int>("num_attempts");
   bool loop = tries_ < attempts || attempts == -1;
   set_status(Status::Running);
   while (loop) {
@@ -140,6 +140,8 @@ Status RetryUntilSuccessful::tick() {
         return Status::Success;
       case Status::Failure:
         ++tries_;
+        // num_attempts is read again: the child may have changed it (as BT.CPP)
+        attempts = require_input<int>("num_attempts");
         loop = tries_ < attempts || attempts == -1;
         reset_child();
         // A child that failed synchronously yields: the next attempt starts next tick.
@@ -192,7 +194,8 @@ Status Timeout::tick() {
     const double msec = require_input<double>("msec");
     if (!(msec >= 0.0)) throw std::runtime_error("Timeout '" + path() + "': msec must be >= 0");
     started_ = true;
-    deadline_ = now() + msec / 1000.0;
+    // msec = 0 means "no timer", as BT.CPP (which only arms its timer for msec > 0).
+    deadline_ = msec > 0.0 ? now() + msec / 1000.0 : std::numeric_limits<double>::infinity();
     set_status(Status::Running);
   } else if (now() + kTimeEpsilon >= deadline_) {
     started_ = false;
@@ -200,7 +203,7 @@ Status Timeout::tick() {
     return Status::Failure;
   }
   const Status s = child_->execute_tick();
-  if (s != Status::Running) {
+  if (is_completed(s)) {  // a skipped child leaves the timer armed, as BT.CPP
     started_ = false;
     reset_child();
   }
@@ -229,7 +232,7 @@ Status Delay::tick() {
   }
   if (now() + kTimeEpsilon < due_) return Status::Running;
   const Status s = child_->execute_tick();
-  if (s != Status::Running) {
+  if (is_completed(s)) {
     started_ = false;
     reset_child();
   }
@@ -245,8 +248,59 @@ void Delay::halt() {
 Status SubTreeNode::tick() {
   set_status(Status::Running);
   const Status s = child_->execute_tick();
-  if (s != Status::Running) reset_child();
+  if (is_completed(s)) reset_child();
   return s;
+}
+
+}  // namespace linecrew::bt
+
+namespace linecrew::bt {
+
+// EntryUpdated -----------------------------------------------------------------------------------
+EntryWatch::EntryWatch(const TreeNode& node) {
+  const PortBinding& port = node.ports().front();
+  entry_ = port.kind == PortBinding::Kind::Entry
+               ? port.entry
+               : node.blackboard()->get_or_create_entry(port.text);
+  // seen_ = 0 ("never written"): a value written before the first tick counts as an update.
+}
+
+bool EntryWatch::consume_update() noexcept {
+  if (entry_->sequence == seen_) return false;
+  seen_ = entry_->sequence;
+  return true;
+}
+
+EntryUpdated::EntryUpdated(NodeConfig config, Status if_not_updated)
+    : DecoratorNode(std::move(config)), watch_(*this), if_not_updated_(if_not_updated) {}
+
+PortsList EntryUpdated::provided_ports() {
+  return {input_port<std::string>("entry", "the blackboard entry watched: {key} or a key name")};
+}
+
+Status EntryUpdated::tick() {
+  if (!child_running_ && !watch_.consume_update()) return if_not_updated_;
+  set_status(Status::Running);
+  const Status s = child_->execute_tick();
+  child_running_ = s == Status::Running;
+  if (is_completed(s)) reset_child();
+  return s;
+}
+
+void EntryUpdated::halt() {
+  child_running_ = false;
+  DecoratorNode::halt();
+}
+
+WasEntryUpdated::WasEntryUpdated(NodeConfig config)
+    : SyncActionNode(std::move(config)), watch_(*this) {}
+
+PortsList WasEntryUpdated::provided_ports() {
+  return EntryUpdated::provided_ports();
+}
+
+Status WasEntryUpdated::on_tick() {
+  return watch_.consume_update() ? Status::Success : Status::Failure;
 }
 
 }  // namespace linecrew::bt

@@ -1,7 +1,10 @@
 // Dry run with scripted leaves (linecrew bt run).
 #include "linecrew/bt/dry_run.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -64,6 +67,95 @@ std::string json_quote(std::string_view s) {
 }
 }  // namespace
 
+namespace {
+/// One JSON pointer token (RFC 6901 escapes).
+std::string pointer_token(std::string_view key) {
+  std::string out;
+  for (char c : key) {
+    if (c == '~') {
+      out += "~0";
+    } else if (c == '/') {
+      out += "~1";
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+struct ScriptParser {
+  const std::string& source;
+
+  [[noreturn]] void fail(const std::string& pointer, const std::string& reason) const {
+    throw ScriptError(source + ": " + (pointer.empty() ? "/" : pointer) + ": " + reason);
+  }
+
+  void only_fields(const nlohmann::json& object, const std::string& pointer,
+                   std::initializer_list<std::string_view> known) const {
+    for (const auto& [field, value] : object.items()) {
+      if (std::find(known.begin(), known.end(), field) != known.end()) continue;
+      std::string list;
+      for (std::string_view k : known) list += (list.empty() ? "" : ", ") + std::string(k);
+      fail(pointer + "/" + pointer_token(field), "unknown field (known: " + list + ")");
+    }
+  }
+
+  BlackboardWrite write(const nlohmann::json& w, const std::string& pointer) const {
+    if (!w.is_object()) fail(pointer, "must be an object {\"tick\", \"key\", \"value\"}");
+    only_fields(w, pointer, {"tick", "key", "value"});
+    if (!w.contains("tick")) fail(pointer, "missing field \"tick\"");
+    if (!w.contains("key")) fail(pointer, "missing field \"key\"");
+    if (!w.contains("value")) fail(pointer, "missing field \"value\"");
+    const auto& tick = w["tick"];
+    if (!tick.is_number_integer() || (tick.is_number_unsigned() ? tick.get<std::uint64_t>() == 0
+                                                                : tick.get<std::int64_t>() < 1)) {
+      fail(pointer + "/tick", "must be an integer >= 1 (the root tick before which it is written)");
+    }
+    if (!w["key"].is_string() || w["key"].get<std::string>().empty()) {
+      fail(pointer + "/key", "must be a non-empty string");
+    }
+    BlackboardWrite out;
+    out.tick = tick.get<std::uint64_t>();
+    out.key = w["key"].get<std::string>();
+    out.value = w["value"].is_string() ? w["value"].get<std::string>() : w["value"].dump();
+    return out;
+  }
+
+  LeafScript leaf(const nlohmann::json& value, const std::string& pointer) const {
+    if (!value.is_object()) fail(pointer, "a scripted leaf must be an object");
+    only_fields(value, pointer, {"kind", "returns"});
+    LeafScript out;
+    if (value.contains("kind")) {
+      const auto& kind = value["kind"];
+      if (!kind.is_string() || (kind != "action" && kind != "condition")) {
+        fail(pointer + "/kind", "must be \"action\" or \"condition\"");
+      }
+      out.condition = kind == "condition";
+    }
+    if (!value.contains("returns")) fail(pointer, "missing field \"returns\"");
+    const auto& returns = value["returns"];
+    if (!returns.is_array() || returns.empty()) {
+      fail(pointer + "/returns", "must be a non-empty array of statuses");
+    }
+    for (std::size_t i = 0; i < returns.size(); ++i) {
+      const auto& r = returns[i];
+      std::optional<Status> st =
+          r.is_string() ? status_from_string(r.get<std::string>()) : std::nullopt;
+      const bool ok = st && (*st == Status::Success || *st == Status::Failure ||
+                             (*st == Status::Running && !out.condition));
+      if (!ok) {
+        fail(pointer + "/returns/" + std::to_string(i),
+             "invalid status " + r.dump() +
+                 (out.condition ? " (conditions: SUCCESS or FAILURE)"
+                                : " (actions: RUNNING, SUCCESS or FAILURE)"));
+      }
+      out.returns.push_back(*st);
+    }
+    return out;
+  }
+};
+}  // namespace
+
 DryRunScript DryRunScript::parse(std::string_view json, const std::string& source) {
   nlohmann::json j;
   try {
@@ -71,51 +163,27 @@ DryRunScript DryRunScript::parse(std::string_view json, const std::string& sourc
   } catch (const nlohmann::json::exception& e) {
     throw ScriptError(source + ": invalid JSON: " + e.what());
   }
-  if (!j.is_object()) throw ScriptError(source + ": the script must be a JSON object");
+  const ScriptParser parser{source};
+  if (!j.is_object()) parser.fail("", "the script must be a JSON object");
   DryRunScript script;
+  script.source = source;
   for (const auto& [key, value] : j.items()) {
+    std::string pointer(1, '/');  // (append: GCC 12 warns falsely on "/" + string)
+    pointer += pointer_token(key);
     if (key == "blackboard") {
-      if (!value.is_array()) throw ScriptError(source + ": \"blackboard\" must be an array");
-      for (const auto& w : value) {
-        if (!w.is_object() || !w.contains("tick") || !w.contains("key") || !w.contains("value") ||
-            !w["tick"].is_number_unsigned() || !w["key"].is_string()) {
-          throw ScriptError(source +
-                            ": each blackboard entry needs \"tick\" (>= 1), \"key\" (string) "
-                            "and \"value\": " +
-                            w.dump());
-        }
-        BlackboardWrite write;
-        write.tick = w["tick"].get<std::uint64_t>();
-        write.key = w["key"].get<std::string>();
-        write.value = w["value"].is_string() ? w["value"].get<std::string>() : w["value"].dump();
-        script.blackboard.push_back(std::move(write));
+      if (!value.is_array()) parser.fail(pointer, "must be an array of {tick, key, value}");
+      for (std::size_t i = 0; i < value.size(); ++i) {
+        script.blackboard.push_back(parser.write(value[i], pointer + "/" + std::to_string(i)));
       }
-      continue;
-    }
-    const std::string where = source + ": leaf \"" + key + "\"";
-    if (!value.is_object()) throw ScriptError(where + ": must be an object");
-    LeafScript leaf;
-    const std::string kind = value.value("kind", std::string("action"));
-    if (kind != "action" && kind != "condition") {
-      throw ScriptError(where + ": \"kind\" must be \"action\" or \"condition\"");
-    }
-    leaf.condition = kind == "condition";
-    if (!value.contains("returns") || !value["returns"].is_array() || value["returns"].empty()) {
-      throw ScriptError(where + ": \"returns\" must be a non-empty array of statuses");
-    }
-    for (const auto& r : value["returns"]) {
-      std::optional<Status> s =
-          r.is_string() ? status_from_string(r.get<std::string>()) : std::nullopt;
-      const bool ok = s && (*s == Status::Success || *s == Status::Failure ||
-                            (*s == Status::Running && !leaf.condition));
-      if (!ok) {
-        throw ScriptError(where + ": invalid status " + r.dump() +
-                          (leaf.condition ? " (conditions: SUCCESS or FAILURE)"
-                                          : " (actions: RUNNING, SUCCESS or FAILURE)"));
+    } else if (key == "tick_ms") {
+      if (!value.is_number() || !(value.get<double>() >= 0.0) ||
+          !std::isfinite(value.get<double>())) {
+        parser.fail(pointer, "must be a finite number of milliseconds >= 0");
       }
-      leaf.returns.push_back(*s);
+      script.tick_ms = value.get<double>();
+    } else {
+      script.leaves.emplace(key, parser.leaf(value, pointer));
     }
-    script.leaves.emplace(key, std::move(leaf));
   }
   return script;
 }
@@ -168,6 +236,7 @@ DryRun::DryRun(Factory factory, DryRunScript script)
           throw std::runtime_error("leaf '" + config.name +
                                    "' has an unregistered type and is not in the script");
         }
+        used_.insert(it->first);
         if (it->second.condition) {
           return std::make_unique<ScriptedCondition>(config, it->second, sink_);
         }
@@ -175,12 +244,28 @@ DryRun::DryRun(Factory factory, DryRunScript script)
       });
 }
 
+void DryRun::check_all_leaves_used() const {
+  for (const auto& [name, leaf] : script_.leaves) {
+    if (used_.count(name) == 0) {
+      std::string pointer(1, '/');
+      pointer += pointer_token(name);
+      throw ScriptError(script_.source + ": " + pointer +
+                        ": no leaf of the tree is scripted by this name (scripted leaves are the "
+                        "unregistered ones, named by their name or type)");
+    }
+  }
+}
+
 void DryRun::load_text(std::string_view xml, std::string source) {
+  used_.clear();
   tree_ = std::make_unique<Tree>(factory_.create_tree_from_text(xml, nullptr, std::move(source)));
+  check_all_leaves_used();
 }
 
 void DryRun::load_file(const std::filesystem::path& path) {
+  used_.clear();
   tree_ = std::make_unique<Tree>(factory_.create_tree_from_file(path));
+  check_all_leaves_used();
 }
 
 Tree& DryRun::tree() {
@@ -191,6 +276,9 @@ Tree& DryRun::tree() {
 TickRecord DryRun::tick() {
   Tree& t = tree();
   const std::uint64_t number = t.tick_count() + 1;
+  if (script_.tick_ms) {
+    t.clock().set_time(static_cast<double>(number - 1) * *script_.tick_ms / 1000.0);
+  }
   for (const BlackboardWrite& w : script_.blackboard) {
     if (w.tick == number) t.root_blackboard()->set(w.key, w.value);
   }
@@ -202,13 +290,21 @@ TickRecord DryRun::tick() {
   return record;
 }
 
+std::uint64_t DryRun::run(std::optional<std::uint64_t> max_ticks, const RecordSink& sink) {
+  const std::uint64_t limit = max_ticks.value_or(kDefaultMaxTicks);
+  std::uint64_t done = 0;
+  while (done < limit) {
+    const TickRecord record = tick();
+    ++done;
+    sink(record);
+    if (!max_ticks && record.root != Status::Running) break;
+  }
+  return done;
+}
+
 std::vector<TickRecord> DryRun::run(std::optional<std::uint64_t> max_ticks) {
   std::vector<TickRecord> out;
-  const std::uint64_t limit = max_ticks.value_or(1000);
-  for (std::uint64_t i = 0; i < limit; ++i) {
-    out.push_back(tick());
-    if (!max_ticks && out.back().root != Status::Running) break;
-  }
+  run(max_ticks, [&out](const TickRecord& r) { out.push_back(r); });
   return out;
 }
 

@@ -2,11 +2,15 @@
 #include "linecrew/bt/factory.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <stdexcept>
 
 #include "linecrew/bt/actions/always.hpp"
+#include "linecrew/bt/actions/script_action.hpp"
 #include "linecrew/bt/actions/set_blackboard.hpp"
 #include "linecrew/bt/actions/sleep.hpp"
+#include "linecrew/bt/actions/unset_blackboard.hpp"
+#include "linecrew/bt/conditions.hpp"
 #include "linecrew/bt/controls/fallback.hpp"
 #include "linecrew/bt/controls/if_then_else.hpp"
 #include "linecrew/bt/controls/parallel.hpp"
@@ -16,25 +20,32 @@
 #include "linecrew/bt/controls/sequence.hpp"
 #include "linecrew/bt/controls/sequence_with_memory.hpp"
 #include "linecrew/bt/controls/switch_node.hpp"
+#include "linecrew/bt/controls/try_catch.hpp"
 #include "linecrew/bt/controls/while_do_else.hpp"
 #include "linecrew/bt/decorators/delay.hpp"
+#include "linecrew/bt/decorators/entry_updated.hpp"
 #include "linecrew/bt/decorators/force_failure.hpp"
 #include "linecrew/bt/decorators/force_running.hpp"
 #include "linecrew/bt/decorators/force_success.hpp"
 #include "linecrew/bt/decorators/inverter.hpp"
 #include "linecrew/bt/decorators/keep_running_until_failure.hpp"
+#include "linecrew/bt/decorators/loop.hpp"
+#include "linecrew/bt/decorators/precondition.hpp"
 #include "linecrew/bt/decorators/repeat.hpp"
 #include "linecrew/bt/decorators/retry_until_successful.hpp"
 #include "linecrew/bt/decorators/run_once.hpp"
 #include "linecrew/bt/decorators/subtree.hpp"
 #include "linecrew/bt/decorators/timeout.hpp"
+#include "linecrew/bt/script.hpp"
 #include "linecrew/bt/xml_loader.hpp"
 
 namespace linecrew::bt {
 
 namespace {
 constexpr std::size_t kMaxNodes = 100000;
-constexpr int kMaxDepth = 256;
+/// Node nesting accepted (subtrees included). BT.CPP's bundled tinyxml2 stops at 500 XML
+/// levels; the XML reader here allows a little more than this limit.
+constexpr int kMaxTreeDepth = 1000;
 
 bool is_ignored_attribute(std::string_view a) {
   return a == "name" || a == "_description" || a == "_uid" || a == "_fullpath";
@@ -74,10 +85,12 @@ std::string children_rule(const NodeManifest& m) {
 }
 }  // namespace
 
-Factory::Factory() {
+Factory::Factory() : enums_(std::make_shared<ScriptingEnums>()) {
   constexpr int kMany = -1;
   register_manifest(builtin<Sequence, 1, kMany>("Sequence", NodeKind::Control));
   register_manifest(builtin<Fallback, 1, kMany>("Fallback", NodeKind::Control));
+  register_manifest(builtin<AsyncSequence, 1, kMany>("AsyncSequence", NodeKind::Control));
+  register_manifest(builtin<AsyncFallback, 1, kMany>("AsyncFallback", NodeKind::Control));
   register_manifest(builtin<SequenceWithMemory, 1, kMany>("SequenceWithMemory", NodeKind::Control));
   register_manifest(builtin<ReactiveSequence, 1, kMany>("ReactiveSequence", NodeKind::Control));
   register_manifest(builtin<ReactiveFallback, 1, kMany>("ReactiveFallback", NodeKind::Control));
@@ -106,6 +119,54 @@ Factory::Factory() {
   register_manifest(builtin<AlwaysFailure, 0, 0>("AlwaysFailure", NodeKind::Action));
   register_manifest(builtin<SetBlackboard, 0, 0>("SetBlackboard", NodeKind::Action));
   register_manifest(builtin<Sleep, 0, 0>("Sleep", NodeKind::Action));
+  register_manifest(builtin<TryCatch, 2, kMany>("TryCatch", NodeKind::Control));
+  register_manifest(builtin<ScriptAction, 0, 0>("Script", NodeKind::Action));
+  register_manifest(builtin<ScriptCondition, 0, 0>("ScriptCondition", NodeKind::Condition));
+  register_manifest(builtin<Precondition, 1, 1>("Precondition", NodeKind::Decorator));
+  register_manifest(builtin<UnsetBlackboard, 0, 0>("UnsetBlackboard", NodeKind::Action));
+  register_manifest(builtin<LoopNode<int>, 1, 1>("LoopInt", NodeKind::Decorator));
+  register_manifest(builtin<LoopNode<double>, 1, 1>("LoopDouble", NodeKind::Decorator));
+  register_manifest(builtin<LoopNode<std::string>, 1, 1>("LoopString", NodeKind::Decorator));
+  register_manifest(builtin<LoopNode<bool>, 1, 1>("LoopBool", NodeKind::Decorator));
+  register_manifest(builtin<WasEntryUpdated, 0, 0>("WasEntryUpdated", NodeKind::Action));
+  for (const auto& [id, if_not_updated] : {std::pair{"SkipUnlessUpdated", Status::Skipped},
+                                           std::pair{"WaitValueUpdate", Status::Running}}) {
+    NodeManifest m;
+    m.type_id = id;
+    m.kind = NodeKind::Decorator;
+    m.ports = EntryUpdated::provided_ports();
+    m.builder = [status = if_not_updated](const NodeConfig& config) {
+      return std::make_unique<EntryUpdated>(config, status);
+    };
+    m.min_children = m.max_children = 1;
+    register_manifest(std::move(m));
+  }
+}
+
+void Factory::register_scripting_enum(std::string_view name, int value) {
+  const bool identifier =
+      !name.empty() &&
+      (std::isalpha(static_cast<unsigned char>(name.front())) != 0 || name.front() == '_') &&
+      std::all_of(name.begin(), name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
+      });
+  if (!identifier || name == "true" || name == "false") {
+    throw std::invalid_argument("scripting enum '" + std::string(name) +
+                                "' is not a valid script identifier");
+  }
+  // Copies of a factory and the trees it made share the table: copy it before changing it.
+  if (enums_.use_count() > 1) enums_ = std::make_shared<ScriptingEnums>(*enums_);
+  auto [it, inserted] = enums_->emplace(std::string(name), value);
+  if (!inserted && it->second != value) {
+    throw std::invalid_argument(
+        "scripting enum '" + std::string(name) + "' registered twice with different values (" +
+        std::to_string(it->second) + ", then " + std::to_string(value) + ")");
+  }
+}
+
+void Factory::register_scripting_enums(
+    std::initializer_list<std::pair<std::string_view, int>> values) {
+  for (const auto& [name, value] : values) register_scripting_enum(name, value);
 }
 
 void Factory::register_manifest(NodeManifest manifest) {
@@ -188,17 +249,30 @@ void Factory::register_tree(TreeSpec spec) {
   trees_.insert_or_assign(std::move(id), std::move(spec));
 }
 
+std::optional<std::string> Factory::register_document(TreeDocument doc) {
+  for (TreeSpec& t : doc.trees) {
+    if (t.id.empty()) t.id = "BehaviorTree_" + std::to_string(anonymous_trees_++);
+    if (manifests_.count(t.id) != 0) {
+      throw LoadError(doc.source, t.line, "BehaviorTree",
+                      "the ID '" + t.id +
+                          "' is the name of a registered node type; a tree must not shadow "
+                          "it (BT.CPP rejects this too), rename the tree");
+    }
+  }
+  std::optional<std::string> main = doc.main_tree;
+  if (!main && doc.trees.size() == 1) main = doc.trees.front().id;
+  for (auto& [id, model] : doc.subtree_models) subtree_models_.insert_or_assign(id, model);
+  for (TreeSpec& t : doc.trees) register_tree(std::move(t));
+  return main;
+}
+
 std::optional<std::string> Factory::register_trees_from_text(std::string_view xml,
                                                              std::string source) {
-  TreeDocument doc = parse_xml(xml, std::move(source));
-  for (TreeSpec& t : doc.trees) register_tree(std::move(t));
-  return doc.main_tree;
+  return register_document(parse_xml(xml, std::move(source)));
 }
 
 std::optional<std::string> Factory::register_trees_from_file(const std::filesystem::path& path) {
-  TreeDocument doc = parse_xml_file(path);
-  for (TreeSpec& t : doc.trees) register_tree(std::move(t));
-  return doc.main_tree;
+  return register_document(parse_xml_file(path));
 }
 
 std::vector<std::string> Factory::registered_trees() const {
@@ -219,15 +293,49 @@ struct Instantiator {
     throw LoadError(source, spec.line, spec.element, message);
   }
 
+  /// `_…` attributes: the condition scripts, and `_autoremap` on a <SubTree>.
+  static void check_special_attribute(const NodeSpec& spec, const std::string& src,
+                                      std::string_view key) {
+    NodeConditions probe;
+    if (probe.slot(key) != nullptr || (spec.subtree && key == "_autoremap")) return;
+    fail(spec, src,
+         "unknown attribute '" + std::string(key) +
+             "' (special attributes: _skipIf, _successIf, _failureIf, _while, _onSuccess, "
+             "_onFailure, _post, _onHalted" +
+             (spec.subtree ? ", _autoremap" : "") + ", _description, _uid, _fullpath)");
+  }
+
+  /// Parses the node's condition scripts once, bound to `bb` (a SubTree's own are bound to
+  /// the parent's scope, as BT.CPP).
+  void attach_conditions(TreeNode& node, const NodeSpec& spec, const Blackboard::Ptr& bb,
+                         const std::string& src) {
+    std::unique_ptr<NodeConditions> conditions;
+    for (const auto& [key, code] : spec.attributes) {
+      if (key.empty() || key.front() != '_') continue;
+      if (!conditions) conditions = std::make_unique<NodeConditions>();
+      std::optional<Script>* slot = conditions->slot(key);
+      if (slot == nullptr) continue;
+      try {
+        slot->emplace(Script::compile(code, bb, factory.enums_));
+      } catch (const ScriptParseError& e) {
+        fail(spec, src, "attribute '" + key + "', " + e.what());
+      }
+    }
+    if (conditions && (conditions->failure_if || conditions->success_if || conditions->skip_if ||
+                       conditions->while_true || conditions->on_success || conditions->on_failure ||
+                       conditions->post || conditions->on_halted)) {
+      node.set_conditions(std::move(conditions));
+    }
+  }
+
   std::vector<PortBinding> resolve_ports(const NodeSpec& spec, const PortsList& ports,
                                          const Blackboard::Ptr& bb, const std::string& src) {
     for (const auto& attribute : spec.attributes) {
       const std::string& key = attribute.first;
       if (is_ignored_attribute(key)) continue;
       if (!key.empty() && key.front() == '_') {
-        fail(spec, src,
-             "attribute '" + key +
-                 "': pre/post-condition scripts and special attributes are not supported");
+        check_special_attribute(spec, src, key);
+        continue;
       }
       const bool known =
           std::any_of(ports.begin(), ports.end(), [&](const PortInfo& p) { return p.name == key; });
@@ -271,7 +379,11 @@ struct Instantiator {
         b.kind = PortBinding::Kind::Literal;
         if (p.parse) {
           try {
-            b.literal = p.parse(*text);
+            // A registered enum name is its integer value in a non-string port (BT.CPP).
+            const auto named =
+                p.type != typeid(std::string) ? factory.enums_->find(*text) : factory.enums_->end();
+            b.literal = named != factory.enums_->end() ? p.parse(std::to_string(named->second))
+                                                       : p.parse(*text);
           } catch (const std::exception& e) {
             fail(spec, src, "port '" + p.name + "': " + e.what());
           }
@@ -286,7 +398,9 @@ struct Instantiator {
 
   TreeNode* build(const NodeSpec& spec, const Blackboard::Ptr& bb, const std::string& src,
                   int depth) {
-    if (depth > kMaxDepth) fail(spec, src, "tree nested deeper than 256 levels");
+    if (depth > kMaxTreeDepth) {
+      fail(spec, src, "tree nested deeper than " + std::to_string(kMaxTreeDepth) + " levels");
+    }
     if (nodes.size() >= kMaxNodes) fail(spec, src, "tree larger than 100000 nodes");
     if (spec.subtree) return build_subtree(spec, bb, src, depth);
 
@@ -319,6 +433,7 @@ struct Instantiator {
     config.ports = resolve_ports(spec, m->ports, bb, src);
     config.reactive_rule = factory.reactive_rule_;
     config.line = spec.line;
+    config.enums = factory.enums_;
     std::unique_ptr<TreeNode> node;
     try {
       node = m->builder(config);
@@ -328,6 +443,7 @@ struct Instantiator {
       fail(spec, src, e.what());
     }
     if (!node) fail(spec, src, "the builder of '" + spec.type_id + "' returned no node");
+    attach_conditions(*node, spec, bb, src);
     TreeNode* raw = node.get();
     nodes.push_back(std::move(node));
     if (auto* control = dynamic_cast<ControlNode*>(raw)) {
@@ -343,9 +459,48 @@ struct Instantiator {
     return raw;
   }
 
+  /// The SubTree's remappings: its port attributes, completed from the <TreeNodesModel>
+  /// defaults unless it auto-remaps (as BT.CPP).
+  Attributes subtree_remapping(const NodeSpec& spec, const std::string& src, bool autoremap) {
+    Attributes remap;
+    for (const auto& [key, value] : spec.attributes) {
+      if (is_ignored_attribute(key) || (!key.empty() && key.front() == '_')) continue;
+      remap.emplace_back(key, value);
+    }
+    auto model = factory.subtree_models_.find(spec.type_id);
+    if (model == factory.subtree_models_.end() || autoremap) return remap;
+    for (const ModelPort& port : model->second.ports) {
+      if (spec.attribute(port.name)) continue;
+      if (!port.default_value) {
+        fail(spec, src,
+             "the <TreeNodesModel> of SubTree '" + spec.type_id + "' (" + model->second.source +
+                 ":" + std::to_string(model->second.line) + ") declares port '" + port.name +
+                 "' without a default, and this <SubTree> does not set it");
+      }
+      remap.emplace_back(port.name, *port.default_value);
+    }
+    return remap;
+  }
+
+  bool subtree_autoremap(const NodeSpec& spec, const std::string& src) {
+    const auto value = spec.attribute("_autoremap");
+    if (!value) return false;
+    try {
+      return Convert<bool>::from_string(*value);
+    } catch (const std::exception& e) {
+      fail(spec, src, std::string("_autoremap: ") + e.what());
+    }
+  }
+
   TreeNode* build_subtree(const NodeSpec& spec, const Blackboard::Ptr& bb, const std::string& src,
                           int depth) {
     if (!spec.children.empty()) fail(spec, src, "a SubTree element cannot have children");
+    if (factory.manifest(spec.type_id) != nullptr) {
+      fail(spec, src,
+           "SubTree ID '" + spec.type_id +
+               "' is the name of a registered node type; use the node directly, or rename the "
+               "tree (BT.CPP rejects this too)");
+    }
     auto it = factory.trees_.find(spec.type_id);
     if (it == factory.trees_.end()) fail(spec, src, "unknown subtree ID '" + spec.type_id + "'");
     if (std::find(stack.begin(), stack.end(), spec.type_id) != stack.end()) {
@@ -353,27 +508,21 @@ struct Instantiator {
       for (const std::string& s : stack) chain += s + " -> ";
       fail(spec, src, "subtree cycle: " + chain + spec.type_id);
     }
+    for (const auto& [key, value] : spec.attributes) {
+      if (!key.empty() && key.front() == '_' && !is_ignored_attribute(key)) {
+        check_special_attribute(spec, src, key);
+      }
+    }
     const TreeSpec& sub = it->second;
     auto child_bb = Blackboard::create(bb);
     blackboards.push_back(child_bb);
-    bool autoremap = false;
-    for (const auto& [key, value] : spec.attributes) {
-      if (is_ignored_attribute(key)) continue;
-      if (key == "_autoremap") {
-        try {
-          autoremap = Convert<bool>::from_string(value);
-        } catch (const std::exception& e) {
-          fail(spec, src, std::string("_autoremap: ") + e.what());
-        }
-      } else if (!key.empty() && key.front() == '_') {
-        fail(spec, src,
-             "attribute '" + key +
-                 "': pre/post-condition scripts and special attributes are not supported");
-      } else if (auto k = blackboard_key(value)) {
+    const bool autoremap = subtree_autoremap(spec, src);
+    for (const auto& [key, value] : subtree_remapping(spec, src, autoremap)) {
+      if (auto k = blackboard_key(value)) {
         if (k->empty()) fail(spec, src, "port '" + key + "': empty blackboard key '{}'");
         child_bb->add_remap(key, *k == "=" ? std::string_view(key) : *k);
       } else {
-        child_bb->set(key, std::string(value));
+        child_bb->set(key, std::string(value));  // a literal stays local to the subtree
       }
     }
     child_bb->set_auto_remap(autoremap);
@@ -383,7 +532,9 @@ struct Instantiator {
     if (config.name.empty()) config.name = spec.type_id;
     config.blackboard = child_bb;
     config.line = spec.line;
+    config.enums = factory.enums_;
     auto node = std::make_unique<SubTreeNode>(std::move(config), spec.type_id);
+    attach_conditions(*node, spec, bb, src);
     SubTreeNode* raw = node.get();
     nodes.push_back(std::move(node));
     stack.push_back(spec.type_id);
@@ -414,36 +565,25 @@ Tree Factory::create_tree(const TreeSpec& spec, Blackboard::Ptr blackboard) cons
   return instantiate(spec, std::move(blackboard));
 }
 
-namespace {
-std::string main_tree_of(const TreeDocument& doc) {
-  if (doc.main_tree) return *doc.main_tree;
-  if (doc.trees.size() == 1) return doc.trees.front().id;
-  throw LoadError(doc.source, 1, "root",
-                  "several BehaviorTrees and no main_tree_to_execute attribute");
+Tree Factory::create_main_tree(TreeDocument doc, Blackboard::Ptr blackboard) {
+  const std::string src = doc.source;
+  const std::optional<std::string> main = register_document(std::move(doc));
+  if (!main) {
+    throw LoadError(src, 1, "root", "several BehaviorTrees and no main_tree_to_execute attribute");
+  }
+  if (trees_.find(*main) == trees_.end()) {
+    throw LoadError(src, 1, "root", "main_tree_to_execute '" + *main + "' is not defined");
+  }
+  return create_tree(*main, std::move(blackboard));
 }
-}  // namespace
 
 Tree Factory::create_tree_from_text(std::string_view xml, Blackboard::Ptr blackboard,
                                     std::string source) {
-  TreeDocument doc = parse_xml(xml, std::move(source));
-  const std::string main = main_tree_of(doc);
-  const std::string src = doc.source;
-  for (TreeSpec& t : doc.trees) register_tree(std::move(t));
-  if (trees_.find(main) == trees_.end()) {
-    throw LoadError(src, 1, "root", "main_tree_to_execute '" + main + "' is not defined");
-  }
-  return create_tree(main, std::move(blackboard));
+  return create_main_tree(parse_xml(xml, std::move(source)), std::move(blackboard));
 }
 
 Tree Factory::create_tree_from_file(const std::filesystem::path& path, Blackboard::Ptr blackboard) {
-  TreeDocument doc = parse_xml_file(path);
-  const std::string main = main_tree_of(doc);
-  const std::string src = doc.source;
-  for (TreeSpec& t : doc.trees) register_tree(std::move(t));
-  if (trees_.find(main) == trees_.end()) {
-    throw LoadError(src, 1, "root", "main_tree_to_execute '" + main + "' is not defined");
-  }
-  return create_tree(main, std::move(blackboard));
+  return create_main_tree(parse_xml_file(path), std::move(blackboard));
 }
 
 }  // namespace linecrew::bt

@@ -56,7 +56,13 @@ Tree::~Tree() = default;
 Status Tree::tick_once() {
   if (nodes_.empty()) throw std::logic_error("Tree::tick_once on an empty tree");
   ++ctx_->tick;
-  return nodes_.front()->execute_tick();
+  TreeNode& root = *nodes_.front();
+  const Status result = root.execute_tick();
+  ctx_->last_root_status = result;
+  // BT.CPP's tickRoot resets a finished root (only its own status: its children were reset by
+  // the root itself), which re-arms "all children skipped" and un-latches a stateful root.
+  if (is_completed(result)) root.set_status(Status::Idle);
+  return result;
 }
 
 Status Tree::tick_while_running(std::uint64_t max_ticks) {
@@ -70,10 +76,11 @@ Status Tree::tick_while_running(std::uint64_t max_ticks) {
 
 void Tree::halt() {
   if (!nodes_.empty()) nodes_.front()->halt_node();
+  ctx_->last_root_status = Status::Idle;
 }
 
 Status Tree::root_status() const noexcept {
-  return nodes_.empty() ? Status::Idle : nodes_.front()->status();
+  return ctx_->last_root_status;
 }
 
 Blackboard::Ptr Tree::root_blackboard() const noexcept {

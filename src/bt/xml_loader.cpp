@@ -1,109 +1,178 @@
-// BT.CPP v4 XML -> TreeDocument, with tinyxml2.
+// BT.CPP v4 XML -> TreeDocument (the dialect and every rule: docs/bt.md, section 5).
 #include "linecrew/bt/xml_loader.hpp"
 
-#include <tinyxml2.h>
-
-#include <cstring>
 #include <fstream>
-#include <set>
+#include <map>
 #include <sstream>
+
+#include "xml_reader.hpp"
 
 namespace linecrew::bt {
 
 namespace {
-constexpr int kMaxXmlDepth = 256;
+/// XML element depth accepted (document element and <BehaviorTree> included). The factory
+/// limits node nesting separately (kMaxTreeDepth in factory.cpp).
+constexpr std::size_t kMaxXmlDepth = 1100;
+
+using detail::XmlElement;
 
 bool is_generic(std::string_view element) {
   return element == "Action" || element == "Condition" || element == "Control" ||
          element == "Decorator" || element == "SubTree";
 }
 
-NodeSpec parse_node(const tinyxml2::XMLElement& e, const std::string& source, int depth) {
+NodeSpec node_from(XmlElement&& e, const std::string& source) {
   NodeSpec s;
-  s.element = e.Name();
-  s.line = e.GetLineNum();
-  if (depth > kMaxXmlDepth) throw LoadError(source, s.line, s.element, "nesting too deep");
+  s.element = std::move(e.name);
+  s.line = e.line;
   const bool generic = is_generic(s.element);
   if (generic) {
-    const char* id = e.Attribute("ID");
-    if (id == nullptr || *id == '\0') {
+    const std::string* id = e.attribute("ID");
+    if (id == nullptr || id->empty()) {
       throw LoadError(source, s.line, s.element, "missing the ID attribute");
     }
-    s.type_id = id;
+    s.type_id = *id;
     s.subtree = s.element == "SubTree";
   } else {
     s.type_id = s.element;
   }
-  for (const tinyxml2::XMLAttribute* a = e.FirstAttribute(); a != nullptr; a = a->Next()) {
-    if (generic && std::strcmp(a->Name(), "ID") == 0) continue;
-    s.attributes.emplace_back(a->Name(), a->Value());
+  for (auto& [key, value] : e.attributes) {
+    if (generic && key == "ID") continue;
+    s.attributes.emplace_back(std::move(key), std::move(value));
   }
-  for (const tinyxml2::XMLElement* c = e.FirstChildElement(); c != nullptr;
-       c = c->NextSiblingElement()) {
-    s.children.push_back(parse_node(*c, source, depth + 1));
-  }
+  s.children.reserve(e.children.size());
+  for (XmlElement& c : e.children) s.children.push_back(node_from(std::move(c), source));
   return s;
+}
+
+void check_format(const XmlElement& root, const std::string& source) {
+  const std::string* format = root.attribute("BTCPP_format");
+  if (format == nullptr || *format == "4") return;  // absent: BT.CPP only warns
+  if (*format == "3") {
+    throw LoadError(source, root.line, "root",
+                    "BTCPP_format=\"3\" is a BehaviorTree.CPP 3.x document: v4 renamed nodes "
+                    "(SequenceStar -> SequenceWithMemory, ...), changed SubTree remapping and "
+                    "reactive halting, so it would not run the same; convert it to v4 (BT.CPP "
+                    "ships a converter) and set BTCPP_format=\"4\"");
+  }
+  throw LoadError(source, root.line, "root",
+                  "BTCPP_format=\"" + *format + "\" is not supported (only 4)");
+}
+
+/// <TreeNodesModel>: the ports of each <SubTree ID=...> (other models are documentation).
+void read_models(const XmlElement& models, TreeDocument& doc) {
+  for (const XmlElement& m : models.children) {
+    if (m.name != "SubTree") continue;
+    const std::string* id = m.attribute("ID");
+    if (id == nullptr || id->empty()) {
+      throw LoadError(doc.source, m.line, "SubTree", "a model needs an ID attribute");
+    }
+    SubtreeModel model;
+    model.source = doc.source;
+    model.line = m.line;
+    for (const XmlElement& p : m.children) {
+      ModelPort port;
+      if (p.name == "input_port") {
+        port.direction = PortDirection::Input;
+      } else if (p.name == "output_port") {
+        port.direction = PortDirection::Output;
+      } else if (p.name == "inout_port") {
+        port.direction = PortDirection::InOut;
+      } else {
+        continue;  // e.g. <MetadataFields>
+      }
+      const std::string* name = p.attribute("name");
+      if (name == nullptr || name->empty()) {
+        throw LoadError(doc.source, p.line, p.name, "a model port needs a name attribute");
+      }
+      port.name = *name;
+      if (const std::string* def = p.attribute("default")) port.default_value = *def;
+      model.ports.push_back(std::move(port));
+    }
+    doc.subtree_models.insert_or_assign(*id, std::move(model));
+  }
+}
+
+TreeSpec tree_from(XmlElement&& e, const std::string& source) {
+  TreeSpec tree;
+  const std::string* id = e.attribute("ID");
+  tree.id = id != nullptr ? *id : std::string();
+  tree.source = source;
+  tree.line = e.line;
+  const std::string label = tree.id.empty() ? "the BehaviorTree" : "BehaviorTree '" + tree.id + "'";
+  if (e.children.size() != 1) {
+    throw LoadError(
+        source, e.line, "BehaviorTree",
+        label + " must have exactly one root node, got " + std::to_string(e.children.size()));
+  }
+  tree.root = node_from(std::move(e.children.front()), source);
+  return tree;
+}
+
+/// Every <BehaviorTree>: IDs unique; only a document's single tree may have no ID.
+void read_trees(std::vector<XmlElement>& elements, TreeDocument& doc) {
+  std::map<std::string, int> first_line;
+  std::size_t count = 0;
+  for (const XmlElement& e : elements) count += e.name == "BehaviorTree" ? 1 : 0;
+  for (XmlElement& e : elements) {
+    if (e.name != "BehaviorTree") continue;
+    const std::string* id = e.attribute("ID");
+    if ((id == nullptr || id->empty()) && count > 1) {
+      throw LoadError(doc.source, e.line, "BehaviorTree",
+                      "missing the ID attribute (only a document with a single <BehaviorTree> "
+                      "may leave it out)");
+    }
+    if (id != nullptr && !id->empty()) {
+      auto [it, inserted] = first_line.emplace(*id, e.line);
+      if (!inserted) {
+        throw LoadError(doc.source, e.line, "BehaviorTree",
+                        "duplicate ID '" + *id + "' (first defined at line " +
+                            std::to_string(it->second) +
+                            "): BT.CPP would silently keep the last one; give each tree its "
+                            "own ID");
+      }
+    }
+    doc.trees.push_back(tree_from(std::move(e), doc.source));
+  }
 }
 }  // namespace
 
 TreeDocument parse_xml(std::string_view text, std::string source) {
   TreeDocument doc;
   doc.source = std::move(source);
-  tinyxml2::XMLDocument xml;
-  if (xml.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
-    const char* err = xml.ErrorStr();
-    throw LoadError(doc.source, xml.ErrorLineNum(), "",
-                    std::string("malformed XML: ") + (err != nullptr ? err : "?"));
+  XmlElement root;
+  try {
+    root = detail::parse_xml_document(text, kMaxXmlDepth);
+  } catch (const detail::XmlSyntaxError& e) {
+    throw LoadError(doc.source, e.line(), "", std::string("malformed XML: ") + e.what());
   }
-  const tinyxml2::XMLElement* root = xml.RootElement();
-  if (root == nullptr || std::strcmp(root->Name(), "root") != 0) {
-    throw LoadError(doc.source, root != nullptr ? root->GetLineNum() : 1,
-                    root != nullptr ? root->Name() : "",
+  if (root.name != "root") {
+    throw LoadError(doc.source, root.line, root.name,
                     "the document element must be <root BTCPP_format=\"4\">");
   }
-  if (const char* format = root->Attribute("BTCPP_format");
-      format != nullptr && std::strcmp(format, "4") != 0) {
-    throw LoadError(doc.source, root->GetLineNum(), "root",
-                    std::string("BTCPP_format=\"") + format + "\" is not supported (only 4)");
+  check_format(root, doc.source);
+  if (const std::string* main = root.attribute("main_tree_to_execute")) doc.main_tree = *main;
+  for (const XmlElement& e : root.children) {
+    if (e.name == "TreeNodesModel") {
+      read_models(e, doc);
+    } else if (e.name != "BehaviorTree") {
+      throw LoadError(doc.source, e.line, e.name,
+                      e.name == "include" ? "<include> is not supported; load each file instead"
+                                          : "expected <BehaviorTree> or <TreeNodesModel>");
+    }
   }
-  if (const char* main = root->Attribute("main_tree_to_execute")) doc.main_tree = main;
-  std::set<std::string> ids;
-  for (const tinyxml2::XMLElement* e = root->FirstChildElement(); e != nullptr;
-       e = e->NextSiblingElement()) {
-    const std::string_view name = e->Name();
-    if (name == "TreeNodesModel") continue;
-    if (name != "BehaviorTree") {
-      throw LoadError(doc.source, e->GetLineNum(), std::string(name),
-                      name == "include" ? "<include> is not supported; load each file instead"
-                                        : "expected <BehaviorTree> or <TreeNodesModel>");
-    }
-    const char* id = e->Attribute("ID");
-    if (id == nullptr || *id == '\0') {
-      throw LoadError(doc.source, e->GetLineNum(), "BehaviorTree", "missing the ID attribute");
-    }
-    if (!ids.insert(id).second) {
-      throw LoadError(doc.source, e->GetLineNum(), "BehaviorTree",
-                      std::string("duplicate ID '") + id + "'");
-    }
-    const tinyxml2::XMLElement* first = e->FirstChildElement();
-    if (first == nullptr || first->NextSiblingElement() != nullptr) {
-      throw LoadError(doc.source, e->GetLineNum(), "BehaviorTree",
-                      std::string("BehaviorTree '") + id + "' must have exactly one root node");
-    }
-    TreeSpec tree;
-    tree.id = id;
-    tree.source = doc.source;
-    tree.line = e->GetLineNum();
-    tree.root = parse_node(*first, doc.source, 0);
-    doc.trees.push_back(std::move(tree));
-  }
+  read_trees(root.children, doc);
   if (doc.trees.empty()) {
-    throw LoadError(doc.source, root->GetLineNum(), "root", "no <BehaviorTree> in the document");
+    throw LoadError(doc.source, root.line, "root", "no <BehaviorTree> in the document");
   }
   return doc;
 }
 
 TreeDocument parse_xml_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw LoadError(path.string(), 0, "", "is a directory, not a tree file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw LoadError(path.string(), 0, "", "cannot read the file");
   std::ostringstream text;

@@ -31,6 +31,16 @@ inline std::unique_ptr<linecrew::bt::DryRun> make_run(
   return run;
 }
 
+/// A dry run of a whole XML document (several trees, models, ...).
+inline std::unique_ptr<linecrew::bt::DryRun> make_run_doc(
+    const std::string& xml, const std::string& script,
+    linecrew::bt::Factory factory = linecrew::bt::Factory{}) {
+  auto run = std::make_unique<linecrew::bt::DryRun>(std::move(factory),
+                                                    linecrew::bt::DryRunScript::parse(script));
+  run->load_text(xml);
+  return run;
+}
+
 /// Ticks once per step and compares root status and events.
 inline void expect_steps(linecrew::bt::DryRun& run, const std::vector<Step>& steps) {
   for (std::size_t i = 0; i < steps.size(); ++i) {

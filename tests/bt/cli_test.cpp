@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <string>
@@ -26,6 +27,13 @@ Result run(const std::string& args) {
 }
 
 const std::string kData = std::string(LINECREW_SOURCE_DIR) + "/tests/data/bt/";
+const std::string kCases = std::string(LINECREW_SOURCE_DIR) + "/tests/bt/cases/";
+const std::string kPatrol = "bt run " + kCases + "bt-ticks-wrap-oom/patrol.xml --script " + kCases +
+                            "bt-ticks-wrap-oom/patrol.json";
+
+std::size_t count_lines(const std::string& text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
 }  // namespace
 
 TEST(CliBtRun, PrintsOneJsonLinePerTick) {
@@ -63,4 +71,71 @@ TEST(CliBtRun, BadInputExitsWithTwo) {
       << r.out;
   const Result missing = run("bt run /nonexistent.xml --script " + kData + "patrol.json");
   EXPECT_EQ(missing.code, 2);
+}
+
+// Regression (reliability campaign, bt-ticks-wrap-oom): "--ticks -1" used to wrap to 2^64-1.
+TEST(CliBtRun, TicksOutOfRangeAreRefused) {
+  if (std::string(LINECREW_CLI_PATH).empty()) GTEST_SKIP() << "CLI not built";
+  for (const char* ticks : {"-1", "0", "18446744073709551616", "10000001", "abc", "2.5"}) {
+    const Result r = run(kPatrol + " --ticks " + ticks);
+    EXPECT_EQ(r.code, 2) << ticks;
+    EXPECT_NE(r.out.find(std::string("--ticks: must be a whole number from 1 to 10000000, got '") +
+                         ticks + "'"),
+              std::string::npos)
+        << r.out;
+    EXPECT_EQ(r.out.find("{\"tick\""), std::string::npos) << "nothing may run: " << r.out;
+  }
+  const Result ok = run(kPatrol + " --ticks 3");
+  EXPECT_EQ(ok.code, 0) << ok.out;
+  EXPECT_EQ(count_lines(ok.out), 3U) << ok.out;
+}
+
+// Records are streamed: with 400 MB of address space, 5 million ticks (about 1.3 GB of
+// records if they were kept) still print their first lines; `head` then closes the pipe.
+TEST(CliBtRun, RecordsAreStreamedNotBuffered) {
+  if (std::string(LINECREW_CLI_PATH).empty()) GTEST_SKIP() << "CLI not built";
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "an address-space limit breaks the AddressSanitizer runtime";
+#endif
+  const std::string cmd = "sh -c 'ulimit -v 400000; " + std::string(LINECREW_CLI_PATH) + " " +
+                          kPatrol + " --ticks 5000000 | head -n 2'";
+  Result r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
+  pclose(pipe);
+  EXPECT_EQ(count_lines(r.out), 2U) << r.out;
+  EXPECT_EQ(r.out.rfind("{\"tick\": 1, \"root\": \"RUNNING\"", 0), 0U) << r.out;
+}
+
+TEST(CliBtRun, ScriptErrorsNameTheirJsonPointer) {
+  if (std::string(LINECREW_CLI_PATH).empty()) GTEST_SKIP() << "CLI not built";
+  const std::string tree = kCases + "bt-ticks-wrap-oom/patrol.xml";
+  const Result unknown = run("bt run " + tree + " --script " + kCases + "bad_script.json");
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_NE(
+      unknown.out.find("bad_script.json: /GoTo/retruns: unknown field (known: kind, returns)"),
+      std::string::npos)
+      << unknown.out;
+  const Result unused = run("bt run " + tree + " --script " + kCases + "unused_leaf.json");
+  EXPECT_EQ(unused.code, 2);
+  EXPECT_NE(
+      unused.out.find("unused_leaf.json: /TakeOff: no leaf of the tree is scripted by this name"),
+      std::string::npos)
+      << unused.out;
+  const Result tick0 = run("bt run " + tree + " --script " + kCases + "late_write.json");
+  EXPECT_EQ(tick0.code, 2);
+  EXPECT_NE(tick0.out.find("late_write.json: /blackboard/1/tick: must be an integer >= 1"),
+            std::string::npos)
+      << tick0.out;
+  const Result late =
+      run("bt run " + tree + " --script " + kCases + "late_write_ok.json --ticks 2");
+  EXPECT_EQ(late.code, 0) << late.out;
+  EXPECT_NE(late.out.find("warning: " + kCases +
+                          "late_write_ok.json: /blackboard/1: tick 9 was not reached (the run "
+                          "ended after tick 2); the write of 'x' was not applied"),
+            std::string::npos)
+      << late.out;
 }

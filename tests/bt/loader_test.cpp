@@ -58,7 +58,8 @@ TEST(XmlLoader, BadPortValuesAndUnknownPorts) {
   EXPECT_EQ(
       load_error(bt_test::wrap(R"(<Repeat num_cycles="1" cycles="2"><AlwaysSuccess/></Repeat>)")),
       "t.xml:1: <Repeat>: unknown port 'cycles' for node type 'Repeat' (ports: num_cycles)");
-  EXPECT_NE(load_error(bt_test::wrap(R"(<AlwaysSuccess _skipIf="x"/>)")).find("not supported"),
+  EXPECT_NE(load_error(bt_test::wrap(R"(<AlwaysSuccess _skipIf="x +"/>)"))
+                .find("<AlwaysSuccess>: attribute '_skipIf', column 4: expected an operand"),
             std::string::npos);
 }
 
@@ -68,8 +69,8 @@ TEST(XmlLoader, MalformedDocuments) {
             0U);
   EXPECT_EQ(load_error("<notroot/>"),
             "t.xml:1: <notroot>: the document element must be <root BTCPP_format=\"4\">");
-  EXPECT_EQ(load_error("<root BTCPP_format=\"3\"/>"),
-            "t.xml:1: <root>: BTCPP_format=\"3\" is not supported (only 4)");
+  EXPECT_EQ(load_error("<root BTCPP_format=\"2\"/>"),
+            "t.xml:1: <root>: BTCPP_format=\"2\" is not supported (only 4)");
   EXPECT_EQ(load_error("<root BTCPP_format=\"4\"><BehaviorTree ID=\"M\"><SubTree ID=\"Nope\"/>"
                        "</BehaviorTree></root>"),
             "t.xml:1: <SubTree>: unknown subtree ID 'Nope'");
@@ -255,7 +256,7 @@ TEST(SubTree, WithoutRemapKeysArePrivate) {
   bt::Factory factory;
   auto tree = factory.create_tree_from_text(R"(<root BTCPP_format="4" main_tree_to_execute="Main">
   <BehaviorTree ID="Main"><SubTree ID="Sub"/></BehaviorTree>
-  <BehaviorTree ID="Sub"><SetBlackboard value="1" output_key="{x}"/></BehaviorTree></root>)");
+  <BehaviorTree ID="Sub"><SetBlackboard value="1" output_key="x"/></BehaviorTree></root>)");
   EXPECT_EQ(tree.tick_once(), Status::Success);
   EXPECT_FALSE(tree.root_blackboard()->contains("x"));
 }
@@ -287,22 +288,24 @@ TEST(Observer, RecordsStatusChangesWithPathsAndTicks) {
   bt::RecordingObserver rec;
   tree.set_observer(&rec);
   tree.tick_once();
-  EXPECT_EQ(rec.lines(), (std::vector<std::string>{
-                             "1 T/Sequence IDLE->RUNNING",
-                             "1 T/Sequence/AlwaysSuccess IDLE->SUCCESS",
-                             "1 T/Sequence/AlwaysSuccess SUCCESS->IDLE",
-                             "1 T/Sequence RUNNING->SUCCESS",
-                         }));
+  EXPECT_EQ(rec.lines(),
+            (std::vector<std::string>{
+                "1 T/Sequence IDLE->RUNNING", "1 T/Sequence/AlwaysSuccess IDLE->SUCCESS",
+                "1 T/Sequence/AlwaysSuccess SUCCESS->IDLE", "1 T/Sequence RUNNING->SUCCESS",
+                "1 T/Sequence SUCCESS->IDLE",  // a finished root is reset
+            }));
   std::ostringstream out;
   bt::JsonLinesObserver json(out);
   tree.set_observer(&json);
   tree.tick_once();
   EXPECT_EQ(
       out.str().substr(0, out.str().find('\n')),
-      R"({"tick":2,"uid":0,"path":"T/Sequence","name":"Sequence","from":"SUCCESS","to":"RUNNING"})");
+      R"({"tick":2,"uid":0,"path":"T/Sequence","name":"Sequence","from":"IDLE","to":"RUNNING"})");
   tree.set_observer(nullptr);
   tree.tick_once();
-  EXPECT_EQ(rec.events().size(), 4U);
+  EXPECT_EQ(rec.events().size(), 5U);
+  EXPECT_EQ(tree.root_status(), Status::Success);  // what the last tick returned
+  EXPECT_EQ(tree.root()->status(), Status::Idle);
 }
 
 TEST(Halt, TopDownOnlyRunningNodesGetCallbacks) {

@@ -69,7 +69,8 @@ void write_any(std::any& slot, T&& v) {
 
 /// A scope of key -> value entries. A SubTree gets a child blackboard whose remapped keys
 /// alias entries of the parent; with auto-remap every key not found locally aliases the
-/// parent's. Keys starting with '@' always refer to the root blackboard.
+/// parent's, except private keys (starting with '_'), which stay local in both directions.
+/// Keys starting with '@' always refer to the root blackboard.
 class Blackboard : public std::enable_shared_from_this<Blackboard> {
  public:
   using Ptr = std::shared_ptr<Blackboard>;
@@ -82,6 +83,10 @@ class Blackboard : public std::enable_shared_from_this<Blackboard> {
 
   /// A new blackboard, optionally a child scope of `parent`.
   static Ptr create(Ptr parent = nullptr);
+  /// True for keys starting with '_': never auto-remapped (BT.CPP's private keys).
+  static bool is_private_key(std::string_view key) noexcept {
+    return !key.empty() && key.front() == '_';
+  }
 
   /// The parent scope (null for a root).
   const Ptr& parent() const noexcept { return parent_; }

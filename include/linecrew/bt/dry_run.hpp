@@ -4,9 +4,11 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -18,7 +20,7 @@
 
 namespace linecrew::bt {
 
-/// A malformed script; what() names the source and the offending entry.
+/// A malformed dry-run script; what() is "SOURCE: /json/pointer: reason".
 class ScriptError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -37,10 +39,15 @@ struct BlackboardWrite {
   std::string value;
 };
 
-/// A parsed script.
+/// A parsed script. Every field is checked: unknown fields, wrong types and leaves the tree
+/// does not use are errors naming their JSON pointer.
 struct DryRunScript {
   std::map<std::string, LeafScript, std::less<>> leaves;
   std::vector<BlackboardWrite> blackboard;
+  /// Injected time between root ticks, in ms ("tick_ms": tick k runs at (k-1) * tick_ms).
+  /// Absent: the tree's clock is left alone (0, or what the caller sets).
+  std::optional<double> tick_ms;
+  std::string source = "<script>";
   /// Parses the JSON text; throws ScriptError.
   static DryRunScript parse(std::string_view json, const std::string& source = "<script>");
   /// Reads and parses a file; throws ScriptError.
@@ -73,20 +80,31 @@ class DryRun {
   DryRun(Factory factory, DryRunScript script);
   DryRun(const DryRun&) = delete;  ///< leaves refer to this object: not copyable/movable
   DryRun& operator=(const DryRun&) = delete;
-  /// Loads the tree (main_tree_to_execute or the only tree); throws LoadError.
+  /// Loads the tree (main_tree_to_execute or the only tree); throws LoadError, or ScriptError
+  /// when a scripted leaf name is used by no leaf of the tree.
   void load_text(std::string_view xml, std::string source = "<text>");
   void load_file(const std::filesystem::path& path);
-  /// Applies this tick's blackboard writes and ticks the root once.
+  /// Sets the clock, applies this tick's blackboard writes and ticks the root once.
   TickRecord tick();
-  /// Ticks max_ticks times, or (nullopt) until the root is not RUNNING, at most 1000 ticks.
+  /// Called with each record as soon as its tick is done (records are not kept).
+  using RecordSink = std::function<void(const TickRecord&)>;
+  /// Ticks max_ticks times, or (nullopt) until the root is not RUNNING, at most
+  /// kDefaultMaxTicks ticks; hands each record to `sink`. Returns the number of ticks done.
+  std::uint64_t run(std::optional<std::uint64_t> max_ticks, const RecordSink& sink);
+  /// Same, collecting the records (for tests and short runs).
   std::vector<TickRecord> run(std::optional<std::uint64_t> max_ticks = std::nullopt);
+  /// Ticks done when no tick count is given and the root keeps RUNNING.
+  static constexpr std::uint64_t kDefaultMaxTicks = 1000;
+  const DryRunScript& script() const noexcept { return script_; }
   Tree& tree();
   Factory& factory() noexcept { return factory_; }
 
  private:
+  void check_all_leaves_used() const;
   Factory factory_;
   DryRunScript script_;
   std::shared_ptr<std::vector<ScriptEvent>> sink_;
+  std::set<std::string, std::less<>> used_;  ///< scripted leaf names the tree uses
   std::unique_ptr<Tree> tree_;
 };
 

@@ -3,12 +3,14 @@
 
 #include <filesystem>
 #include <functional>
+#include <initializer_list>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "linecrew/bt/actions/condition_node.hpp"
@@ -80,13 +82,23 @@ class Factory {
   /// Builder used for leaves whose type is not registered (e.g. the dry run). Their ports
   /// are their attributes, as string inputs. Without one, unknown types are load errors.
   void set_unregistered_leaf_builder(NodeBuilder builder);
+  /// Registers a name for an integer value in scripts, Switch cases and integer port literals
+  /// (BT.CPP's registerScriptingEnum). Register before creating the trees that use it;
+  /// re-registering a name with another value is an std::invalid_argument.
+  void register_scripting_enum(std::string_view name, int value);
+  /// Registers several, e.g. {{"RED", 1}, {"BLUE", 2}}.
+  void register_scripting_enums(std::initializer_list<std::pair<std::string_view, int>> values);
+  /// The registered scripting enums.
+  const ScriptingEnums& scripting_enums() const noexcept { return *enums_; }
   /// Reactive halting rule given to ReactiveSequence/ReactiveFallback (default V4).
   void set_reactive_rule(ReactiveRule rule) noexcept { reactive_rule_ = rule; }
   ReactiveRule reactive_rule() const noexcept { return reactive_rule_; }
 
   /// Registers a tree definition (replacing one with the same ID).
   void register_tree(TreeSpec spec);
-  /// Registers every BehaviorTree of an XML document; returns its main_tree_to_execute.
+  /// Registers every BehaviorTree of an XML document (and its <TreeNodesModel> SubTree ports);
+  /// returns its main tree: main_tree_to_execute, or its only tree's ID (a tree without ID
+  /// is registered as "BehaviorTree_<n>"), or nullopt.
   std::optional<std::string> register_trees_from_text(std::string_view xml,
                                                       std::string source = "<text>");
   /// Same, from a file.
@@ -107,11 +119,16 @@ class Factory {
 
  private:
   Tree instantiate(const TreeSpec& spec, Blackboard::Ptr bb) const;
+  std::optional<std::string> register_document(TreeDocument doc);
+  Tree create_main_tree(TreeDocument doc, Blackboard::Ptr blackboard);
   friend struct Instantiator;
 
   std::map<std::string, NodeManifest, std::less<>> manifests_;
   std::map<std::string, TreeSpec, std::less<>> trees_;
+  std::map<std::string, SubtreeModel, std::less<>> subtree_models_;
+  int anonymous_trees_ = 0;
   NodeBuilder unregistered_leaf_builder_;
+  std::shared_ptr<ScriptingEnums> enums_;
   ReactiveRule reactive_rule_ = ReactiveRule::V4;
 };
 

@@ -13,11 +13,13 @@
 #include "linecrew/bt/blackboard.hpp"
 #include "linecrew/bt/clock.hpp"
 #include "linecrew/bt/ports.hpp"
+#include "linecrew/bt/scripting_enums.hpp"
 #include "linecrew/bt/status.hpp"
 
 namespace linecrew::bt {
 
 class Observer;
+struct NodeConditions;
 
 /// What a node is, as in BT.CPP's NodeType.
 enum class NodeKind : std::uint8_t { Action, Condition, Control, Decorator, SubTree };
@@ -33,6 +35,7 @@ struct TreeContext {
   Observer* observer = nullptr;
   std::uint64_t tick = 0;
   Clock clock;
+  Status last_root_status = Status::Idle;  ///< what the last Tree::tick_once() returned
 };
 
 /// A port resolved at load time: bound to a blackboard entry, a literal, or nothing.
@@ -76,6 +79,8 @@ struct NodeConfig {
   std::vector<PortBinding> ports;  ///< in the order of the manifest's PortsList
   ReactiveRule reactive_rule = ReactiveRule::V4;
   int line = 0;  ///< XML line (0 when built in code)
+  /// The factory's scripting enums (never null when built by a Factory).
+  std::shared_ptr<const ScriptingEnums> enums;
 };
 
 /// Base of all nodes. Call execute_tick() / halt_node(); override tick() / halt().
@@ -87,18 +92,31 @@ class TreeNode {
   TreeNode& operator=(const TreeNode&) = delete;
 
   /// Ticks the node: calls tick() and records the returned status (IDLE is a logic error).
+  /// SKIPPED is returned to the parent but not recorded: a skipped node keeps its status
+  /// (normally IDLE), as in BT.CPP 4.x.
+  /// Pre/post-condition scripts (NodeConditions) run around tick() when the node has any.
   Status execute_tick() {
+    if (conditions_ != nullptr) [[unlikely]]
+      return execute_tick_with_conditions();
     const Status result = tick();
     if (result == Status::Idle) throw_idle_returned();
-    set_status(result);
+    if (result != Status::Skipped) set_status(result);
     return result;
   }
-  /// Halts the node: a RUNNING node gets halt() (which halts its children first-to-last);
-  /// then the status becomes IDLE (a finished node is just reset).
+  /// Halts the node: a RUNNING node gets halt() (which halts its children first-to-last) and
+  /// its `_onHalted` script; then the status becomes IDLE (a finished node is just reset).
   void halt_node() {
-    if (status_ == Status::Running) halt();
+    if (status_ == Status::Running) {
+      halt();
+      if (conditions_ != nullptr) [[unlikely]]
+        run_on_halted();
+    }
     set_status(Status::Idle);
   }
+  /// Attaches pre/post-condition scripts (done by the Factory; null removes them).
+  void set_conditions(std::unique_ptr<NodeConditions> conditions) noexcept;
+  /// The attached scripts, or null.
+  const NodeConditions* conditions() const noexcept { return conditions_.get(); }
 
   Status status() const noexcept { return status_; }
   const std::string& name() const noexcept { return name_; }
@@ -166,11 +184,14 @@ class TreeNode {
  private:
   friend class Tree;
   void notify(Status next) noexcept;
+  Status execute_tick_with_conditions();
+  void run_on_halted();
   [[noreturn]] void throw_idle_returned() const;
   [[noreturn]] void throw_missing_input(std::string_view port_name) const;
 
   Status status_ = Status::Idle;
   TreeContext* ctx_ = nullptr;
+  std::unique_ptr<NodeConditions> conditions_;
   std::string name_;
   std::string type_id_;
   std::string path_;

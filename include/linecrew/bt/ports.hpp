@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "linecrew/bt/status.hpp"
+
 namespace linecrew::bt {
 
 /// Direction of a port, as in BT.CPP (InputPort, OutputPort, BidirectionalPort).
@@ -67,6 +69,12 @@ struct Convert<float> {
 template <>
 struct Convert<bool> {
   static bool from_string(std::string_view text);
+};
+
+/// "SUCCESS", "FAILURE", "SKIPPED" or "RUNNING" (port values such as Precondition's `else`).
+template <>
+struct Convert<Status> {
+  static Status from_string(std::string_view text);
 };
 
 /// True when Convert<T> provides from_string.

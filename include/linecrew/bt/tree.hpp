@@ -28,13 +28,17 @@ class Tree {
   Tree& operator=(Tree&&) noexcept;
   ~Tree();
 
-  /// One root tick (increments tick_count() first). Returns the root's status.
+  /// One root tick (increments tick_count() first). Returns the root's status. A root that
+  /// finished (SUCCESS/FAILURE) is then reset to IDLE, as BT.CPP's tickRoot does, so the next
+  /// tick starts it afresh (observers see the root's X->IDLE change).
   Status tick_once();
   /// Ticks until the root is not RUNNING or max_ticks were done.
   Status tick_while_running(std::uint64_t max_ticks = 1000);
   /// Halts the whole tree (top-down) and resets it to IDLE.
   void halt();
 
+  /// What the last tick_once() returned (IDLE before the first tick and after halt()). The
+  /// root node itself is IDLE again once it finished.
   Status root_status() const noexcept;
   TreeNode* root() const noexcept { return nodes_.empty() ? nullptr : nodes_.front().get(); }
   /// ID of the main BehaviorTree.

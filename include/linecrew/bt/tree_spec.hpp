@@ -1,11 +1,15 @@
 #pragma once
 /// \file Trees as data: the parsed (not yet instantiated) form shared by XML and the builder.
 
+#include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
+
+#include "linecrew/bt/ports.hpp"
 
 namespace linecrew::bt {
 
@@ -27,16 +31,31 @@ struct NodeSpec {
 
 /// One <BehaviorTree ID=…>.
 struct TreeSpec {
-  std::string id;
+  std::string id;  ///< empty for the single <BehaviorTree> without ID of a document
   NodeSpec root;
   std::string source;  ///< file name or "<text>"
+  int line = 0;
+};
+
+/// One port of a SubTree as declared in <TreeNodesModel> (Groot2 writes these).
+struct ModelPort {
+  std::string name;
+  PortDirection direction = PortDirection::Input;
+  std::optional<std::string> default_value;  ///< the `default` attribute, if any
+};
+
+/// The ports <TreeNodesModel> declares for one SubTree ID.
+struct SubtreeModel {
+  std::vector<ModelPort> ports;
+  std::string source;
   int line = 0;
 };
 
 /// A whole XML document.
 struct TreeDocument {
   std::vector<TreeSpec> trees;
-  std::optional<std::string> main_tree;  ///< main_tree_to_execute
+  std::optional<std::string> main_tree;                             ///< main_tree_to_execute
+  std::map<std::string, SubtreeModel, std::less<>> subtree_models;  ///< by SubTree ID
   std::string source;
 };
 

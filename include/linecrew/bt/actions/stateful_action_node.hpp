@@ -5,21 +5,33 @@
 
 namespace linecrew::bt {
 
-/// Ticked while not RUNNING it calls on_start(), while RUNNING on_running(); halted while
-/// RUNNING it calls on_halted(). None of them may return IDLE.
+/// Ticked while IDLE it calls on_start(), while RUNNING on_running(); halted while RUNNING it
+/// calls on_halted(). None of them may return IDLE. Ticked while it holds a finished status
+/// (SUCCESS/FAILURE, which only happens when its parent has not reset it yet) it returns that
+/// status again without calling user code: the result is latched until the node is reset, as in
+/// BT.CPP (docs/bt.md).
 class StatefulActionNode : public ActionNode {
  public:
   using ActionNode::ActionNode;
 
  protected:
-  /// First tick (from IDLE or a finished state).
+  /// First tick (from IDLE).
   virtual Status on_start() = 0;
   /// Following ticks while RUNNING.
   virtual Status on_running() = 0;
   /// Interrupted while RUNNING (the status then becomes IDLE).
   virtual void on_halted() = 0;
 
-  Status tick() final { return status() == Status::Running ? on_running() : on_start(); }
+  Status tick() final {
+    switch (status()) {
+      case Status::Idle:
+        return on_start();
+      case Status::Running:
+        return on_running();
+      default:
+        return status();  // latched SUCCESS / FAILURE
+    }
+  }
   void halt() final { on_halted(); }
 };
 

@@ -1,14 +1,22 @@
 #pragma once
 /// \file Switch2 ... Switch6: select a child by comparing `variable` with case_1..case_N.
 
+#include <memory>
 #include <string>
+#include <string_view>
 
 #include "linecrew/bt/controls/control_node.hpp"
 
 namespace linecrew::bt {
 
+/// True when a Switch `variable` selects a case: equal strings; or both complete integers (or
+/// registered enum names) with the same value; or both complete numbers (std::from_chars, so
+/// no blanks, no '+', no hex) within float epsilon, as BT.CPP 4.x.
+bool switch_case_matches(std::string_view variable, std::string_view case_value,
+                         const ScriptingEnums* enums);
+
 /// N cases + a default child. Re-evaluated every tick; selecting another child halts the one
-/// that was running. Equal means equal strings, or both numbers with equal value.
+/// that was running (see switch_case_matches).
 class SwitchNode : public ControlNode {
  public:
   SwitchNode(NodeConfig config, int cases);
@@ -23,6 +31,7 @@ class SwitchNode : public ControlNode {
  private:
   int cases_;
   int running_ = -1;
+  std::shared_ptr<const ScriptingEnums> enums_;
 };
 
 /// SwitchN as registered under "Switch2" ... "Switch6".

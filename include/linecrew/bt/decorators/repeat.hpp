@@ -18,7 +18,6 @@ class Repeat final : public DecoratorNode {
 
  private:
   int count_ = 0;
-  bool all_skipped_ = true;
 };
 
 }  // namespace linecrew::bt

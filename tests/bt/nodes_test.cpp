@@ -1,0 +1,143 @@
+// TryCatch, LoopInt/LoopDouble/LoopString/LoopBool, SkipUnlessUpdated / WaitValueUpdate /
+// WasEntryUpdated, UnsetBlackboard: multi-tick scenarios with exact leaf events.
+#include <gtest/gtest.h>
+
+#include <deque>
+#include <memory>
+
+#include "bt_test_util.hpp"
+#include "linecrew/bt/decorators/loop.hpp"
+
+using bt_test::expect_steps;
+using bt_test::make_run;
+namespace bt = linecrew::bt;
+
+TEST(TryCatch, TryBlockSucceedsWithoutCatch) {
+  auto run = make_run("<TryCatch><A/><B/><C/></TryCatch>",
+                      R"({"A": {"returns": ["SUCCESS"]}, "B": {"returns": ["RUNNING", "SUCCESS"]},
+                          "C": {"returns": ["SUCCESS"]}})");
+  expect_steps(
+      *run, {{"RUNNING", {"A:start:SUCCESS", "B:start:RUNNING"}}, {"SUCCESS", {"B:run:SUCCESS"}}});
+}
+
+TEST(TryCatch, FailureRunsTheCatchChildThenFails) {
+  auto run = make_run("<TryCatch><A/><B/><C/></TryCatch>",
+                      R"({"A": {"returns": ["SUCCESS"]}, "B": {"returns": ["FAILURE"]},
+                          "C": {"returns": ["RUNNING", "SUCCESS"]}})");
+  // The catch child starts in the tick the try block failed in; its result is replaced by
+  // FAILURE.
+  expect_steps(*run, {{"RUNNING", {"A:start:SUCCESS", "B:start:FAILURE", "C:start:RUNNING"}},
+                      {"FAILURE", {"C:run:SUCCESS"}},
+                      {"FAILURE", {"A:start:SUCCESS", "B:start:FAILURE", "C:start:SUCCESS"}}});
+}
+
+TEST(TryCatch, CatchOnHaltRunsTheCatchChildOnce) {
+  bt::Factory factory;
+  auto tree = factory.create_tree_from_text(bt_test::wrap(R"(
+      <TryCatch catch_on_halt="true"><Sleep msec="1000"/><Script code="cleaned := true"/></TryCatch>)"));
+  EXPECT_EQ(tree.tick_once(), bt::Status::Running);
+  tree.halt();
+  EXPECT_EQ(tree.root_blackboard()->get<bool>("cleaned"), true);
+  auto plain = factory.create_tree_from_text(bt_test::wrap(R"(
+      <TryCatch><Sleep msec="1000"/><Script code="cleaned := true"/></TryCatch>)"));
+  plain.tick_once();
+  plain.halt();
+  EXPECT_FALSE(plain.root_blackboard()->contains("cleaned"));
+}
+
+TEST(TryCatch, NeedsTwoChildren) {
+  bt::Factory factory;
+  EXPECT_THROW(
+      factory.create_tree_from_text(bt_test::wrap("<TryCatch><AlwaysSuccess/></TryCatch>")),
+      bt::LoadError);
+}
+
+TEST(Loop, LiteralQueueRunsTheChildOncePerElement) {
+  auto run = make_run(R"(<LoopInt queue="1;2;3" value="{v}"><A/></LoopInt>)",
+                      R"({"A": {"returns": ["SUCCESS"]}})");
+  expect_steps(*run, {{"RUNNING", {"A:start:SUCCESS"}},
+                      {"RUNNING", {"A:start:SUCCESS"}},
+                      {"RUNNING", {"A:start:SUCCESS"}},
+                      {"SUCCESS", {}},
+                      {"RUNNING", {"A:start:SUCCESS"}}});  // a literal queue starts afresh
+  EXPECT_EQ(run->tree().root_blackboard()->get<int>("v"), 1);
+}
+
+TEST(Loop, ValuesReachTheChildAndFailureStops) {
+  bt::Factory factory;
+  auto tree = factory.create_tree_from_text(bt_test::wrap(R"(<Sequence>
+      <Script code="sum := 0.0; words := ''"/>
+      <LoopDouble queue="0.5;1.5;2" value="{x}"><Script code="sum += x"/></LoopDouble>
+      <LoopString queue="a;b" value="{w}"><Script code="words := words .. w"/></LoopString>
+      <LoopBool queue="true;false" value="{b}"><ScriptCondition code="b"/></LoopBool>
+    </Sequence>)"));
+  bt::Status s = bt::Status::Running;
+  int ticks = 0;
+  while (s == bt::Status::Running && ticks < 20) {
+    s = tree.tick_once();
+    ++ticks;
+  }
+  EXPECT_EQ(s, bt::Status::Failure);  // the second LoopBool element fails the condition
+  // Ticks 1-3 pop the doubles; 4: empty, first string; 5: second; 6: empty, first bool;
+  // 7: the second bool fails.
+  EXPECT_EQ(ticks, 7);
+  EXPECT_EQ(tree.root_blackboard()->get<double>("sum"), 4.0);
+  EXPECT_EQ(tree.root_blackboard()->get<std::string>("words"), "ab");
+}
+
+TEST(Loop, BlackboardQueueIsPoppedInPlace) {
+  bt::Factory factory;
+  auto tree = factory.create_tree_from_text(
+      bt_test::wrap(R"(<LoopInt queue="{q}" if_empty="FAILURE"><AlwaysSuccess/></LoopInt>)"));
+  auto queue = std::make_shared<std::deque<int>>(std::deque<int>{7, 8});
+  tree.root_blackboard()->set("q", bt::SharedQueue<int>(queue));
+  EXPECT_EQ(tree.tick_once(), bt::Status::Running);
+  EXPECT_EQ(queue->size(), 1U);
+  EXPECT_EQ(tree.tick_once(), bt::Status::Running);
+  EXPECT_EQ(tree.tick_once(), bt::Status::Failure);  // empty: if_empty
+  EXPECT_TRUE(queue->empty());
+  tree.root_blackboard()->set("q", std::string("4;5"));  // text is parsed when the loop starts
+  EXPECT_EQ(tree.tick_once(), bt::Status::Running);
+}
+
+TEST(Loop, EmptyQueueReturnsIfEmptyWithoutTicking) {
+  auto run = make_run(R"(<LoopString queue="" if_empty="SKIPPED"><A/></LoopString>)",
+                      R"({"A": {"returns": ["SUCCESS"]}})");
+  expect_steps(*run, {{"SKIPPED", {}}});
+}
+
+TEST(EntryUpdated, SkipUnlessUpdatedAndWaitValueUpdate) {
+  const std::string script = R"({"A": {"returns": ["RUNNING", "SUCCESS"]},
+      "blackboard": [{"tick": 1, "key": "x", "value": "1"}, {"tick": 4, "key": "x", "value": "2"}]})";
+  auto skip = make_run(R"(<SkipUnlessUpdated entry="{x}"><A/></SkipUnlessUpdated>)", script);
+  // A RUNNING child is ticked without looking at the entry.
+  expect_steps(*skip, {{"RUNNING", {"A:start:RUNNING"}},
+                       {"SUCCESS", {"A:run:SUCCESS"}},
+                       {"SKIPPED", {}},
+                       {"SUCCESS", {"A:start:SUCCESS"}}});
+  auto wait = make_run(R"(<WaitValueUpdate entry="x"><A/></WaitValueUpdate>)", script);
+  expect_steps(*wait, {{"RUNNING", {"A:start:RUNNING"}},
+                       {"SUCCESS", {"A:run:SUCCESS"}},
+                       {"RUNNING", {}},
+                       {"SUCCESS", {"A:start:SUCCESS"}}});
+}
+
+TEST(EntryUpdated, WasEntryUpdated) {
+  auto run = make_run(R"(<WasEntryUpdated entry="{x}"/>)",
+                      R"({"blackboard": [{"tick": 2, "key": "x", "value": "1"},
+                                         {"tick": 4, "key": "x", "value": "1"}]})");
+  expect_steps(*run, {{"FAILURE", {}}, {"SUCCESS", {}}, {"FAILURE", {}}, {"SUCCESS", {}}});
+}
+
+TEST(UnsetBlackboardNode, ClearsTheEntry) {
+  bt::Factory factory;
+  auto tree = factory.create_tree_from_text(bt_test::wrap(R"(<Sequence>
+      <Script code="a := 1; name := 'b'; b := 2"/>
+      <UnsetBlackboard key="a"/>
+      <UnsetBlackboard key="{name}"/>
+      <ScriptCondition code="name == 'b'"/>
+    </Sequence>)"));
+  EXPECT_EQ(tree.tick_once(), bt::Status::Success);
+  EXPECT_FALSE(tree.root_blackboard()->contains("a"));
+  EXPECT_FALSE(tree.root_blackboard()->contains("b"));
+}
