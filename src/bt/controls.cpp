@@ -23,35 +23,41 @@
 namespace linecrew::bt {
 
 // Sequence ------------------------------------------------------------------------------------
-Status Sequence::tick() {
+template <bool Yield>
+Status Sequence::run() {
   const std::size_t n = children_.size();
   if (status() == Status::Idle) all_skipped_ = true;
   set_status(Status::Running);
   while (index_ < n) {
     TreeNode& child = *children_[index_];
-    const Status before = child.status();
-    switch (child.execute_tick()) {
-      case Status::Running:
-        return Status::Running;
-      case Status::Failure:
-        reset_children();
-        index_ = 0;
-        return Status::Failure;
-      case Status::Success:
-        all_skipped_ = false;
-        ++index_;
-        // AsyncSequence: a child that finished in the tick it started in yields.
-        if (yield_ && before == Status::Idle && index_ < n) return Status::Running;
-        break;
-      case Status::Skipped:
-      case Status::Idle:  // impossible: execute_tick() rejects IDLE
-        ++index_;
-        break;
+    // AsyncSequence: a child that finished in the tick it started in yields.
+    const bool started_now = Yield && child.status() == Status::Idle;
+    const Status s = child.execute_tick();
+    if (s == Status::Success) {
+      all_skipped_ = false;
+      ++index_;
+      if (Yield && started_now && index_ < n) return Status::Running;
+    } else if (s == Status::Running) {
+      return Status::Running;
+    } else if (s == Status::Failure) {
+      reset_children();
+      index_ = 0;
+      return Status::Failure;
+    } else {  // SKIPPED (execute_tick() rejects IDLE)
+      ++index_;
     }
   }
   reset_children();
   index_ = 0;
   return all_skipped_ ? Status::Skipped : Status::Success;
+}
+
+Status Sequence::tick() {
+  return run<false>();
+}
+
+Status AsyncSequence::tick() {
+  return run<true>();
 }
 
 void Sequence::halt() {
@@ -60,34 +66,40 @@ void Sequence::halt() {
 }
 
 // Fallback ------------------------------------------------------------------------------------
-Status Fallback::tick() {
+template <bool Yield>
+Status Fallback::run() {
   const std::size_t n = children_.size();
   if (status() == Status::Idle) all_skipped_ = true;
   set_status(Status::Running);
   while (index_ < n) {
     TreeNode& child = *children_[index_];
-    const Status before = child.status();
-    switch (child.execute_tick()) {
-      case Status::Running:
-        return Status::Running;
-      case Status::Success:
-        reset_children();
-        index_ = 0;
-        return Status::Success;
-      case Status::Failure:
-        all_skipped_ = false;
-        ++index_;
-        if (yield_ && before == Status::Idle && index_ < n) return Status::Running;
-        break;
-      case Status::Skipped:
-      case Status::Idle:
-        ++index_;
-        break;
+    const bool started_now = Yield && child.status() == Status::Idle;
+    const Status s = child.execute_tick();
+    if (s == Status::Failure) {
+      all_skipped_ = false;
+      ++index_;
+      if (Yield && started_now && index_ < n) return Status::Running;
+    } else if (s == Status::Running) {
+      return Status::Running;
+    } else if (s == Status::Success) {
+      reset_children();
+      index_ = 0;
+      return Status::Success;
+    } else {
+      ++index_;
     }
   }
   reset_children();
   index_ = 0;
   return all_skipped_ ? Status::Skipped : Status::Failure;
+}
+
+Status Fallback::tick() {
+  return run<false>();
+}
+
+Status AsyncFallback::tick() {
+  return run<true>();
 }
 
 void Fallback::halt() {

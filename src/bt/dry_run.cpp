@@ -68,19 +68,9 @@ std::string json_quote(std::string_view s) {
 }  // namespace
 
 namespace {
-/// One JSON pointer token (RFC 6901 escapes).
+/// A JSON pointer token, escaped by nlohmann (RFC 6901: "~" -> "~0", "/" -> "~1").
 std::string pointer_token(std::string_view key) {
-  std::string out;
-  for (char c : key) {
-    if (c == '~') {
-      out += "~0";
-    } else if (c == '/') {
-      out += "~1";
-    } else {
-      out += c;
-    }
-  }
-  return out;
+  return (nlohmann::json::json_pointer() / std::string(key)).to_string().substr(1);
 }
 
 struct ScriptParser {

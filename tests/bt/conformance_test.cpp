@@ -290,3 +290,20 @@ TEST(Conformance, AsyncFallbackYieldsAfterSynchronousFailures) {
                       {"RUNNING", {"A:start:FAILURE"}},
                       {"SUCCESS", {"B:start:SUCCESS"}}});
 }
+
+// --- Time-based nodes on the dry run's injected clock (tick_ms) ----------------------------------
+TEST(Conformance, SleepAndDelayOnInjectedTime) {
+  auto sleep = make_run(R"(<Sequence><Sleep msec="250"/><A/></Sequence>)",
+                        R"({"A": {"returns": ["SUCCESS"]}, "tick_ms": 100})");
+  expect_steps(*sleep, {{"RUNNING", {}},
+                        {"RUNNING", {}},
+                        {"RUNNING", {}},
+                        {"SUCCESS", {"A:start:SUCCESS"}},
+                        {"RUNNING", {}}});
+  auto delay = make_run(R"(<Delay delay_msec="150"><A/></Delay>)",
+                        R"({"A": {"returns": ["RUNNING", "SUCCESS"]}, "tick_ms": 100})");
+  expect_steps(*delay, {{"RUNNING", {}},
+                        {"RUNNING", {}},
+                        {"RUNNING", {"A:start:RUNNING"}},
+                        {"SUCCESS", {"A:run:SUCCESS"}}});
+}

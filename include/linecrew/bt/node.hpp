@@ -99,8 +99,12 @@ class TreeNode {
     if (conditions_ != nullptr) [[unlikely]]
       return execute_tick_with_conditions();
     const Status result = tick();
-    if (result == Status::Idle) throw_idle_returned();
-    if (result != Status::Skipped) set_status(result);
+    // One test for the two results that are not recorded: IDLE (0, an error) and SKIPPED (4).
+    if ((static_cast<unsigned>(result) & 3U) == 0U) [[unlikely]] {
+      if (result == Status::Idle) throw_idle_returned();
+      return result;
+    }
+    set_status(result);
     return result;
   }
   /// Halts the node: a RUNNING node gets halt() (which halts its children first-to-last) and

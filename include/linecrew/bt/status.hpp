@@ -10,6 +10,11 @@ namespace linecrew::bt {
 /// The result of ticking a node. SKIPPED is only produced by RunOnce (then_skip) and by
 /// controls whose children were all skipped.
 enum class Status : std::uint8_t { Idle, Running, Success, Failure, Skipped };
+// TreeNode::execute_tick() relies on these values (IDLE and SKIPPED are the ones with bits
+// 0 and 1 clear).
+static_assert(static_cast<int>(Status::Idle) == 0 && static_cast<int>(Status::Running) == 1 &&
+              static_cast<int>(Status::Success) == 2 && static_cast<int>(Status::Failure) == 3 &&
+              static_cast<int>(Status::Skipped) == 4);
 
 /// "IDLE", "RUNNING", "SUCCESS", "FAILURE" or "SKIPPED".
 std::string_view to_string(Status status) noexcept;

@@ -23,14 +23,10 @@ class StatefulActionNode : public ActionNode {
   virtual void on_halted() = 0;
 
   Status tick() final {
-    switch (status()) {
-      case Status::Idle:
-        return on_start();
-      case Status::Running:
-        return on_running();
-      default:
-        return status();  // latched SUCCESS / FAILURE
-    }
+    const Status s = status();
+    if (s == Status::Running) return on_running();
+    if (s == Status::Idle) return on_start();
+    return s;  // latched SUCCESS / FAILURE
   }
   void halt() final { on_halted(); }
 };

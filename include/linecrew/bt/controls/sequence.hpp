@@ -9,27 +9,29 @@ namespace linecrew::bt {
 /// all SUCCESS succeeds (docs/bt.md).
 class Sequence : public ControlNode {
  public:
-  explicit Sequence(NodeConfig config) : Sequence(std::move(config), false) {}
+  using ControlNode::ControlNode;
 
  protected:
-  /// `yield_between_children`: return RUNNING after a child that succeeded in the tick it
-  /// started in, when more children follow (AsyncSequence).
-  Sequence(NodeConfig config, bool yield_between_children)
-      : ControlNode(std::move(config)), yield_(yield_between_children) {}
+  /// The rule; `Yield` (the Async variant) returns RUNNING after a child that finished in the
+  /// tick it started in, when more children follow.
+  template <bool Yield>
+  Status run();
   Status tick() override;
   void halt() override;
 
  private:
   std::size_t index_ = 0;
   bool all_skipped_ = true;
-  bool yield_ = false;
 };
 
 /// A Sequence that gives control back (RUNNING) after every child that succeeded
 /// synchronously, so that a reactive parent can interrupt it between children (BT.CPP 4.x).
 class AsyncSequence final : public Sequence {
  public:
-  explicit AsyncSequence(NodeConfig config) : Sequence(std::move(config), true) {}
+  using Sequence::Sequence;
+
+ protected:
+  Status tick() override;
 };
 
 }  // namespace linecrew::bt
