@@ -6,6 +6,7 @@
 #include <limits>
 #include <string>
 #include <type_traits>
+#include <typeinfo>
 #include <vector>
 
 #include "linecrew/bt/ports.hpp"
@@ -51,56 +52,86 @@ void append_text(std::string& out, const ScriptValue& v) {
   }
 }
 
-/// The value an arithmetic entry holds, or nullopt for other types.
 template <class T>
-bool read_arithmetic(const std::any& value, Type type, ScriptValue& out) {
-  if (const T* p = std::any_cast<T>(&value)) {
-    out = number(type, static_cast<double>(*p));
+constexpr Type kind_of = std::is_floating_point_v<T> ? Type::Real
+                         : std::is_same_v<T, bool>   ? Type::Bool
+                                                     : Type::Int;
+
+/// Calls fn(value, kind) with the arithmetic value an entry holds; false for other types.
+/// type() is asked once; type_info addresses are compared first (unique within a statically
+/// linked program), == only when none matched (types from a shared library).
+template <class... Ts>
+struct ArithmeticTypes {
+  template <bool Exact, class T, class AnyRef, class Fn>
+  static bool try_one(AnyRef& value, const std::type_info& t, Fn& fn) {
+    if constexpr (Exact) {
+      if (&t != &typeid(T)) return false;
+    } else {
+      if (t != typeid(T)) return false;
+    }
+    fn(*std::any_cast<T>(&value), kind_of<T>);
     return true;
   }
-  return false;
+  template <class AnyRef, class Fn>
+  static bool visit(AnyRef& value, const std::type_info& t, Fn& fn) {
+    return (try_one<true, Ts>(value, t, fn) || ...) || (try_one<false, Ts>(value, t, fn) || ...);
+  }
+};
+using Arithmetic = ArithmeticTypes<double, long, int, bool, float, unsigned, long long,
+                                   unsigned long, unsigned long long, short, unsigned short>;
+
+bool is_string(const std::type_info& t) {
+  return &t == &typeid(std::string) || t == typeid(std::string);
 }
 
 enum class Stored : std::uint8_t { OtherType, Done, OutOfRange };
 
-/// Stores a number into an entry that holds T, keeping T.
-template <class T>
-Stored store_arithmetic(std::any& slot, double x) {
-  T* p = std::any_cast<T>(&slot);
-  if (p == nullptr) return Stored::OtherType;
-  if constexpr (std::is_same_v<T, bool>) {
-    *p = x != 0.0;
-  } else if constexpr (std::is_integral_v<T>) {
-    if (!is_integral(x) || x < static_cast<double>(std::numeric_limits<T>::lowest()) ||
-        x > static_cast<double>(std::numeric_limits<T>::max())) {
-      return Stored::OutOfRange;
-    }
-    *p = static_cast<T>(x);
-  } else {
-    *p = static_cast<T>(x);
-  }
-  return Stored::Done;
-}
-
-/// Tries each arithmetic type an entry may hold.
+/// Stores a number into an entry holding an arithmetic type, keeping the type.
 Stored store_number(std::any& slot, double x) {
-  for (Stored r : {store_arithmetic<double>(slot, x), store_arithmetic<std::int64_t>(slot, x),
-                   store_arithmetic<int>(slot, x), store_arithmetic<bool>(slot, x),
-                   store_arithmetic<float>(slot, x), store_arithmetic<unsigned>(slot, x),
-                   store_arithmetic<long long>(slot, x), store_arithmetic<unsigned long>(slot, x),
-                   store_arithmetic<unsigned long long>(slot, x), store_arithmetic<short>(slot, x),
-                   store_arithmetic<unsigned short>(slot, x)}) {
-    if (r != Stored::OtherType) return r;
-  }
-  return Stored::OtherType;
+  Stored result = Stored::OtherType;
+  auto store = [&](auto& p, Type) {
+    using T = std::remove_reference_t<decltype(p)>;
+    if constexpr (std::is_same_v<T, bool>) {
+      p = x != 0.0;
+    } else if constexpr (std::is_integral_v<T>) {
+      if (!is_integral(x) || x < static_cast<double>(std::numeric_limits<T>::lowest()) ||
+          x > static_cast<double>(std::numeric_limits<T>::max())) {
+        result = Stored::OutOfRange;
+        return;
+      }
+      p = static_cast<T>(x);
+    } else {
+      p = static_cast<T>(x);
+    }
+    result = Stored::Done;
+  };
+  Arithmetic::visit(slot, slot.type(), store);
+  return result;
 }
 }  // namespace
 
 /// A variable: an enum constant or a blackboard entry.
+/// Reads an entry known to hold T (false when it holds something else now).
+using EntryReader = bool (*)(const std::any&, ScriptValue&);
+template <class T>
+bool read_as(const std::any& value, ScriptValue& out) {
+  const T* p = std::any_cast<T>(&value);  // a function-pointer compare when the type matches
+  if (p == nullptr) return false;
+  if constexpr (std::is_same_v<T, std::string>) {
+    out = string_value(*p);
+  } else {
+    out = number(kind_of<T>, static_cast<double>(*p));
+  }
+  return true;
+}
+
 struct Binding {
   bool is_enum = false;
   double enum_value = 0.0;
   std::shared_ptr<Blackboard::Entry> entry;
+  /// The reader for the type seen last: entries rarely change type, so the next read skips
+  /// the type lookup.
+  mutable EntryReader reader = nullptr;
 };
 
 struct Script::State {
@@ -108,6 +139,10 @@ struct Script::State {
   std::shared_ptr<const ScriptingEnums> enums;
   std::vector<Binding> vars;
   std::vector<std::string> scratch;  ///< one per string-producing node (capacity is kept)
+  // The AST's arrays, fixed once parsed: read directly on the hot path.
+  const ScriptNode* nodes = nullptr;
+  const ScriptLiteral* literals = nullptr;
+  const CompareLink* links = nullptr;
 
   [[noreturn]] void fail(std::uint32_t node, const std::string& what) const {
     int line = 0;
@@ -116,11 +151,24 @@ struct Script::State {
                              ": " + what);
   }
   const std::string& name(std::uint32_t var) const { return ast->names[var]; }
+  [[noreturn, gnu::noinline, gnu::cold]] void fail_unset(std::uint32_t node,
+                                                         std::uint32_t var) const {
+    fail(node, "'" + name(var) + "' is not set");
+  }
 
   ScriptValue eval(std::uint32_t index);
   ScriptValue read(std::uint32_t node, std::uint32_t var) const;
-  double to_number(std::uint32_t node, const ScriptValue& v) const;
-  bool truthy(std::uint32_t node, const ScriptValue& v) const;
+  /// read() when the entry's type differs from the last read (or it is unset, or an enum).
+  [[gnu::noinline]] ScriptValue read_new_type(std::uint32_t node, std::uint32_t var) const;
+  // Numbers take the inline path; strings the out-of-line conversion.
+  double to_number(std::uint32_t node, const ScriptValue& v) const {
+    return v.type != Type::String ? v.number : string_to_number(node, v.text);
+  }
+  bool truthy(std::uint32_t node, const ScriptValue& v) const {
+    return v.type != Type::String ? v.number != 0.0 : string_truthy(node, v.text);
+  }
+  double string_to_number(std::uint32_t node, std::string_view text) const;
+  bool string_truthy(std::uint32_t node, std::string_view text) const;
   std::int64_t to_integer(std::uint32_t node, const ScriptValue& v) const;
   ScriptValue unary(const ScriptNode& n, std::uint32_t index);
   ScriptValue binary(const ScriptNode& n, std::uint32_t index);
@@ -143,49 +191,49 @@ struct Script::State {
 ScriptValue Script::State::read(std::uint32_t node, std::uint32_t var) const {
   const Binding& b = vars[var];
   if (b.is_enum) return number(Type::Int, b.enum_value);
-  const std::any& value = b.entry->value;
-  if (!value.has_value()) fail(node, "'" + name(var) + "' is not set");
-  if (const auto* s = std::any_cast<std::string>(&value)) return string_value(*s);
   ScriptValue out;
-  if (read_arithmetic<double>(value, Type::Real, out) ||
-      read_arithmetic<std::int64_t>(value, Type::Int, out) ||
-      read_arithmetic<int>(value, Type::Int, out) ||
-      read_arithmetic<bool>(value, Type::Bool, out) ||
-      read_arithmetic<float>(value, Type::Real, out) ||
-      read_arithmetic<unsigned>(value, Type::Int, out) ||
-      read_arithmetic<long long>(value, Type::Int, out) ||
-      read_arithmetic<unsigned long>(value, Type::Int, out) ||
-      read_arithmetic<unsigned long long>(value, Type::Int, out) ||
-      read_arithmetic<short>(value, Type::Int, out) ||
-      read_arithmetic<unsigned short>(value, Type::Int, out)) {
-    return out;
+  if (b.reader != nullptr && b.reader(b.entry->value, out)) return out;
+  return read_new_type(node, var);
+}
+
+ScriptValue Script::State::read_new_type(std::uint32_t node, std::uint32_t var) const {
+  const Binding& b = vars[var];
+  const std::any& value = b.entry->value;
+  ScriptValue out;
+  if (!value.has_value()) fail_unset(node, var);
+  const std::type_info& t = value.type();
+  if (is_string(t)) {
+    b.reader = &read_as<std::string>;
+    return string_value(*std::any_cast<std::string>(&value));
   }
+  auto take = [&](const auto& x, Type kind) {
+    b.reader = &read_as<std::remove_cv_t<std::remove_reference_t<decltype(x)>>>;
+    out = number(kind, static_cast<double>(x));
+  };
+  if (Arithmetic::visit(value, t, take)) return out;
   fail(node, "'" + name(var) + "' holds a value that is neither a number nor a string");
 }
 
-double Script::State::to_number(std::uint32_t node, const ScriptValue& v) const {
-  if (v.type != Type::String) return v.number;
+double Script::State::string_to_number(std::uint32_t node, std::string_view text) const {
   // As BT.CPP compares a string with a number: true/false, an enum name, or a number.
-  if (v.text == "true") return 1.0;
-  if (v.text == "false") return 0.0;
+  if (text == "true") return 1.0;
+  if (text == "false") return 0.0;
   if (enums) {
-    if (auto it = enums->find(v.text); it != enums->end()) return it->second;
+    if (auto it = enums->find(text); it != enums->end()) return it->second;
   }
   double x = 0.0;
-  const char* end = v.text.data() + v.text.size();
-  auto [ptr, ec] = std::from_chars(v.text.data(), end, x);
-  if (v.text.empty() || ec != std::errc() || ptr != end) {
-    fail(node, "the string '" + std::string(v.text) + "' is not a number");
+  const char* end = text.data() + text.size();
+  auto [ptr, ec] = std::from_chars(text.data(), end, x);
+  if (text.empty() || ec != std::errc() || ptr != end) {
+    fail(node, "the string '" + std::string(text) + "' is not a number");
   }
   return x;
 }
 
-bool Script::State::truthy(std::uint32_t node, const ScriptValue& v) const {
-  if (v.type != Type::String) return v.number != 0.0;
-  const std::string_view t = v.text;
+bool Script::State::string_truthy(std::uint32_t node, std::string_view t) const {
   if (t == "true" || t == "True" || t == "TRUE") return true;
   if (t == "false" || t == "False" || t == "FALSE") return false;
-  return to_number(node, v) != 0.0;
+  return string_to_number(node, t) != 0.0;
 }
 
 std::int64_t Script::State::to_integer(std::uint32_t node, const ScriptValue& v) const {
@@ -195,10 +243,10 @@ std::int64_t Script::State::to_integer(std::uint32_t node, const ScriptValue& v)
 }
 
 ScriptValue Script::State::eval(std::uint32_t index) {
-  const ScriptNode& n = ast->nodes[index];
+  const ScriptNode& n = nodes[index];
   switch (n.op) {
     case ScriptOp::Literal: {
-      const ScriptLiteral& lit = ast->literals[n.a];
+      const ScriptLiteral& lit = literals[n.a];
       return lit.type == Type::String ? string_value(lit.text) : number(lit.type, lit.number);
     }
     case ScriptOp::Name:
@@ -289,43 +337,53 @@ ScriptValue Script::State::arithmetic(const ScriptNode& n, std::uint32_t index,
 
 bool Script::State::compare_pair(std::uint32_t index, CompareOp op, const ScriptValue& l,
                                  const ScriptValue& r) const {
-  int order = 0;  // -1, 0, 1
   if (l.type == Type::String && r.type == Type::String) {
     const int c = l.text.compare(r.text);
-    order = c < 0 ? -1 : c > 0 ? 1 : 0;
-  } else {
-    const double a = to_number(index, l);
-    const double b = to_number(index, r);
-    if (std::isnan(a) || std::isnan(b)) return op == CompareOp::NotEqual;
-    // Equality within float epsilon, as BT.CPP.
-    constexpr double kEpsilon = std::numeric_limits<float>::epsilon();
-    order = std::fabs(a - b) <= kEpsilon ? 0 : a < b ? -1 : 1;
-    if (op == CompareOp::Less) return a < b && order != 0;
-    if (op == CompareOp::Greater) return a > b && order != 0;
-    if (op == CompareOp::LessEqual) return a <= b || order == 0;
-    if (op == CompareOp::GreaterEqual) return a >= b || order == 0;
+    switch (op) {
+      case CompareOp::Equal:
+        return c == 0;
+      case CompareOp::NotEqual:
+        return c != 0;
+      case CompareOp::Less:
+        return c < 0;
+      case CompareOp::Greater:
+        return c > 0;
+      case CompareOp::LessEqual:
+        return c <= 0;
+      default:
+        return c >= 0;
+    }
   }
+  const double a = to_number(index, l);
+  const double b = to_number(index, r);
+  // As BT.CPP: == and != within float epsilon, the orderings plain (IEEE: false with nan).
+  constexpr double kEpsilon = std::numeric_limits<float>::epsilon();
   switch (op) {
     case CompareOp::Equal:
-      return order == 0;
+      return std::fabs(a - b) <= kEpsilon;
     case CompareOp::NotEqual:
-      return order != 0;
+      return !(std::fabs(a - b) <= kEpsilon);
     case CompareOp::Less:
-      return order < 0;
+      return a < b;
     case CompareOp::Greater:
-      return order > 0;
+      return a > b;
     case CompareOp::LessEqual:
-      return order <= 0;
+      return a <= b;
     default:
-      return order >= 0;
+      return a >= b;
   }
 }
 
 ScriptValue Script::State::compare(const ScriptNode& n, std::uint32_t index) {
+  if (n.c == 1 && !n.rhs_assigns) {  // the common `a OP b`
+    const ScriptValue l = eval(n.a);
+    const CompareLink& link = links[n.b];
+    return boolean(compare_pair(index, link.op, l, eval(link.operand)));
+  }
   ScriptValue l = eval(n.a);
   for (std::uint32_t i = 0; i < n.c; ++i) {
-    const CompareLink& link = ast->links[n.b + i];
-    if (ast->nodes[link.operand].assigns) l = stash(l, n.scratch);
+    const CompareLink& link = links[n.b + i];
+    if (nodes[link.operand].assigns) l = stash(l, n.scratch);
     ScriptValue r = eval(link.operand);
     if (!compare_pair(index, link.op, l, r)) return boolean(false);  // later links not run
     l = r;
@@ -336,7 +394,8 @@ ScriptValue Script::State::compare(const ScriptNode& n, std::uint32_t index) {
 void Script::State::store(std::uint32_t index, Blackboard::Entry& entry, const std::string& key,
                           const ScriptValue& v) {
   std::any& slot = entry.value;
-  auto* text = std::any_cast<std::string>(&slot);
+  auto* text =
+      slot.has_value() && is_string(slot.type()) ? std::any_cast<std::string>(&slot) : nullptr;
   if (text != nullptr && v.type == Type::String) {
     text->assign(v.text);  // in place: no allocation once the capacity suffices
   } else if (text != nullptr || !slot.has_value()) {
@@ -413,6 +472,9 @@ Script::Script(std::shared_ptr<const ScriptAst> ast, const Blackboard::Ptr& blac
   state_->enums = std::move(enums);
   const ScriptAst& a = *state_->ast;
   state_->scratch.resize(a.scratch_buffers);
+  state_->nodes = a.nodes.data();
+  state_->literals = a.literals.data();
+  state_->links = a.links.data();
   state_->vars.resize(a.names.size());
   for (std::size_t i = 0; i < a.names.size(); ++i) {
     Binding& b = state_->vars[i];

@@ -126,6 +126,10 @@ TEST(ScriptGrammar, StringsConcatAndComparisons) {
   EXPECT_TRUE(env.cond("0.1 + 0.2 == 0.3"));  // equality within float epsilon
   EXPECT_TRUE(env.cond("1.0000001 == 1"));
   EXPECT_FALSE(env.cond("1.001 == 1"));
+  // Only == and != use the epsilon; the orderings compare plainly (as BT.CPP).
+  EXPECT_TRUE(env.cond("1.00000001 < 1.0000001 && 1.0000001 == 1.00000001"));
+  EXPECT_FALSE(env.cond("0 / 0 < 1 || 0 / 0 >= 1 || 0 / 0 == 0 / 0"));  // nan
+  EXPECT_TRUE(env.cond("0 / 0 != 0 / 0"));
   EXPECT_TRUE(env.cond("'a' != 'b'"));
 }
 
