@@ -7,6 +7,7 @@
 
 #include "bt_test_util.hpp"
 #include "linecrew/bt/decorators/loop.hpp"
+#include "linecrew/bt/script.hpp"
 
 using bt_test::expect_steps;
 using bt_test::make_run;
@@ -140,4 +141,14 @@ TEST(UnsetBlackboardNode, ClearsTheEntry) {
   EXPECT_EQ(tree.tick_once(), bt::Status::Success);
   EXPECT_FALSE(tree.root_blackboard()->contains("a"));
   EXPECT_FALSE(tree.root_blackboard()->contains("b"));
+}
+
+// Found by fuzz_bt_xml: a script error while halting (here the catch child of a TryCatch with
+// catch_on_halt) must reach the caller as an exception, not terminate the process.
+TEST(TryCatch, ScriptErrorWhileHaltingReachesTheCaller) {
+  bt::Factory factory;
+  auto tree = factory.create_tree_from_text(bt_test::wrap(R"(
+      <TryCatch catch_on_halt="true"><Sleep msec="1000"/><Script code="x := missing"/></TryCatch>)"));
+  EXPECT_EQ(tree.tick_once(), bt::Status::Running);
+  EXPECT_THROW(tree.halt(), bt::ScriptRuntimeError);
 }

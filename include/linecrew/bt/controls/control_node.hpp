@@ -23,7 +23,8 @@ class ControlNode : public TreeNode {
   /// Halts (RUNNING) or resets (finished) every child, first to last.
   void halt() override { reset_children(); }
   /// halt_node() on every child, first to last.
-  void reset_children() noexcept {
+  /// (Not noexcept: a halt may run scripts, e.g. `_onHalted` or a TryCatch catch child.)
+  void reset_children() {
     for (TreeNode* child : children_) child->halt_node();
   }
   /// halt_node() on child i.

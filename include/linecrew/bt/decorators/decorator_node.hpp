@@ -24,7 +24,7 @@ class DecoratorNode : public TreeNode {
   /// Halts (RUNNING) or resets (finished) the child.
   void halt() override { reset_child(); }
   /// halt_node() on the child.
-  void reset_child() noexcept { child_->halt_node(); }
+  void reset_child() { child_->halt_node(); }  // may run `_onHalted` scripts: not noexcept
 
   TreeNode* child_ = nullptr;
 };

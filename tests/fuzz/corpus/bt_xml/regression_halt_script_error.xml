@@ -1,0 +1,18 @@
+<root BTCPP_format="4">
+  <BehaviorTree>
+    <Sequence _onSuccess="done := true">
+      <Script code="n := 0; mode := 'go'"/>
+      <TryCatch catch_on_halt="true">
+        <LoopInt queue="2;2;3" value="{v}">
+          <Script code="n += v"/>
+        </LoopInt>
+        <Precondition if="n &gt; 1" else="SKIPPED">
+          <Leaf _skipIf="mode != 'go'" _while="n &lt; 10" _post="n += 1"/>
+        </Precondition>
+        <Script code="caught := t½rue"/>
+      </TryCatch>
+      <SkipUnlessUpdated entry="{n}"><ScriptCondition code="n &gt;= 6"/></SkipUnlessUpdated>
+      <AsyncSequence><ALeaf/><UnsetBlackboard key="mode"/></AsyncSequence>
+    </Sequence>
+  </BehaviorTree>
+</root>
