@@ -24,7 +24,6 @@ include(cmake/LinecrewWarnings.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.2 REQUIRED)
-find_package(tinyxml2 REQUIRED)
 
 if(LINECREW_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -56,7 +55,7 @@ target_include_directories(linecrew PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(linecrew PUBLIC cxx_std_20)
-target_link_libraries(linecrew PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE tinyxml2::tinyxml2)
+target_link_libraries(linecrew PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 linecrew_set_warnings(linecrew)
 set_target_properties(linecrew PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 

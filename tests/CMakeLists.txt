@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(tinyxml2 REQUIRED)  # the viz tests parse SVG with it; the library has its own BT XML reader
 include(GoogleTest)
 
 # One test executable per area folder (tests/model, tests/bt, ...): each area builds and runs alone.
