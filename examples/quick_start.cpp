@@ -3,6 +3,7 @@
 #include "linecrew/check/objective.hpp"
 #include "linecrew/check/validator.hpp"
 #include "linecrew/io/json.hpp"
+#include "linecrew/io/output.hpp"
 #include "linecrew/planner/generator.hpp"
 #include "linecrew/planner/planner.hpp"
 
@@ -21,6 +22,9 @@ int main(int argc, char** argv) {
     std::cout << "makespan " << cost.makespan << " s, objective " << cost.total << "\n";
     io::write_json_file("plan.json", io::to_json(result.plan));
   } catch (const io::InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const io::OutputError& e) {  // plan.json could not be written
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   }

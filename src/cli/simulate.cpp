@@ -31,6 +31,7 @@ struct SimulateArgs {
   std::string output;
   bool summary = false;
   std::string agent = "bt";
+  std::string trace_level = "full";
 };
 
 /// Steps a run may take (max_time / dt): beyond this the step counter and the clock are still
@@ -80,6 +81,7 @@ sim::SimConfig sim_config(const SimulateArgs& args) {
   config.max_time = args.max_time;
   config.agent = sim::parse_agent_kind(args.agent).value_or(sim::AgentKind::behavior_tree);
   config.control_period = std::max(config.control_period, args.dt);
+  config.trace_level = sim::parse_trace_level(args.trace_level).value_or(sim::TraceLevel::full);
   return config;
 }
 
@@ -155,6 +157,11 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"bt", "follower"}))
       ->capture_default_str();
   cmd->add_option("-o,--output", args->output, "write the JSON-lines trace here");
+  cmd->add_option("--trace-level", args->trace_level,
+                  "full (every record, beacon and periodic state line) or compact (no beacon "
+                  "lines; a UAV's state line when it changes); docs/sim.md, \"Trace\"")
+      ->check(CLI::IsMember({"full", "compact"}))
+      ->capture_default_str();
   cmd->add_flag("--summary", args->summary, "print the summary as JSON on stdout");
   cmd->callback([args, &exit_code] {
     exit_code = run_reporting_input_errors(std::cerr, [&] { return run_simulate(*args); });

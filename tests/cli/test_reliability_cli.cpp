@@ -269,6 +269,25 @@ TEST_F(ReliabilityCli, StepAndTimeLimitOptionsAreValidated) {
   EXPECT_EQ(run("plan " + kTwoUavs + " --time-limit inf"), 2);
 }
 
+// --trace-level compact drops beacon lines and unchanged state lines; the run is the same.
+TEST_F(ReliabilityCli, TraceLevelChoosesTheTraceAndNothingElse) {
+  const int full_exit = run("simulate " + kTwoUavs + " --summary -o " + file("full.jsonl"));
+  ASSERT_NE(full_exit, 2) << err;
+  const std::string full_summary = out;
+  EXPECT_EQ(
+      run("simulate " + kTwoUavs + " --summary --trace-level compact -o " + file("compact.jsonl")),
+      full_exit)
+      << err;
+  EXPECT_EQ(out, full_summary);
+  const std::string full = slurp(dir / "full.jsonl");
+  const std::string compact = slurp(dir / "compact.jsonl");
+  EXPECT_NE(full.find("\"type\":\"beacon\""), std::string::npos);
+  EXPECT_EQ(compact.find("\"type\":\"beacon\""), std::string::npos);
+  EXPECT_LT(compact.size(), full.size());
+  EXPECT_EQ(run("simulate " + kTwoUavs + " --trace-level verbose"), 2);
+  EXPECT_NE(err.find("--trace-level"), std::string::npos) << err;
+}
+
 TEST_F(ReliabilityCli, SimulateExitCodeFollowsTheSummary) {
   EXPECT_EQ(run("simulate " + data("scenarios/single_inspect.json")), 0) << err << out;
   EXPECT_NE(out.find("1 done, 0 failed, 0 unassignable"), std::string::npos) << out;
