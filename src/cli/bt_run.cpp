@@ -12,6 +12,8 @@
 #include "commands.hpp"
 #include "linecrew/bt/dry_run.hpp"
 #include "linecrew/bt/load_error.hpp"
+#include "linecrew/io/output.hpp"
+#include "linecrew/io/terminal_text.hpp"
 
 namespace linecrew::cli {
 
@@ -57,13 +59,11 @@ int run_bt(const BtRunOptions& options, std::optional<std::uint64_t> ticks) {
     // One line per tick, written as soon as the tick is done (nothing is buffered).
     const std::uint64_t done = run.run(
         ticks, [](const bt::TickRecord& record) { std::cout << record.to_json_line() << '\n'; });
-    std::cout.flush();
-    if (!std::cout) {
-      std::cerr << "error: <stdout>: write failed\n";
-      return kBadInput;
-    }
+    io::flush_standard_output();  // a full disk or closed pipe is an error, as in every command
     warn_unapplied_writes(run.script(), done);
     return kOk;
+  } catch (const io::OutputError& e) {
+    std::cerr << "error: " << io::terminal_safe(e.what()) << '\n';
   } catch (const bt::LoadError& e) {
     std::cerr << "error: " << e.what() << '\n';
   } catch (const bt::ScriptError& e) {

@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 namespace {
@@ -138,4 +141,21 @@ TEST(CliBtRun, ScriptErrorsNameTheirJsonPointer) {
                           "ended after tick 2); the write of 'x' was not applied"),
             std::string::npos)
       << late.out;
+}
+
+// A full disk is exit 2 with the system's reason, as in every other command.
+TEST(CliBtRun, FullStandardOutputIsExitTwo) {
+  if (std::string(LINECREW_CLI_PATH).empty()) GTEST_SKIP() << "CLI not built";
+  FILE* probe = std::fopen("/dev/full", "w");
+  if (probe == nullptr) GTEST_SKIP() << "no /dev/full";
+  std::fclose(probe);
+  const std::string cmd = std::string(LINECREW_CLI_PATH) + " bt run " + kData +
+                          "patrol.xml --script " + kData + "patrol.json > /dev/full 2> " +
+                          testing::TempDir() + "bt_run_full.err";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  std::ifstream err_file(testing::TempDir() + "bt_run_full.err");
+  const std::string err((std::istreambuf_iterator<char>(err_file)), {});
+  EXPECT_EQ(err, "error: standard output: cannot write: No space left on device\n");
 }
