@@ -24,7 +24,6 @@ include(cmake/LinecrewWarnings.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.2 REQUIRED)
-find_package(tinyxml2 REQUIRED)
 
 if(LINECREW_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -47,6 +46,8 @@ else()
 endif()
 configure_file(cmake/mission_tree.cpp.in ${LINECREW_GENERATED_DIR}/mission_tree.cpp @ONLY)
 list(APPEND LINECREW_SOURCES ${LINECREW_GENERATED_DIR}/mission_tree.cpp)
+# The replay page's script, styles and template (src/viz/viewer/), compiled in likewise.
+include(cmake/LinecrewViewerAssets.cmake)
 
 add_library(linecrew ${LINECREW_SOURCES})
 add_library(linecrew::linecrew ALIAS linecrew)
@@ -54,17 +55,26 @@ target_include_directories(linecrew PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(linecrew PUBLIC cxx_std_20)
-target_link_libraries(linecrew PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE tinyxml2::tinyxml2)
+target_link_libraries(linecrew PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 linecrew_set_warnings(linecrew)
 set_target_properties(linecrew PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 # ---------------------------------------------------------------------------
-if(LINECREW_BUILD_CLI)
+# The subcommands (everything in src/cli but main.cpp) are a static library, so the fuzz target
+# for option parsing (tests/fuzz/fuzz_cli.cpp) builds the same app as the tool.
+if(LINECREW_BUILD_CLI OR LINECREW_FUZZ)
   find_package(CLI11 REQUIRED)
   file(GLOB LINECREW_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
-  add_executable(linecrew_cli ${LINECREW_CLI_SOURCES})
+  list(FILTER LINECREW_CLI_SOURCES EXCLUDE REGEX "/src/cli/main\\.cpp$")
+  add_library(linecrew_cli_core STATIC ${LINECREW_CLI_SOURCES})
+  target_include_directories(linecrew_cli_core PUBLIC ${PROJECT_SOURCE_DIR}/src/cli)
+  target_link_libraries(linecrew_cli_core PUBLIC linecrew CLI11::CLI11)
+  linecrew_set_warnings(linecrew_cli_core)
+endif()
+if(LINECREW_BUILD_CLI)
+  add_executable(linecrew_cli ${PROJECT_SOURCE_DIR}/src/cli/main.cpp)
   set_target_properties(linecrew_cli PROPERTIES OUTPUT_NAME linecrew)
-  target_link_libraries(linecrew_cli PRIVATE linecrew CLI11::CLI11)
+  target_link_libraries(linecrew_cli PRIVATE linecrew_cli_core)
   linecrew_set_warnings(linecrew_cli)
   install(TARGETS linecrew_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
