@@ -28,7 +28,7 @@ sim::AgentFactory agents_with_battery() {
             const sim::SimConfig& config) -> std::unique_ptr<sim::AgentPort> {
     agent::AgentConfig c = sim::behavior_tree_agent_config(uav, scenario, config);
     c.battery = uav.battery;
-    c.battery_model = &config.planner_options.battery_model();
+    c.battery_model = &config.mission.planner_options.battery_model();
     return std::make_unique<sim::BehaviorTreeAgent>(std::move(c), controller);
   };
 }
