@@ -56,10 +56,14 @@ int run_bt(const BtRunOptions& options, std::optional<std::uint64_t> ticks) {
   try {
     bt::DryRun run(bt::Factory{}, bt::DryRunScript::parse_file(options.script));
     run.load_file(options.tree);
-    // One line per tick, written as soon as the tick is done (nothing is buffered).
-    const std::uint64_t done = run.run(
-        ticks, [](const bt::TickRecord& record) { std::cout << record.to_json_line() << '\n'; });
-    io::flush_standard_output();  // a full disk or closed pipe is an error, as in every command
+    // One line per tick, written as soon as the tick is done; a full disk or a closed pipe
+    // stops the run at the next record (exit 2 with the system's reason, as every command).
+    io::Output out("-");
+    const std::uint64_t done = run.run(ticks, [&out](const bt::TickRecord& record) {
+      out.write(record.to_json_line() + '\n');
+      out.stream().flush();
+    });
+    out.commit();
     warn_unapplied_writes(run.script(), done);
     return kOk;
   } catch (const io::OutputError& e) {
