@@ -7,7 +7,8 @@ build_dir=${1:-build}
 shift || true
 
 packages=(build-essential cmake pkg-config libeigen3-dev nlohmann-json3-dev libgtest-dev libgmock-dev
-          libbenchmark-dev libcli11-dev libtinyxml2-dev librsvg2-bin python3 python3-jsonschema)
+          libbenchmark-dev libcli11-dev libtinyxml2-dev librsvg2-bin python3 python3-jsonschema
+          cyclonedds-dev cyclonedds-tools)  # Cyclone DDS: the optional linecrew::dds target
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
