@@ -8,6 +8,7 @@ option(LINECREW_BUILD_CLI "Build the linecrew command-line tool" ON)
 option(LINECREW_WERROR "Treat warnings as errors" OFF)
 option(LINECREW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LINECREW_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(LINECREW_DDS "Build linecrew::dds (planner and agent nodes over Cyclone DDS) when Cyclone DDS is found" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -35,6 +36,7 @@ endif()
 # The library: every .cpp under src/ except the command-line front end.
 file(GLOB_RECURSE LINECREW_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 list(FILTER LINECREW_SOURCES EXCLUDE REGEX "/src/cli/")
+list(FILTER LINECREW_SOURCES EXCLUDE REGEX "/src/dds/")  # the optional linecrew::dds target
 
 # The default mission tree is compiled into the library so agents work without an install path.
 set(LINECREW_MISSION_TREE ${PROJECT_SOURCE_DIR}/share/linecrew/trees/mission.xml)
@@ -59,12 +61,30 @@ linecrew_set_warnings(linecrew)
 set_target_properties(linecrew PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 # ---------------------------------------------------------------------------
+# linecrew::dds: the messages over Cyclone DDS and the node front ends (src/dds/CMakeLists.txt).
+if(LINECREW_DDS)
+  find_package(CycloneDDS QUIET)
+  if(CycloneDDS_FOUND)
+    add_subdirectory(src/dds)
+  else()
+    message(STATUS "linecrew: Cyclone DDS not found; linecrew::dds and the node commands are not built")
+  endif()
+endif()
+
+# ---------------------------------------------------------------------------
 if(LINECREW_BUILD_CLI)
   find_package(CLI11 REQUIRED)
   file(GLOB LINECREW_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
+  if(NOT TARGET linecrew_dds)
+    list(FILTER LINECREW_CLI_SOURCES EXCLUDE REGEX "/src/cli/dds_[^/]*$")
+  endif()
   add_executable(linecrew_cli ${LINECREW_CLI_SOURCES})
   set_target_properties(linecrew_cli PROPERTIES OUTPUT_NAME linecrew)
   target_link_libraries(linecrew_cli PRIVATE linecrew CLI11::CLI11)
+  if(TARGET linecrew_dds)
+    target_link_libraries(linecrew_cli PRIVATE linecrew_dds)
+    target_compile_definitions(linecrew_cli PRIVATE LINECREW_DDS)
+  endif()
   linecrew_set_warnings(linecrew_cli)
   install(TARGETS linecrew_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

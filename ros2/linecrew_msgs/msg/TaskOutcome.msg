@@ -1,0 +1,17 @@
+# How a step ended (agent::TaskOutcome); `step_kind` uses Step_Constants.
+# Topic rt/linecrew/task_outcome.
+uint8 OUTCOME_SUCCESS=0
+uint8 OUTCOME_FAILURE=1
+uint8 OUTCOME_HALTED=2
+
+string uav
+float64 time
+uint64 plan_version
+int32 step_index
+uint8 step_kind
+string task
+int32 slot
+float64 offset
+float64 work_done
+uint8 outcome
+string reason

@@ -1,0 +1,11 @@
+# Tests of linecrew::dds. Unit tests (conversions, IDL ⇄ .msg agreement, transports, nodes over
+# the in-memory transport, a loopback DDS round trip) carry the label dds_unit and run with the
+# whole suite; the multi-process integration tests (real processes, real links, faults) carry
+# the label dds and run only when LINECREW_DDS_TESTS=1 (`.ci/run` sets it: ctest -L dds).
+file(GLOB dds_unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(linecrew_tests_dds ${dds_unit_sources})
+target_link_libraries(linecrew_tests_dds PRIVATE linecrew_dds GTest::gtest GTest::gtest_main)
+target_include_directories(linecrew_tests_dds PRIVATE ${PROJECT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(linecrew_tests_dds PRIVATE LINECREW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+linecrew_set_warnings(linecrew_tests_dds)
+gtest_discover_tests(linecrew_tests_dds DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "dds_unit" TIMEOUT 120)
