@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <dds/dds.h>
+
 #include "linecrew/agent/messages.hpp"
 #include "linecrew/dds/crew_request.hpp"
 #include "linecrew/dds/linecrew_msgs.h"
