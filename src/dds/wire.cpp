@@ -200,6 +200,7 @@ void to_wire(const agent::Beacon& in, wire::Beacon& out) {
   out.landed = in.landed;
   out.emergency = in.emergency;
   out.awaiting_plan = in.awaiting_plan;
+  out.drain_factor = in.drain_factor;
 }
 
 agent::Beacon from_wire(const wire::Beacon& in) {
@@ -218,6 +219,7 @@ agent::Beacon from_wire(const wire::Beacon& in) {
   b.landed = in.landed;
   b.emergency = in.emergency;
   b.awaiting_plan = in.awaiting_plan;
+  b.drain_factor = in.drain_factor;
   return b;
 }
 

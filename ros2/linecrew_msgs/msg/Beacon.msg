@@ -13,3 +13,4 @@ string tool
 bool landed
 bool emergency
 bool awaiting_plan
+float64 drain_factor

@@ -82,6 +82,7 @@ TEST(Wire, BeaconsAndOutcomesRoundTrip) {
   b.landed = true;
   b.emergency = true;
   b.awaiting_plan = true;
+  b.drain_factor = 1.25;
   EXPECT_EQ(round_trip(b), b);
   const agent::PlannerBeacon pb{99.5, 12};
   EXPECT_EQ(round_trip(pb), pb);
