@@ -27,5 +27,8 @@ void add_plan_command(CLI::App& app, int& exit_code);
 void add_generate_command(CLI::App& app, int& exit_code);
 /// `linecrew simulate SCENARIO [--events EVENTS] [--seed N] [--dt S] [-o TRACE] [--summary]`
 void add_simulate_command(CLI::App& app, int& exit_code);
+/// The nodes over Cyclone DDS: planner-node, agent-node, crew, fleet, launch (src/cli/dds_*.cpp,
+/// built with linecrew::dds).
+void add_dds_commands(CLI::App& app, int& exit_code);
 
 }  // namespace linecrew::cli

@@ -15,6 +15,9 @@ int main(int argc, char** argv) {
   linecrew::cli::add_plan_command(app, exit_code);
   linecrew::cli::add_generate_command(app, exit_code);
   linecrew::cli::add_simulate_command(app, exit_code);
+#ifdef LINECREW_DDS
+  linecrew::cli::add_dds_commands(app, exit_code);  // planner-node, agent-node, crew, fleet, launch
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -66,6 +66,8 @@ class AgentNode {
   /// The steps over so far (what resume_from takes after a restart).
   ResumePoint progress() const { return progress_; }
   std::uint64_t outcomes_sent() const { return outcomes_sent_; }
+  /// The outcomes the last step() sent (for logs).
+  const std::vector<agent::TaskOutcome>& last_outcomes() const { return outcomes_; }
   std::uint64_t beacons_sent() const { return beacons_sent_; }
   const sim::BehaviorTreeAgent& agent() const { return agent_; }
   sim::BehaviorTreeAgent& agent() { return agent_; }
