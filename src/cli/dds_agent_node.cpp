@@ -123,7 +123,7 @@ int run_agent_node(const AgentArgs& a) {
   const model::Scenario scenario = read_scenario_file(a.scenario);
   const sim::SimConfig world;  // the simulator's agent and world settings
   const agent::AgentConfig config = dds::agent_node_config(scenario, a.uav, world);
-  dds::SimulatedUav uav(scenario, a.uav, world.planner_options.battery_model(),
+  dds::SimulatedUav uav(scenario, a.uav, world.mission.planner_options.battery_model(),
                         world.arrival_tolerance, world.dt);
   dds::CycloneTransport transport(dds::Endpoints::agent(a.uav), {a.node.domain, ""});
   dds::LinkGate link(transport);

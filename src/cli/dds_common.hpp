@@ -24,7 +24,8 @@ struct NodeOptions {
 /// `--domain N` and `--time-scale K`.
 void add_node_options(CLI::App& command, NodeOptions& options);
 
-/// Every node subcommand: agent-node, planner-node, crew, fleet, launch.
+/// The node subcommands (registered by add_dds_commands).
 void add_agent_node_command(CLI::App& app, int& exit_code);
+void add_planner_node_command(CLI::App& app, int& exit_code);
 
 }  // namespace linecrew::cli
