@@ -168,6 +168,11 @@ int run_agent_node(const AgentArgs& a) {
     const double sleep = clock.wall_at(next_tick, wall) - wall_seconds();
     if (sleep > 0) link.wait(std::chrono::nanoseconds(static_cast<std::int64_t>(sleep * 1e9)));
   }
+  // What the simulated UAV measured: mission control does not hear it, so it is said here.
+  const sim::UavBody& b = uav.body();
+  std::printf("%s: energy %g, distance %g m, waiting %g s, min charge %g%s\n", a.uav.c_str(),
+              b.energy_used, b.distance, b.hover_wait + b.landed_wait, b.min_charge,
+              b.alive ? "" : (b.depleted ? ", depleted" : ", failed"));
   return kOk;
 }
 

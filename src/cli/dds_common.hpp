@@ -27,5 +27,6 @@ void add_node_options(CLI::App& command, NodeOptions& options);
 /// The node subcommands (registered by add_dds_commands).
 void add_agent_node_command(CLI::App& app, int& exit_code);
 void add_planner_node_command(CLI::App& app, int& exit_code);
+void add_launch_command(CLI::App& app, int& exit_code);
 
 }  // namespace linecrew::cli

@@ -113,13 +113,13 @@ dds::PlannerNodeConfig node_config(const PlannerArgs& a, bool restart) {
 }
 
 void write_outputs(const PlannerArgs& a, const mission::Summary& summary) {
-  if (a.summary_json) {
-    std::cout << mission::to_json(summary).dump(2) << "\n";
-  } else {
-    std::cout << mission::format_summary(summary);
-  }
-  std::cout.flush();
-  if (!a.summary_file.empty()) io::write_json_file(a.summary_file, mission::to_json(summary));
+  const std::string text =
+      a.summary_json ? mission::to_json(summary).dump(2) + "\n" : mission::format_summary(summary);
+  std::cout << text << std::flush;
+  if (a.summary_file.empty()) return;
+  std::ofstream file(a.summary_file, std::ios::binary | std::ios::trunc);
+  file << text;
+  if (!file.flush()) throw std::invalid_argument("cannot write " + a.summary_file);
 }
 
 int run_planner_node(const PlannerArgs& a) {
@@ -189,7 +189,8 @@ void add_planner_node_command(CLI::App& app, int& exit_code) {
   cmd->add_option("scenario", args->scenario, "scenario JSON")->required();
   add_node_options(*cmd, args->node);
   cmd->add_option("-o,--output", args->trace, "write a JSON-lines trace of the mission here");
-  cmd->add_option("--summary-file", args->summary_file, "write the summary (JSON) here");
+  cmd->add_option("--summary-file", args->summary_file,
+                  "write the summary here instead of standard output");
   cmd->add_flag("--summary", args->summary_json, "print the summary as JSON on stdout");
   cmd->add_option("--watchdog", args->watchdog,
                   "beacon silence (mission s) after which a UAV is lost")
