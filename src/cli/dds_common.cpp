@@ -43,6 +43,8 @@ void add_node_options(CLI::App& command, NodeOptions& options) {
 void add_dds_commands(CLI::App& app, int& exit_code) {
   add_planner_node_command(app, exit_code);
   add_agent_node_command(app, exit_code);
+  add_crew_command(app, exit_code);
+  add_fleet_command(app, exit_code);
   add_launch_command(app, exit_code);
 }
 

@@ -28,5 +28,7 @@ void add_node_options(CLI::App& command, NodeOptions& options);
 void add_agent_node_command(CLI::App& app, int& exit_code);
 void add_planner_node_command(CLI::App& app, int& exit_code);
 void add_launch_command(CLI::App& app, int& exit_code);
+void add_crew_command(CLI::App& app, int& exit_code);
+void add_fleet_command(CLI::App& app, int& exit_code);
 
 }  // namespace linecrew::cli
