@@ -62,7 +62,7 @@ set_target_properties(linecrew PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION $
 
 # ---------------------------------------------------------------------------
 # linecrew::dds: the messages over Cyclone DDS and the node front ends (src/dds/CMakeLists.txt).
-if(LINECREW_DDS)
+if(LINECREW_DDS AND NOT LINECREW_FUZZ)
   find_package(CycloneDDS QUIET)
   if(CycloneDDS_FOUND)
     add_subdirectory(src/dds)
@@ -72,19 +72,28 @@ if(LINECREW_DDS)
 endif()
 
 # ---------------------------------------------------------------------------
-if(LINECREW_BUILD_CLI)
+# The subcommands (everything in src/cli but main.cpp) are a static library, so the fuzz target
+# for option parsing (tests/fuzz/fuzz_cli.cpp) builds the same app as the tool.
+if(LINECREW_BUILD_CLI OR LINECREW_FUZZ)
   find_package(CLI11 REQUIRED)
   file(GLOB LINECREW_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
+  list(FILTER LINECREW_CLI_SOURCES EXCLUDE REGEX "/src/cli/main\\.cpp$")
   if(NOT TARGET linecrew_dds)
     list(FILTER LINECREW_CLI_SOURCES EXCLUDE REGEX "/src/cli/dds_[^/]*$")
   endif()
-  add_executable(linecrew_cli ${LINECREW_CLI_SOURCES})
-  set_target_properties(linecrew_cli PROPERTIES OUTPUT_NAME linecrew)
-  target_link_libraries(linecrew_cli PRIVATE linecrew CLI11::CLI11)
+  add_library(linecrew_cli_core STATIC ${LINECREW_CLI_SOURCES})
+  target_include_directories(linecrew_cli_core PUBLIC ${PROJECT_SOURCE_DIR}/src/cli)
+  target_link_libraries(linecrew_cli_core PUBLIC linecrew CLI11::CLI11)
   if(TARGET linecrew_dds)
-    target_link_libraries(linecrew_cli PRIVATE linecrew_dds)
-    target_compile_definitions(linecrew_cli PRIVATE LINECREW_DDS)
+    target_link_libraries(linecrew_cli_core PUBLIC linecrew_dds)
+    target_compile_definitions(linecrew_cli_core PRIVATE LINECREW_DDS)
   endif()
+  linecrew_set_warnings(linecrew_cli_core)
+endif()
+if(LINECREW_BUILD_CLI)
+  add_executable(linecrew_cli ${PROJECT_SOURCE_DIR}/src/cli/main.cpp)
+  set_target_properties(linecrew_cli PROPERTIES OUTPUT_NAME linecrew)
+  target_link_libraries(linecrew_cli PRIVATE linecrew_cli_core)
   linecrew_set_warnings(linecrew_cli)
   install(TARGETS linecrew_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

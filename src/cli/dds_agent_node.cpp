@@ -57,20 +57,34 @@ class LineReader {
   std::string buffer_;
 };
 
-// The on-board memory of where the agent stands (survives a restart of the process).
-dds::ResumePoint load_state(const std::string& path, const std::string& uav) {
-  if (path.empty() || !std::filesystem::exists(path)) return {};
-  const nlohmann::json json = io::read_json_file(path);
-  const io::JsonCursor c(json);
-  if (c.at("uav").as_id() != uav) c.at("uav").fail("state of another UAV");
-  return {c.at("plan_version").unsigned_integer(),
-          static_cast<std::size_t>(c.at("next_step").integer(0, 1 << 30))};
-}
+// The UAV's own memory, kept across restarts of its software: where it is in its plan and
+// its body (the simulated UAV does not restart with the process). Written atomically.
+struct OnBoard {
+  std::string path;
+  std::string uav;
 
-void save_state(const std::string& path, const std::string& uav, const dds::ResumePoint& p) {
-  io::write_json_file(path,
-                      {{"uav", uav}, {"plan_version", p.plan_version}, {"next_step", p.next_step}});
-}
+  void load(dds::AgentNode& node, dds::SimulatedUav& body) const {
+    if (path.empty() || !std::filesystem::exists(path)) return;
+    try {
+      const nlohmann::json json = io::read_json_file(path);
+      const io::JsonCursor c(json);
+      c.expect_object();
+      if (c.at("uav").as_id() != uav) c.at("uav").fail("the state of another UAV");
+      node.resume_from({c.at("plan_version").unsigned_integer(),
+                        static_cast<std::size_t>(c.at("next_step").integer(0, 1 << 30))});
+      body.restore_state(c.at("body").value());
+    } catch (const io::InputError& e) {
+      throw FileInputError{path, e};
+    }
+  }
+  void save(const dds::AgentNode& node, const dds::SimulatedUav& body) const {
+    const dds::ResumePoint p = node.progress();
+    io::write_json_file(path, {{"uav", uav},
+                               {"plan_version", p.plan_version},
+                               {"next_step", p.next_step},
+                               {"body", body.state_json()}});
+  }
+};
 
 /// What the node says on standard output as the mission goes.
 class AgentLog {
@@ -129,8 +143,11 @@ int run_agent_node(const AgentArgs& a) {
   dds::LinkGate link(transport);
   dds::AgentNode node(config, uav.controller(), link);
   node.set_beacon_completion([&](agent::Beacon& b) { b.drain_factor = uav.body().drain_factor; });
-  node.resume_from(load_state(a.state, a.uav));
+  const OnBoard memory{a.state, a.uav};
+  memory.load(node, uav);
+  if (!uav.body().alive) link.cut_until(std::numeric_limits<double>::infinity());
   dds::ResumePoint saved = node.progress();
+  double next_save = 0.0;
   dds::MissionClock clock(scenario.start_time, a.node.time_scale);
   AgentLog log(a.uav, a.quiet);
   LineReader faults;
@@ -161,8 +178,11 @@ int run_agent_node(const AgentArgs& a) {
       uav.advance_to(now);
       node.step(now);
       log.after_step(node, now);
-      if (!a.state.empty() && node.progress() != saved)
-        save_state(a.state, a.uav, saved = node.progress());
+      if (!a.state.empty() && (node.progress() != saved || wall >= next_save)) {
+        memory.save(node, uav);  // at every step done, and a few times a second
+        saved = node.progress();
+        next_save = wall + 0.25;
+      }
       next_tick = std::max(next_tick + world.control_period, now);
     }
     const double sleep = clock.wall_at(next_tick, wall) - wall_seconds();
@@ -187,7 +207,8 @@ void add_agent_node_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--uav", args->uav, "the UAV this node is (its id in the scenario)")->required();
   add_node_options(*cmd, args->node);
   cmd->add_option("--state", args->state,
-                  "on-board memory of the steps done (JSON): a restarted node resumes from it");
+                  "the UAV's memory across restarts (JSON: steps done, its body); a restarted "
+                  "node resumes from it");
   cmd->add_flag("--faults-stdin", args->faults_stdin,
                 "read world faults as JSON lines on standard input; stop when it closes");
   cmd->add_flag("-q,--quiet", args->quiet, "no progress lines");
@@ -197,9 +218,6 @@ void add_agent_node_command(CLI::App& app, int& exit_code) {
         return run_agent_node(*args);
       } catch (const dds::TransportError& e) {
         std::cerr << "error: DDS: " << e.what() << " (check CYCLONEDDS_URI and --domain)\n";
-        return static_cast<int>(kBadInput);
-      } catch (const io::InputError& e) {
-        std::cerr << "error: " << args->state << ": " << e.what() << '\n';
         return static_cast<int>(kBadInput);
       }
     });

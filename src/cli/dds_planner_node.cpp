@@ -18,6 +18,7 @@
 #include "linecrew/dds/mission_clock.hpp"
 #include "linecrew/dds/planner_node.hpp"
 #include "linecrew/io/json.hpp"
+#include "linecrew/io/output.hpp"
 #include "linecrew/sim/sim_config.hpp"
 #include "linecrew/sim/trace.hpp"
 #include "linecrew/sim/trace_records.hpp"
@@ -115,20 +116,17 @@ dds::PlannerNodeConfig node_config(const PlannerArgs& a, bool restart) {
 void write_outputs(const PlannerArgs& a, const mission::Summary& summary) {
   const std::string text =
       a.summary_json ? mission::to_json(summary).dump(2) + "\n" : mission::format_summary(summary);
-  std::cout << text << std::flush;
-  if (a.summary_file.empty()) return;
-  std::ofstream file(a.summary_file, std::ios::binary | std::ios::trunc);
-  file << text;
-  if (!file.flush()) throw std::invalid_argument("cannot write " + a.summary_file);
+  std::fflush(stdout);
+  io::write_output(a.summary_file.empty() ? "-" : a.summary_file, text);
 }
 
 int run_planner_node(const PlannerArgs& a) {
   const model::Scenario scenario = read_scenario_file(a.scenario);
-  std::ofstream trace;
-  if (!a.trace.empty()) {
-    trace.open(a.trace, std::ios::binary | std::ios::trunc);
-    if (!trace) throw std::invalid_argument("cannot write " + a.trace);
-  }
+  // Outputs open before any work: a bad path fails now, not after the mission.
+  std::unique_ptr<io::Output> trace_file;
+  if (!a.trace.empty()) trace_file = std::make_unique<io::Output>(a.trace);
+  std::ostream* trace = trace_file ? &trace_file->stream() : nullptr;
+  if (!a.summary_file.empty()) io::Output(a.summary_file);  // checked, nothing written yet
   install_stop_signals();
   dds::CycloneTransport transport(dds::Endpoints::planner(), {a.node.domain, ""});
   const Startup startup = listen_for_agents(transport, scenario, a.wait_agents, a.quiet);
@@ -152,7 +150,7 @@ int run_planner_node(const PlannerArgs& a) {
     }
     for (const auto& record : node.take_records()) {
       if (!a.quiet) print_record(record);
-      if (trace) trace << sim::trace_line(record) << '\n';
+      if (trace) *trace << sim::trace_line(record) << '\n';
     }
     std::fflush(stdout);
     if (a.exit_when_done && node.control().has_plan() && !node.control().work_left()) break;
@@ -165,16 +163,15 @@ int run_planner_node(const PlannerArgs& a) {
   }
   node.step(now);  // the last status and records
   for (const auto& record : node.take_records())
-    if (trace) trace << sim::trace_line(record) << '\n';
+    if (trace) *trace << sim::trace_line(record) << '\n';
   mission::Summary summary = node.control().summary(now);
   summary.messages = node.messages();
   summary.timed_out = timed_out;
   if (trace) {
-    trace << std::move(sim::TraceLine(now, "end").raw("summary", mission::to_json(summary).dump()))
-                 .finish()
-          << '\n';
-    trace.flush();
-    if (!trace) throw std::invalid_argument("cannot write " + a.trace);
+    *trace << std::move(sim::TraceLine(now, "end").raw("summary", mission::to_json(summary).dump()))
+                  .finish()
+           << '\n';
+    trace_file->commit();
   }
   write_outputs(a, summary);
   return summary.tasks_failed > 0 || summary.timed_out ? kInfeasible : kOk;

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "linecrew/io/json_reader.hpp"
+
 namespace linecrew::dds {
 namespace {
 std::size_t index_of(const model::Scenario& scenario, const std::string& uav) {
@@ -67,6 +69,47 @@ void SimulatedUav::apply(const WorldFault& fault) {
         }
       },
       fault);
+}
+
+nlohmann::json SimulatedUav::state_json() const {
+  const sim::UavBody& b = body();
+  return {{"position", {b.position.x(), b.position.y(), b.position.z()}},
+          {"charge", b.charge},
+          {"landed", b.landed},
+          {"tool", b.has_tool ? nlohmann::json(b.tool) : nlohmann::json()},
+          {"alive", b.alive},
+          {"depleted", b.depleted},
+          {"drain_factor", b.drain_factor},
+          {"fault_energy", b.fault_energy},
+          {"energy_used", b.energy_used},
+          {"distance", b.distance},
+          {"min_charge", b.min_charge},
+          {"hover_wait", b.hover_wait},
+          {"landed_wait", b.landed_wait}};
+}
+
+void SimulatedUav::restore_state(const nlohmann::json& state) {
+  const io::JsonCursor c(state);
+  c.expect_object();
+  sim::UavBody b = body();
+  b.position = c.at("position").as_vec3();
+  b.charge = c.at("charge").as_number();
+  b.landed = c.at("landed").as_bool();
+  const io::JsonCursor tool = c.at("tool");
+  b.has_tool = !tool.value().is_null();
+  b.tool = b.has_tool ? tool.as_id() : std::string();
+  b.alive = c.at("alive").as_bool();
+  b.depleted = c.at("depleted").as_bool();
+  b.drain_factor = c.at("drain_factor").positive();
+  b.fault_energy = c.at("fault_energy").non_negative();
+  b.energy_used = c.at("energy_used").non_negative();
+  b.distance = c.at("distance").non_negative();
+  b.min_charge = c.at("min_charge").as_number();
+  b.hover_wait = c.at("hover_wait").non_negative();
+  b.landed_wait = c.at("landed_wait").non_negative();
+  c.finish();
+  world_.uavs[index_] = std::move(b);
+  if (!body().alive) controller_.fail_permanently();
 }
 
 }  // namespace linecrew::dds

@@ -35,6 +35,14 @@ class SimulatedUav {
   void apply(const WorldFault& fault);
 
   const sim::UavBody& body() const { return world_.uavs[index_]; }
+
+  /// The body's physical state and measurements as JSON (position, charge, landed, tool, alive,
+  /// drain factor, energy, distance, waiting): what a restarted node takes up again, since the
+  /// UAV itself does not restart with its software.
+  nlohmann::json state_json() const;
+  /// Take up a state written by state_json(); io::InputError (with the field's pointer) when
+  /// it is malformed. The command that was running is not: the agent starts it again.
+  void restore_state(const nlohmann::json& state);
   const sim::WorldState& world() const { return world_; }
 
  private:
