@@ -99,10 +99,15 @@ class AgentLog {
                   manager.queue().steps.size());
     }
     for (const auto& o : node.last_outcomes())
-      std::printf("t=%.1f %s: step %d %s %s %s%s%s\n", now, uav_.c_str(), o.step_index,
-                  std::string(model::to_string(o.step_kind)).c_str(), o.task.c_str(),
-                  std::string(agent::to_string(o.outcome)).c_str(), o.reason.empty() ? "" : ": ",
-                  o.reason.c_str());
+      std::printf("t=%.1f %s: v%" PRIu64 " step %d %s %s %s%s%s\n", now, uav_.c_str(),
+                  o.plan_version, o.step_index, std::string(model::to_string(o.step_kind)).c_str(),
+                  o.task.c_str(), std::string(agent::to_string(o.outcome)).c_str(),
+                  o.reason.empty() ? "" : ": ", o.reason.c_str());
+    if (manager.awaiting_plan() != awaiting_) {
+      awaiting_ = manager.awaiting_plan();
+      if (awaiting_)
+        std::printf("t=%.1f %s: planner heard again: awaiting a plan\n", now, uav_.c_str());
+    }
     if (manager.emergency() != emergency_) {
       emergency_ = manager.emergency();
       std::printf("t=%.1f %s: %s\n", now, uav_.c_str(),
@@ -116,6 +121,7 @@ class AgentLog {
   bool quiet_;
   std::uint64_t version_ = 0;
   bool emergency_ = false;
+  bool awaiting_ = false;
 };
 
 void apply_fault(const std::string& line, dds::SimulatedUav& uav, dds::LinkGate& link) {

@@ -33,6 +33,7 @@ struct PlannerArgs {
   std::string summary_file;
   bool summary_json = false;
   double watchdog = 5.0;
+  double heartbeat = 0.25;
   double wait_agents = 10.0;
   double max_time = 4.0 * 3600.0;
   bool exit_when_done = false;
@@ -109,7 +110,8 @@ dds::PlannerNodeConfig node_config(const PlannerArgs& a, bool restart) {
   c.mission.unconfirmed_window = world.pause_after + world.beacon_period + world.control_period;
   // A restart waits for reports from every UAV before planning, as mission control's start-up.
   c.mission.startup_wait = restart ? 2.0 * world.beacon_period : 0.0;
-  c.beacon_period = world.beacon_period;
+  c.heartbeat_period = a.heartbeat;
+  c.status_period = world.beacon_period;
   return c;
 }
 
@@ -173,6 +175,10 @@ int run_planner_node(const PlannerArgs& a) {
            << '\n';
     trace_file->commit();
   }
+  if (!a.quiet)
+    std::printf("planner: %" PRIu64 " duplicate outcomes and %" PRIu64
+                " duplicate crew requests ignored\n",
+                node.duplicate_outcomes(), node.duplicate_requests());
   write_outputs(a, summary);
   return summary.tasks_failed > 0 || summary.timed_out ? kInfeasible : kOk;
 }
@@ -191,6 +197,11 @@ void add_planner_node_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--summary", args->summary_json, "print the summary as JSON on stdout");
   cmd->add_option("--watchdog", args->watchdog,
                   "beacon silence (mission s) after which a UAV is lost")
+      ->check(positive())
+      ->capture_default_str();
+  cmd->add_option("--heartbeat", args->heartbeat,
+                  "mission seconds between planner beacons (best-effort; the agents' watchdog "
+                  "and clock follow them)")
       ->check(positive())
       ->capture_default_str();
   cmd->add_option("--wait-agents", args->wait_agents,

@@ -119,8 +119,11 @@ void PlannerNode::step(double now) {
   if (now >= next_beacon_ - 1e-9) {
     transport_->send(control_.planner_beacon(now));
     ++messages_;
-    next_beacon_ = now + config_.beacon_period;
+    next_beacon_ = now + config_.heartbeat_period;
+  }
+  if (now >= next_status_ - 1e-9) {
     status_due_ = true;
+    next_status_ = now + config_.status_period;
   }
   if (status_due_) publish_status(now);
 }

@@ -9,3 +9,18 @@ target_include_directories(linecrew_tests_dds PRIVATE ${PROJECT_SOURCE_DIR}/test
 target_compile_definitions(linecrew_tests_dds PRIVATE LINECREW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 linecrew_set_warnings(linecrew_tests_dds)
 gtest_discover_tests(linecrew_tests_dds DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "dds_unit" TIMEOUT 120)
+
+file(GLOB dds_integration_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/integration/*.cpp)
+add_executable(linecrew_tests_dds_integration ${dds_integration_sources})
+target_link_libraries(linecrew_tests_dds_integration PRIVATE linecrew_dds GTest::gtest GTest::gtest_main)
+target_include_directories(linecrew_tests_dds_integration PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(linecrew_tests_dds_integration PRIVATE
+  LINECREW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  LINECREW_CLI_PATH="$<$<TARGET_EXISTS:linecrew_cli>:$<TARGET_FILE:linecrew_cli>>")
+linecrew_set_warnings(linecrew_tests_dds_integration)
+if(TARGET linecrew_cli)
+  add_dependencies(linecrew_tests_dds_integration linecrew_cli)
+endif()
+# One at a time (they time real processes on a shared machine), each bounded.
+gtest_discover_tests(linecrew_tests_dds_integration DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS "dds" TIMEOUT 200 RUN_SERIAL TRUE)

@@ -22,8 +22,12 @@ namespace linecrew::dds {
 /// Settings of the planner node.
 struct PlannerNodeConfig {
   mission::MissionConfig mission;
-  /// The planner beacon and the status go out this often (mission seconds).
-  double beacon_period = 1.0;
+  /// The planner beacon (the agents' watchdog and clock) goes out this often (mission seconds).
+  /// It is best-effort: over a lossy link a beat several times per agent beacon period keeps
+  /// the agents' watchdog from firing on a few lost beats.
+  double heartbeat_period = 0.25;
+  /// The mission status goes out this often, and at once after a plan or a task's fate.
+  double status_period = 1.0;
 };
 
 /// Mission control on a transport.
@@ -66,6 +70,7 @@ class PlannerNode {
   std::map<std::pair<std::string, std::uint64_t>, CrewReply> replies_;
   std::set<std::string> heard_;  // UAVs whose beacons arrived
   double next_beacon_ = -1e300;
+  double next_status_ = -1e300;
   bool status_due_ = true;
   std::uint64_t duplicate_outcomes_ = 0;
   std::uint64_t duplicate_requests_ = 0;

@@ -1,0 +1,57 @@
+// The demo as a real deployment: `linecrew launch` with the planner and three agents on the
+// demo site (tests/dds/data/demo3_*.json: the demo's towers, crew requests and UAV types, three
+// UAVs, W1 watched by one) at 20× real time. Every task done, the same fates as the
+// deterministic simulator, completion times within a stated tolerance.
+#include "deployment.hpp"
+#include "linecrew/io/json.hpp"
+#include "linecrew/sim/events_json.hpp"
+#include "linecrew/sim/simulator.hpp"
+
+namespace linecrew::testing {
+namespace {
+
+TEST_F(Deployment, LaunchOfTheDemoMatchesTheSimulator) {
+  const fs::path scenario_path = kTestData / "demo3_scenario.json";
+  const fs::path events_path = kTestData / "demo3_events.json";
+  Node& launch =
+      start("launch", {"launch", scenario_path.string(), "--events", events_path.string(),
+                       "--time-scale", "20", "--domain", domain, "--summary"});
+  ASSERT_EQ(wait_exit(launch, 150), 0);
+  std::string json_text;
+  bool in_summary = false;
+  for (const auto& line : launch.lines) {
+    in_summary = in_summary || line == "{";
+    if (in_summary) json_text += line + "\n";
+  }
+  const nlohmann::json deployed = nlohmann::json::parse(json_text, nullptr, false);
+  ASSERT_TRUE(deployed.is_object()) << "no summary printed";
+
+  const model::Scenario scenario = io::load_scenario(scenario_path);
+  const sim::Summary simulated =
+      sim::simulate(scenario, sim::load_events(events_path, scenario), sim::SimConfig{});
+  const nlohmann::json expected = sim::to_json(simulated);
+  ASSERT_EQ(expected["tasks_done"], 15);
+  EXPECT_EQ(deployed["tasks_done"], expected["tasks_done"]);
+  EXPECT_EQ(fates(deployed), fates(expected));
+  // Completion times. The nodes tick on a loaded wall clock and mission control plans from
+  // beacons up to one beacon period old (the simulator asks every agent right before planning),
+  // so the greedy planner may take the waypoints of a span in another, equally good order:
+  // single tasks move, each action's completion (its last task) does not. Tolerance: 2 % of
+  // the mission time plus 5 s, on each action's completion and on the mission time.
+  const double tolerance = 0.02 * simulated.mission_time + 5.0;
+  auto completion = [](const nlohmann::json& summary) {
+    std::map<std::string, double> done;
+    for (const auto& t : summary["tasks"])
+      done[t["action"]] = std::max(done[t["action"]], t.value("finished_at", 0.0));
+    return done;
+  };
+  const auto sim_actions = completion(expected);
+  for (const auto& [action, at] : completion(deployed))
+    EXPECT_NEAR(at, sim_actions.at(action), tolerance) << action;
+  EXPECT_NEAR(deployed["mission_time"].get<double>(), simulated.mission_time, tolerance);
+  std::cout << "mission time: deployed " << deployed["mission_time"] << " s, simulated "
+            << simulated.mission_time << " s\n";
+}
+
+}  // namespace
+}  // namespace linecrew::testing
