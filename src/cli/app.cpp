@@ -24,6 +24,13 @@ std::string safe_lines(const std::string& text) {
   return out;
 }
 
+#ifndef LINECREW_DDS
+bool is_dds_command(const std::string& name) {
+  return name == "planner-node" || name == "agent-node" || name == "crew" || name == "fleet" ||
+         name == "launch";
+}
+#endif
+
 std::vector<const CLI::App*> commands_of(const CLI::App& level) {
   return level.get_subcommands([](const CLI::App*) { return true; });
 }
@@ -63,6 +70,12 @@ std::optional<std::string> unknown_command(const CLI::App& app, int argc, const 
       for (const CLI::App* command : commands)
         names += (names.empty() ? "" : ", ") + command->get_name();
       const std::string of = level == &app ? "" : " of \"" + level->get_name() + "\"";
+#ifndef LINECREW_DDS
+      // The node commands exist only where linecrew::dds was built: say so, not "unknown".
+      if (level == &app && is_dds_command(token))
+        return "\"" + token + "\" is not in this build: linecrew was built without Cyclone DDS " +
+               "(install cyclonedds-dev, then configure and build again)";
+#endif
       return "unknown command \"" + token + "\"" + of + " (commands: " + names + ")";
     }
     level = next;
