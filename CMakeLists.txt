@@ -25,7 +25,6 @@ include(cmake/LinecrewWarnings.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.2 REQUIRED)
-find_package(tinyxml2 REQUIRED)
 
 if(LINECREW_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -49,6 +48,8 @@ else()
 endif()
 configure_file(cmake/mission_tree.cpp.in ${LINECREW_GENERATED_DIR}/mission_tree.cpp @ONLY)
 list(APPEND LINECREW_SOURCES ${LINECREW_GENERATED_DIR}/mission_tree.cpp)
+# The replay page's script, styles and template (src/viz/viewer/), compiled in likewise.
+include(cmake/LinecrewViewerAssets.cmake)
 
 add_library(linecrew ${LINECREW_SOURCES})
 add_library(linecrew::linecrew ALIAS linecrew)
@@ -56,7 +57,7 @@ target_include_directories(linecrew PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(linecrew PUBLIC cxx_std_20)
-target_link_libraries(linecrew PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE tinyxml2::tinyxml2)
+target_link_libraries(linecrew PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 linecrew_set_warnings(linecrew)
 set_target_properties(linecrew PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 

@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(tinyxml2 REQUIRED)  # the viz tests parse SVG with it; the library has its own BT XML reader
 include(GoogleTest)
 
 # One test executable per area folder (tests/model, tests/bt, ...): each area builds and runs alone.
@@ -44,4 +45,13 @@ if(TARGET linecrew_tests_viz)
 endif()
 if(TARGET linecrew_dds)
   add_subdirectory(dds)
+endif()
+
+# The replay page in headless Chromium (label "browser"; skipped, saying why, without node or
+# Debian's chromium). Screenshots and generated pages go to build/browser/.
+if(LINECREW_BUILD_CLI AND LINECREW_BUILD_EXAMPLES)
+  add_test(NAME browser_viewer
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run_browser_tests.sh
+                   $<TARGET_FILE:linecrew_cli> $<TARGET_FILE:powerline_mission> ${PROJECT_BINARY_DIR}/browser)
+  set_tests_properties(browser_viewer PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 900)
 endif()

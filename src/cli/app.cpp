@@ -46,6 +46,7 @@ void configure_app(CLI::App& app, int& exit_code) {
   add_plan_command(app, exit_code);
   add_generate_command(app, exit_code);
   add_simulate_command(app, exit_code);
+  add_view_command(app, exit_code);
 #ifdef LINECREW_DDS
   add_dds_commands(app, exit_code);  // planner-node, agent-node, crew, fleet, launch
 #endif

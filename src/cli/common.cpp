@@ -1,9 +1,7 @@
 // Shared plumbing of the subcommands (see common.hpp).
 #include "common.hpp"
 
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <fstream>
 #include <functional>
 #include <optional>
@@ -26,27 +24,10 @@ auto with_path(const std::filesystem::path& path, Fn&& fn) -> decltype(fn()) {
   }
 }
 
-// Why `path` cannot be read as an input file, or "" when it can be opened.
-std::string unreadable_reason(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) return "is a directory, not a file";
-  return "";
-}
-
 }  // namespace
 
 std::ifstream open_input_stream(const std::filesystem::path& path) {
-  const std::string reason = unreadable_reason(path);
-  if (!reason.empty()) throw FileInputError{path, io::InputError("", reason)};
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    const int error = errno;
-    throw FileInputError{
-        path, io::InputError("", error != 0 ? std::string("cannot open: ") + std::strerror(error)
-                                            : "cannot open")};
-  }
-  return in;
+  return with_path(path, [&] { return io::open_input_file(path); });
 }
 
 // Read the file, reporting unreadable files and syntax errors without repeating the path
@@ -96,6 +77,20 @@ model::Problem load_problem(const std::filesystem::path& scenario_path,
   model::Problem problem = model::make_problem(read_scenario_file(scenario_path));
   if (!state_path.empty()) problem.state = read_fleet_state_file(state_path, problem);
   return problem;
+}
+
+viz::TraceData read_trace_file(const std::filesystem::path& path) {
+  std::ifstream in = open_input_stream(path);
+  return with_path(path, [&] { return viz::parse_trace(in); });
+}
+
+bool looks_like_trace(const std::filesystem::path& path) {
+  std::ifstream in = open_input_stream(path);
+  std::string first;
+  while (std::getline(in, first) && first.find_first_not_of(" \t\r") == std::string::npos) {
+  }
+  const auto json = nlohmann::json::parse(first, nullptr, /*allow_exceptions=*/false);
+  return json.is_object() && json.contains("type");
 }
 
 CLI::Option* add_objective_option(CLI::App& command, std::string& name) {
