@@ -96,8 +96,16 @@ TEST(PlannerNode, AnOutcomeDeliveredTwiceIsCountedOnce) {
   replay->send(seen.front());  // the same (uav, plan version, step index) again
   m.step();
   EXPECT_EQ(m.planner.duplicate_outcomes(), 1u);
-  for (auto& record : m.planner.take_records())
-    EXPECT_FALSE(std::holds_alternative<mission::OutcomeHeard>(record)) << "counted twice";
+  // Other outcomes may be heard in that step (e.g. steps halted by the replan); that one not.
+  const agent::TaskOutcome& again = seen.front();
+  for (auto& record : m.planner.take_records()) {
+    if (auto* heard = std::get_if<mission::OutcomeHeard>(&record)) {
+      EXPECT_FALSE(heard->outcome.uav == again.uav &&
+                   heard->outcome.plan_version == again.plan_version &&
+                   heard->outcome.step_index == again.step_index)
+          << "counted twice";
+    }
+  }
 }
 
 TEST(PlannerNode, EveryCrewRequestIsAnsweredOnce) {
