@@ -24,6 +24,13 @@ std::string safe_lines(const std::string& text) {
   return out;
 }
 
+#ifndef LINECREW_DDS
+bool is_dds_command(const std::string& name) {
+  return name == "planner-node" || name == "agent-node" || name == "crew" || name == "fleet" ||
+         name == "launch";
+}
+#endif
+
 std::vector<const CLI::App*> commands_of(const CLI::App& level) {
   return level.get_subcommands([](const CLI::App*) { return true; });
 }
@@ -40,6 +47,9 @@ void configure_app(CLI::App& app, int& exit_code) {
   add_generate_command(app, exit_code);
   add_simulate_command(app, exit_code);
   add_view_command(app, exit_code);
+#ifdef LINECREW_DDS
+  add_dds_commands(app, exit_code);  // planner-node, agent-node, crew, fleet, launch
+#endif
 }
 
 std::optional<std::string> unknown_command(const CLI::App& app, int argc, const char* const* argv) {
@@ -61,6 +71,12 @@ std::optional<std::string> unknown_command(const CLI::App& app, int argc, const 
       for (const CLI::App* command : commands)
         names += (names.empty() ? "" : ", ") + command->get_name();
       const std::string of = level == &app ? "" : " of \"" + level->get_name() + "\"";
+#ifndef LINECREW_DDS
+      // The node commands exist only where linecrew::dds was built: say so, not "unknown".
+      if (level == &app && is_dds_command(token))
+        return "\"" + token + "\" is not in this build: linecrew was built without Cyclone DDS " +
+               "(install cyclonedds-dev, then configure and build again)";
+#endif
       return "unknown command \"" + token + "\"" + of + " (commands: " + names + ")";
     }
     level = next;

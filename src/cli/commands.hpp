@@ -29,5 +29,8 @@ void add_generate_command(CLI::App& app, int& exit_code);
 void add_simulate_command(CLI::App& app, int& exit_code);
 /// `linecrew view SCENARIO TRACE|PLAN [-o mission.html]`: the replay page (src/cli/view.cpp).
 void add_view_command(CLI::App& app, int& exit_code);
+/// The nodes over Cyclone DDS: planner-node, agent-node, crew, fleet, launch (src/cli/dds_*.cpp,
+/// built with linecrew::dds).
+void add_dds_commands(CLI::App& app, int& exit_code);
 
 }  // namespace linecrew::cli
