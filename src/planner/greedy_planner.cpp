@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "greedy_engine.hpp"
+#include "greedy/engine.hpp"
 #include "linecrew/check/objective.hpp"
 #include "linecrew/check/validator.hpp"
 #include "linecrew/util/rng.hpp"
@@ -37,7 +37,7 @@ Pass run_pass(const model::Problem& problem, const PlannerOptions& options,
               const model::ObjectiveWeights& weights, const battery::BatteryModel& battery,
               const std::set<std::string>& banned, const std::vector<int>* order,
               PlannerStats& stats) {
-  detail::Engine engine(problem, options);
+  greedy::Engine engine(problem, options);
   engine.banned = banned;
   if (order) engine.set_queue(*order);
   engine.seed_state();

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <set>
 
-#include "greedy_engine.hpp"
+#include "greedy/engine.hpp"
 #include "linecrew/check/objective.hpp"
 #include "linecrew/check/validator.hpp"
 #include "linecrew/planner/greedy_planner.hpp"
@@ -35,7 +35,7 @@ PlanResult repair(const model::Problem& new_problem, const model::Plan& previous
   std::set<std::string> known_unassignable;
   for (const auto& u : previous_plan.unassignable) known_unassignable.insert(u.task);
 
-  detail::Engine engine(new_problem, opts);
+  greedy::Engine engine(new_problem, opts);
   bool ok = engine.load(previous_plan, drop);
   if (ok) {
     engine.plan_queue();

@@ -5,7 +5,7 @@
 #include <set>
 #include <string>
 
-#include "../../src/planner/greedy_engine.hpp"
+#include "../../src/planner/greedy/engine.hpp"
 #include "linecrew/check/objective.hpp"
 #include "linecrew/check/validator.hpp"
 #include "linecrew/io/json.hpp"
@@ -25,7 +25,7 @@ struct Single {
 Single single_pass(const model::Problem& problem, const PlannerOptions& options) {
   const auto weights = options.weights.value_or(problem.scenario.weights);
   const auto& battery = options.battery_model();
-  detail::Engine engine(problem, options);
+  greedy::Engine engine(problem, options);
   engine.seed_state();
   engine.plan_queue();
   model::Plan plan = engine.build_plan();

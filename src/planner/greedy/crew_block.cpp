@@ -1,0 +1,311 @@
+// Crew blocks: a task done by `slots` UAVs at once (crew > 1, or a relay), appended after each
+// member's current work. The block starts when the last member is on station (and not before
+// the task arrives); early members wait landed at a station when that leaves them more charge.
+// Three member strategies are built tentatively and the cheapest is kept; relay cuts inside a
+// block are relay_chain.cpp's.
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+#include "engine.hpp"
+#include "linecrew/check/objective.hpp"
+#include "linecrew/check/timeline.hpp"
+
+namespace linecrew::planner::greedy {
+
+using model::SplitPolicy;
+using model::StepKind;
+
+bool Engine::plan_block(int t, int slots, bool continuation) {
+  std::vector<std::size_t> saved(uavs_.size());
+  for (std::size_t i = 0; i < uavs_.size(); ++i) saved[i] = uavs_[i].items.size();
+  const double saved_makespan = makespan_;
+  auto rollback = [&] {
+    for (std::size_t i = 0; i < uavs_.size(); ++i) uavs_[i].items.resize(saved[i]);
+    makespan_ = saved_makespan;
+  };
+  BlockBuild b;
+  b.task = t;
+  b.slots = slots;
+  b.continuation = continuation;
+  b.relay = tasks_[static_cast<std::size_t>(t)].task->split == SplitPolicy::relay;
+
+  // Strategies: 0 nearest members as they are; 1 nearest members recharged first; 2 longest
+  // endurance first. When only a late relay is missing, the block is delayed (members wait).
+  const int strategies = continuation ? 1 : 3;
+  double best_cost = kInf;
+  int best_strategy = -1;
+  double best_delay = 0.0;
+  for (int s = 0; s < strategies; ++s) {
+    double delay = 0.0;
+    for (int attempt = 0; attempt < 4; ++attempt) {
+      const double cost = build_block(b, s, delay, saved_makespan);
+      rollback();
+      if (cost < best_cost - 1e-12) {
+        best_cost = cost;
+        best_strategy = s;
+        best_delay = delay;
+      }
+      if (std::isfinite(cost) || continuation || !std::isfinite(b.lateness)) break;
+      delay += b.lateness + 1e-3;
+    }
+  }
+  if (best_strategy < 0) return false;
+  build_block(b, best_strategy, best_delay, saved_makespan);
+  tasks_[static_cast<std::size_t>(t)].covered = true;
+  return true;
+}
+
+double Engine::build_block(BlockBuild& b, int strategy, double delay, double saved_makespan) {
+  const TaskInfo& info = tasks_[static_cast<std::size_t>(b.task)];
+  const auto& task = *info.task;
+  b.lateness = kInf;
+  b.member.assign(static_cast<std::size_t>(b.slots), -1);
+  b.start = std::max(now_, task.arrival_time) + delay;
+  b.extra_dist = 0.0;
+  if (b.continuation ? !choose_continuing_members(b) : !choose_members(b, strategy)) return kInf;
+  b.cut.assign(static_cast<std::size_t>(b.slots), b.start);
+  b.reached.assign(static_cast<std::size_t>(b.slots), info.done);
+  b.type_cost = 0.0;
+  if (!place_first_pieces(b)) return kInf;
+  if (!run_relays(b)) return kInf;
+  double end = b.start;
+  for (int j = 0; j < b.slots; ++j) {
+    if (b.reached[static_cast<std::size_t>(j)] < task.duration - kEps) return kInf;
+    end = std::max(end, b.cut[static_cast<std::size_t>(j)]);
+  }
+  refresh_makespan();
+  const double shortfall = weights_.crew_shortfall * task.priority * (task.crew_size - b.slots) *
+                           (task.duration - info.done);
+  return weights_.type_cost * b.type_cost + completion_cost(info, end) +
+         weights_.travel_distance * b.extra_dist +
+         weights_.makespan * (makespan_ - saved_makespan) + shortfall;
+}
+
+bool Engine::choose_continuing_members(BlockBuild& b) {
+  const auto& task = *tasks_[static_cast<std::size_t>(b.task)].task;
+  b.start = now_;
+  for (std::size_t ui = 0; ui < uavs_.size(); ++ui) {
+    const auto* s = problem_.state.find(uavs_[ui].uav->id);
+    if (!s || !s->current_task || *s->current_task != task.id) continue;
+    if (!uavs_[ui].usable || !uavs_[ui].items.empty() || s->current_slot < 0 ||
+        s->current_slot >= b.slots)
+      return false;
+    if (b.member[static_cast<std::size_t>(s->current_slot)] >= 0) return false;
+    b.member[static_cast<std::size_t>(s->current_slot)] = static_cast<int>(ui);
+  }
+  for (int m : b.member) {
+    if (m < 0) return false;
+  }
+  return true;
+}
+
+bool Engine::choose_members(BlockBuild& b, int strategy) {
+  const TaskInfo& info = tasks_[static_cast<std::size_t>(b.task)];
+  const auto& task = *info.task;
+  const bool charged = strategy != 0;
+  std::vector<std::tuple<double, int, double>> ranked;  // score, uav, arrival
+  for (std::size_t ui = 0; ui < uavs_.size(); ++ui) {
+    const UavSched& u = uavs_[ui];
+    if (!capable(u, info)) continue;
+    ++nodes;
+    double dist = 0.0;
+    const double a = earliest_arrival(u, info, 0, charged, &dist);
+    if (!std::isfinite(a)) continue;
+    double score =
+        (weights_.makespan + weights_.weighted_completion * task.priority) * a +
+        weights_.type_cost * check::fragment_type_cost(problem_, *u.uav, task, task.duration) +
+        weights_.travel_distance * dist;
+    // Strategy 2: longest endurance first, so weaker UAVs are left to relay.
+    if (strategy == 2) score = -piece_capacity(u, info, 0, u.uav->battery.capacity) * u.uav->speed;
+    ranked.emplace_back(score, static_cast<int>(ui), a);
+  }
+  if (static_cast<int>(ranked.size()) < b.slots) return false;
+  std::sort(ranked.begin(), ranked.end());
+  for (int k = 0; k < b.slots; ++k) {
+    const int ui = std::get<1>(ranked[static_cast<std::size_t>(k)]);
+    b.member[static_cast<std::size_t>(k)] = ui;
+    const double a =
+        earliest_arrival(uavs_[static_cast<std::size_t>(ui)], info, k, charged, nullptr);
+    if (!std::isfinite(a)) return false;
+    b.start = std::max(b.start, a);
+  }
+  return true;
+}
+
+bool Engine::place_first_pieces(BlockBuild& b) {
+  const double done = tasks_[static_cast<std::size_t>(b.task)].done;
+  for (int k = 0; k < b.slots; ++k) {
+    const int ui = b.member[static_cast<std::size_t>(k)];
+    if (!b.continuation) {
+      if (!place_piece(b, ui, k, b.start, done, nullptr)) return false;
+      continue;
+    }
+    // Continue in place: the first step is the task itself, starting now, no travel.
+    UavSched& u = uavs_[static_cast<std::size_t>(ui)];
+    Approach app;
+    Item ex;
+    ex.kind = StepKind::execute;
+    ex.task = b.task;
+    ex.slot = k;
+    ex.offset = done;
+    ex.anchored = true;
+    ex.anchor = now_;
+    Cursor c = cursor_before(u, 0);
+    if (!advance(u, c, ex)) return false;
+    app.charge_start = ex.charge_end;
+    app.items.push_back(ex);
+    if (!place_piece(b, ui, k, b.start, done, &app)) return false;
+  }
+  return true;
+}
+
+bool Engine::place_piece(BlockBuild& b, int ui, int k, double at, double offset,
+                         const Approach* app) {
+  const TaskInfo& info = tasks_[static_cast<std::size_t>(b.task)];
+  const auto& task = *info.task;
+  UavSched& u = uavs_[static_cast<std::size_t>(ui)];
+  Approach local;
+  if (!app) {
+    local = best_approach(u, b.task, k, at, offset);
+    app = &local;
+  }
+  if (app->items.empty()) return false;
+  const double rem = task.duration - offset;
+  const double cap = piece_capacity(u, info, k, app->charge_start);
+  double w = std::min(rem, cap);
+  if (w >= rem - kEps) w = rem;
+  if (!(w > kEps) || (w < task.min_fragment && w < rem)) return false;
+  if (!b.relay && w < rem) return false;
+  const std::size_t from = u.items.size();
+  u.items.insert(u.items.end(), app->items.begin(), app->items.end());
+  u.items.back().length = w;
+  u.items.back().pinned = b.continuation && offset == info.done;
+  if (!resimulate(u, from)) {
+    u.items.resize(from);
+    return false;
+  }
+  b.extra_dist += app->distance;
+  b.type_cost += check::fragment_type_cost(problem_, *u.uav, task, w);
+  b.cut[static_cast<std::size_t>(k)] = at + w;
+  b.reached[static_cast<std::size_t>(k)] = offset + w;
+  return true;
+}
+
+double Engine::earliest_arrival(const UavSched& u, const TaskInfo& t, int slot, bool recharge_first,
+                                double* dist) const {
+  Cursor c = cursor_before(u, u.items.size());
+  const model::Vec3& place = t.task->slot_position(slot);
+  std::vector<Item> ins;
+  if (recharge_first || c.emergency) {
+    Item rc;
+    rc.kind = StepKind::recharge;
+    rc.station = best_station(c.pos, place);
+    if (rc.station < 0) return kInf;
+    ins.push_back(rc);
+  }
+  if (t.tool >= 0 && !tool_prefix(u, c.tool, t.tool, ins)) return kInf;
+  const double d0 = c.dist;
+  for (auto& x : ins) {
+    if (!advance(u, c, x)) return kInf;
+  }
+  const double d = model::distance(c.pos, place);
+  const double tt = d / u.uav->speed;
+  const double charge = c.charge - battery_.travel_energy(*u.uav, tt);
+  if (charge <
+      u.uav->battery.reserve + home_energy(u, t.home_dist[static_cast<std::size_t>(slot)]) + kEps)
+    return kInf;
+  if (dist) *dist = c.dist - d0 + d;
+  return c.time + tt;
+}
+
+Engine::Approach Engine::best_approach(const UavSched& u, int task, int slot, double start,
+                                       double offset) const {
+  const TaskInfo& info = tasks_[static_cast<std::size_t>(task)];
+  const Cursor c0 = cursor_before(u, u.items.size());
+  const model::Vec3& place = info.task->slot_position(slot);
+  Item ex;
+  ex.kind = StepKind::execute;
+  ex.task = task;
+  ex.slot = slot;
+  ex.offset = offset;
+  ex.length = 0.0;
+  ex.anchored = true;
+  ex.anchor = start;
+  Approach best;
+  for (int option = 0; option < 3; ++option) {
+    std::vector<Item> ins;
+    if (option == 1) {
+      // Recharge on the way: free when there is time before the start.
+      if (c0.charge >= u.uav->battery.capacity - kEps && !c0.emergency) continue;
+      Item rc;
+      rc.kind = StepKind::recharge;
+      rc.station = best_station(c0.pos, place);
+      if (rc.station < 0) continue;
+      ins.push_back(rc);
+    }
+    if (info.tool >= 0 && !tool_prefix(u, c0.tool, info.tool, ins)) return best;
+    if (option == 2) {
+      // Wait landed at the station nearest the place instead of hovering there.
+      if (c0.landed && ins.empty()) continue;
+      int station = -1;
+      const double sd = nearest_station_dist(place, &station);
+      if (station < 0) continue;
+      Item wt;
+      wt.kind = StepKind::wait;
+      wt.station = station;
+      wt.wait_end = start - sd / u.uav->speed;
+      ins.push_back(wt);
+    }
+    ins.push_back(ex);
+    Cursor c = c0;
+    bool ok = true;
+    for (auto& x : ins) ok = ok && advance(u, c, x);
+    if (!ok) continue;
+    const double charge = ins.back().charge_end;
+    const double dist = c.dist - c0.dist;
+    if (charge > best.charge_start + 1e-9 ||
+        (std::abs(charge - best.charge_start) <= 1e-9 && dist < best.distance - 1e-9)) {
+      best.items = std::move(ins);
+      best.charge_start = charge;
+      best.distance = dist;
+    }
+  }
+  if (!best.items.empty()) add_landed_wait(u, c0, place, start, best);
+  return best;
+}
+
+void Engine::add_landed_wait(const UavSched& u, const Cursor& c0, const model::Vec3& place,
+                             double start, Approach& best) const {
+  // A UAV idle on the ground before the start gets an explicit landed wait, so its queue
+  // says "wait at the station until ..." rather than leaving it implicit. Costs nothing.
+  const std::size_t last = best.items.size() - 1;
+  const Item* before = last > 0 ? &best.items[last - 1] : nullptr;
+  const bool landed = before ? before->landed_after : c0.landed;
+  const model::Vec3& at = before ? before->place : c0.pos;
+  const double idle_from = before ? before->end : c0.time;
+  int station = before && before->station >= 0 ? before->station : -1;
+  if (station < 0 && landed) {
+    for (std::size_t i = 0; i < stations_.size() && station < 0; ++i) {
+      if (model::distance(stations_[i], at) <= check::kTolerance) station = static_cast<int>(i);
+    }
+  }
+  const double leave = start - model::distance(at, place) / u.uav->speed;
+  if (!landed || station < 0 || (before && before->kind == StepKind::wait) ||
+      !(leave - idle_from > 1.0))
+    return;
+  std::vector<Item> items(best.items.begin(),
+                          best.items.begin() + static_cast<std::ptrdiff_t>(last));
+  Item wt;
+  wt.kind = StepKind::wait;
+  wt.station = station;
+  wt.wait_end = leave;
+  items.push_back(wt);
+  items.push_back(best.items.back());
+  Cursor c = c0;
+  bool ok = true;
+  for (auto& x : items) ok = ok && advance(u, c, x);
+  if (ok) best.items = std::move(items);
+}
+
+}  // namespace linecrew::planner::greedy

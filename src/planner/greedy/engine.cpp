@@ -1,0 +1,203 @@
+// The greedy engine's setup from a problem, the queue and its dispatch to the constructions,
+// committing a candidate, and the plan with string ids. All arithmetic goes through the battery
+// model, model::distance and check::fragment_type_cost; final feasibility and cost are left to
+// check::validate / check::evaluate (see greedy_planner.cpp).
+#include <algorithm>
+#include <map>
+#include <tuple>
+#include <unordered_map>
+
+#include "engine.hpp"
+#include "linecrew/check/timeline.hpp"
+
+namespace linecrew::planner::greedy {
+
+using model::SplitPolicy;
+using model::StepKind;
+
+Engine::Engine(const model::Problem& problem, const PlannerOptions& options)
+    : problem_(problem),
+      options_(options),
+      battery_(options.battery_model()),
+      weights_(options.weights.value_or(problem.scenario.weights)),
+      now_(problem.state.time),
+      makespan_(problem.state.time) {
+  index_world();
+  index_tasks();
+  build_queue();
+  index_uavs();
+}
+
+int Engine::tool_index(const std::string& tool) {
+  const auto it = std::find(tool_ids_.begin(), tool_ids_.end(), tool);
+  if (it != tool_ids_.end()) return static_cast<int>(it - tool_ids_.begin());
+  tool_ids_.push_back(tool);
+  tool_depot_.push_back(-1);
+  return static_cast<int>(tool_ids_.size()) - 1;
+}
+
+void Engine::index_world() {
+  const auto& world = problem_.scenario.world;
+  for (const auto& s : world.stations) {
+    stations_.push_back(s.position);
+    station_ids_.push_back(s.id);
+  }
+  for (std::size_t d = 0; d < world.depots.size(); ++d) {
+    depot_pos_.push_back(world.depots[d].position);
+    int station = -1;
+    depot_home_.push_back(nearest_station_dist(world.depots[d].position, &station));
+    depot_station_.push_back(station);
+    for (const auto& tool : world.depots[d].tools) {
+      const int ti = tool_index(tool);
+      // First depot listed keeps the tool, as World::depot_of_tool says.
+      if (tool_depot_[static_cast<std::size_t>(ti)] < 0)
+        tool_depot_[static_cast<std::size_t>(ti)] = static_cast<int>(d);
+    }
+  }
+}
+
+void Engine::index_tasks() {
+  std::unordered_map<std::string, bool> seen;
+  for (const auto& task : problem_.tasks) {
+    TaskInfo info;
+    info.task = &task;
+    info.open = seen.emplace(task.id, true).second && !problem_.state.finished(task.id);
+    info.done = problem_.state.done(task.id);
+    if (task.tool) info.tool = tool_index(*task.tool);
+    for (int k = 0; k < std::max(1, task.crew_size); ++k) {
+      int station = -1;
+      const bool known = task.viewpoints.empty() || k < static_cast<int>(task.viewpoints.size());
+      info.home_dist.push_back(known ? nearest_station_dist(task.slot_position(k), &station) : 0.0);
+      info.home_station.push_back(station);
+    }
+    if (info.open && info.done >= task.duration - kEps) info.open = false;
+    tasks_.push_back(std::move(info));
+  }
+}
+
+void Engine::build_queue() {
+  // Higher priority first, then earlier arrival, then declaration order (of the action, then
+  // of the task).
+  std::unordered_map<std::string, int> action_rank;
+  for (std::size_t i = 0; i < problem_.scenario.actions.size(); ++i) {
+    action_rank.emplace(problem_.scenario.actions[i].id, static_cast<int>(i));
+  }
+  std::vector<std::tuple<double, double, int, int>> keys;
+  for (std::size_t i = 0; i < tasks_.size(); ++i) {
+    if (!tasks_[i].open) continue;
+    const auto& task = *tasks_[i].task;
+    const auto it = action_rank.find(task.action_id);
+    const int rank =
+        it == action_rank.end() ? static_cast<int>(action_rank.size() + i) : it->second;
+    keys.emplace_back(-task.priority, task.arrival_time, rank, static_cast<int>(i));
+  }
+  std::sort(keys.begin(), keys.end());
+  for (const auto& k : keys) queue_.push_back(std::get<3>(k));
+}
+
+void Engine::index_uavs() {
+  for (const auto& uav : problem_.scenario.uavs) {
+    UavSched u;
+    u.uav = &uav;
+    const model::UavState* state = problem_.state.find(uav.id);
+    u.usable = state && state->available && uav.speed > 0.0;
+    if (state) {
+      u.initial.pos = state->position;
+      u.initial.time = std::max(state->ready_time, now_);
+      u.initial.charge = state->charge;
+      u.initial.tool = state->tool ? tool_index(*state->tool) : -1;
+      u.initial.landed = state->landed;
+      u.initial.emergency = state->charge < uav.battery.reserve - check::kTolerance;
+      nearest_station_dist(state->position, &u.initial.near_station);
+    }
+    u.initial.max_exec_end = now_;
+    uavs_.push_back(std::move(u));
+  }
+}
+
+void Engine::plan_queue() {
+  for (const int t : queue_) {
+    const TaskInfo& info = tasks_[static_cast<std::size_t>(t)];
+    if (!info.open || info.covered) continue;
+    plan_task(t);
+  }
+}
+
+void Engine::plan_task(int t) {
+  TaskInfo& info = tasks_[static_cast<std::size_t>(t)];
+  const auto& task = *info.task;
+  if (banned.count(task.id)) {
+    fail(t);
+    return;
+  }
+  bool ok = false;
+  if (task.split == SplitPolicy::relay || task.crew_size > 1) {
+    const int lowest = task.hard_crew ? task.crew_size : 1;
+    for (int slots = task.crew_size; slots >= lowest && !ok; --slots)
+      ok = plan_block(t, slots, false);
+  } else if (task.split == SplitPolicy::fragment) {
+    ok = plan_single(t) || plan_fragmented(t);
+  } else {
+    ok = plan_single(t);
+  }
+  if (!ok) fail(t);
+}
+
+void Engine::commit(const Candidate& c) {
+  UavSched& u = uavs_[static_cast<std::size_t>(c.uav)];
+  u.items.insert(u.items.begin() + static_cast<std::ptrdiff_t>(c.pos), c.items.begin(),
+                 c.items.end());
+  resimulate(u, c.pos);
+  if (c.pos == 0) u.current_priority = 0.0;  // the continuation is no longer first: J3 paid
+  for (const auto& it : c.items) {
+    if (it.kind == StepKind::execute) tasks_[static_cast<std::size_t>(it.task)].covered = true;
+  }
+  makespan_ = std::max(makespan_, u.items.back().max_exec_end);
+}
+
+model::Plan Engine::build_plan() const {
+  model::Plan plan;
+  plan.version = options_.plan_version;
+  plan.start_time = now_;
+  for (const auto& u : uavs_) {
+    if (u.items.empty()) continue;
+    model::UavPlan up;
+    up.uav = u.uav->id;
+    up.steps.reserve(u.items.size());
+    for (const auto& it : u.items) {
+      model::Step s;
+      s.kind = it.kind;
+      if (it.kind == StepKind::execute) {
+        s.task = tasks_[static_cast<std::size_t>(it.task)].task->id;
+        s.slot = it.slot;
+        s.offset = it.offset;
+        s.length = it.length;
+      }
+      if (it.station >= 0) s.station = station_ids_[static_cast<std::size_t>(it.station)];
+      if (it.tool >= 0) s.tool = tool_ids_[static_cast<std::size_t>(it.tool)];
+      s.start = it.start;
+      s.end = it.end;
+      up.steps.push_back(std::move(s));
+    }
+    plan.uavs.push_back(std::move(up));
+  }
+  std::map<int, const Unplaced*> by_task;
+  for (const auto& u : unplaced_) by_task.emplace(u.task, &u);
+  for (std::size_t t = 0; t < tasks_.size(); ++t) {
+    const TaskInfo& info = tasks_[t];
+    if (!info.open || info.covered) continue;
+    const auto it = by_task.find(static_cast<int>(t));
+    model::Unassignable entry;
+    entry.task = info.task->id;
+    if (it != by_task.end()) {
+      entry.reason = it->second->reason;
+      entry.detail = it->second->detail;
+    } else {
+      entry.detail = "not planned";
+    }
+    plan.unassignable.push_back(std::move(entry));
+  }
+  return plan;
+}
+
+}  // namespace linecrew::planner::greedy

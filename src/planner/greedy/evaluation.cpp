@@ -1,0 +1,252 @@
+// The shared evaluation core of every greedy construction: where a UAV is between items, the
+// arithmetic of one item from there (check::leg_over and the battery model, as the derived
+// timeline does it), re-timing a suffix, stations, tools, and the objective's terms a candidate
+// changes.
+#include <algorithm>
+#include <cmath>
+
+#include "engine.hpp"
+#include "linecrew/check/objective.hpp"
+#include "linecrew/check/timeline.hpp"
+
+namespace linecrew::planner::greedy {
+
+using model::StepKind;
+
+double Engine::nearest_station_dist(const model::Vec3& p, int* station) const {
+  double best = kInf;
+  for (std::size_t i = 0; i < stations_.size(); ++i) {
+    const double d = model::distance(p, stations_[i]);
+    if (d < best) {
+      best = d;
+      if (station) *station = static_cast<int>(i);
+    }
+  }
+  return best;
+}
+
+int Engine::detour_station(const Cursor& c, int target_station, const model::Vec3& target) const {
+  const int a = c.near_station;
+  const int b = target_station;
+  if (a < 0 || b < 0) return a < 0 ? b : a;
+  const auto via = [&](int s) {
+    const auto& p = stations_[static_cast<std::size_t>(s)];
+    return model::distance(c.pos, p) + model::distance(p, target);
+  };
+  return via(b) < via(a) ? b : a;
+}
+
+int Engine::best_station(const model::Vec3& a, const model::Vec3& b) const {
+  int best = -1;
+  double best_d = kInf;
+  for (std::size_t i = 0; i < stations_.size(); ++i) {
+    const double d = model::distance(a, stations_[i]) + model::distance(stations_[i], b);
+    if (d < best_d) {
+      best_d = d;
+      best = static_cast<int>(i);
+    }
+  }
+  return best;
+}
+
+double Engine::home_energy(const UavSched& u, double dist) const {
+  return check::flight_energy(*u.uav, dist, battery_);
+}
+
+bool Engine::capable(const UavSched& u, const TaskInfo& t) const {
+  if (!u.usable || !u.uav->has_capability(t.task->capability)) return false;
+  if (t.tool < 0) return true;
+  return u.initial.tool == t.tool || tool_depot_[static_cast<std::size_t>(t.tool)] >= 0;
+}
+
+bool Engine::tool_prefix(const UavSched& /*u*/, int carried, int needed,
+                         std::vector<Item>& out) const {
+  if (carried == needed) return true;
+  if (tool_depot_[static_cast<std::size_t>(needed)] < 0) return false;
+  if (carried >= 0) {
+    if (tool_depot_[static_cast<std::size_t>(carried)] < 0) return false;
+    Item drop;
+    drop.kind = StepKind::drop_tool;
+    drop.tool = carried;
+    out.push_back(drop);
+  }
+  Item pick;
+  pick.kind = StepKind::pick_tool;
+  pick.tool = needed;
+  out.push_back(pick);
+  return true;
+}
+
+double Engine::completion_cost(const TaskInfo& t, double end) const {
+  const auto& task = *t.task;
+  double cost =
+      weights_.weighted_completion * task.priority * std::max(0.0, end - task.arrival_time);
+  if (task.deadline)
+    cost += weights_.deadline_excess * task.priority * std::max(0.0, end - *task.deadline);
+  return cost;
+}
+
+double Engine::piece_capacity(const UavSched& u, const TaskInfo& t, int slot,
+                              double charge_start) const {
+  const double spare = charge_start - u.uav->battery.reserve -
+                       home_energy(u, t.home_dist[static_cast<std::size_t>(slot)]) - 4.0 * kEps;
+  if (!(spare > 0.0)) return 0.0;
+  return battery_.work_seconds_for(*u.uav, spare) * (1.0 - 1e-12);
+}
+
+bool Engine::locate(const Cursor& c, Item& it, double& home) const {
+  home = 0.0;
+  switch (it.kind) {
+    case StepKind::execute: {
+      const TaskInfo& info = tasks_[static_cast<std::size_t>(it.task)];
+      it.place = info.task->slot_position(it.slot);
+      home = info.home_dist[static_cast<std::size_t>(it.slot)];
+      it.near_station = info.home_station[static_cast<std::size_t>(it.slot)];
+      break;
+    }
+    case StepKind::recharge:
+      it.place = stations_[static_cast<std::size_t>(it.station)];
+      it.near_station = it.station;
+      break;
+    case StepKind::pick_tool:
+    case StepKind::drop_tool: {
+      const int depot = tool_depot_[static_cast<std::size_t>(it.tool)];
+      if (depot < 0) return false;
+      it.place = depot_pos_[static_cast<std::size_t>(depot)];
+      home = depot_home_[static_cast<std::size_t>(depot)];
+      it.near_station = depot_station_[static_cast<std::size_t>(depot)];
+      break;
+    }
+    case StepKind::wait:
+      if (it.station >= 0) {
+        it.place = stations_[static_cast<std::size_t>(it.station)];
+        it.near_station = it.station;
+      } else {
+        it.place = c.pos;
+        home = nearest_station_dist(c.pos, &it.near_station);
+      }
+      break;
+  }
+  return true;
+}
+
+bool Engine::item_start(const Cursor& c, const Item& it, double earliest, double& start) const {
+  start = earliest;
+  if (it.kind == StepKind::execute) {
+    const TaskInfo& info = tasks_[static_cast<std::size_t>(it.task)];
+    if (it.anchored) {
+      if (earliest > it.anchor + kEps) return false;
+      start = it.anchor;
+    } else {
+      start = std::max(earliest, info.task->arrival_time);
+    }
+    if (info.task->tool && c.tool != info.tool) return false;
+  } else if (it.kind == StepKind::pick_tool) {
+    if (c.tool >= 0) return false;
+  } else if (it.kind == StepKind::drop_tool) {
+    if (c.tool != it.tool) return false;
+  }
+  return true;
+}
+
+bool Engine::advance(const UavSched& u, Cursor& c, Item& it) const {
+  const model::Uav& v = *u.uav;
+  double home = 0.0;
+  if (!locate(c, it, home)) return false;
+  const double d = model::distance(c.pos, it.place);
+  double start = 0.0;
+  if (!item_start(c, it, c.time + d / v.speed, start)) return false;
+  // The derived timeline's own rule (landed UAVs leave just in time, airborne ones hover).
+  const check::Leg leg = check::leg_over(v, d, c.time, c.charge, c.landed, start, battery_);
+  const double charge_start = leg.charge_at_start;
+  double end = start;
+  double charge_end = charge_start;
+  switch (it.kind) {
+    case StepKind::execute:
+      end = start + it.length;
+      charge_end = charge_start - battery_.work_energy(v, it.length);
+      break;
+    case StepKind::recharge:
+      end = start + battery_.recharge_duration(v, charge_start);
+      charge_end = v.battery.capacity;
+      break;
+    case StepKind::pick_tool:
+    case StepKind::drop_tool:
+      end = start + problem_.scenario.tool_handling_time;
+      charge_end = charge_start - battery_.hover_energy(v, end - start);
+      break;
+    case StepKind::wait:
+      end = std::max(start, it.wait_end);
+      charge_end =
+          it.station >= 0 ? charge_start : charge_start - battery_.hover_energy(v, end - start);
+      break;
+  }
+  const double reserve = v.battery.reserve;
+  if (it.kind == StepKind::recharge) {
+    const double lowest = std::min(leg.charge_at_arrival, charge_start);
+    if (lowest < (c.emergency ? 0.0 : reserve) + kEps) return false;
+  } else {
+    if (c.emergency) return false;  // a UAV below reserve must fly straight to a recharge
+    // Invariant: after every item the UAV can still reach a station above reserve, so a
+    // recharge can always be appended later.
+    if (charge_end < reserve + home_energy(u, home) + kEps) return false;
+  }
+  it.start = start;
+  it.end = end;
+  it.charge_end = charge_end;
+  c.dist += d;
+  it.dist_cum = c.dist;
+  if (it.kind == StepKind::execute) c.max_exec_end = std::max(c.max_exec_end, end);
+  it.max_exec_end = c.max_exec_end;
+  if (it.kind == StepKind::pick_tool) c.tool = it.tool;
+  if (it.kind == StepKind::drop_tool) c.tool = -1;
+  if (it.kind == StepKind::execute) {
+    const TaskInfo& info = tasks_[static_cast<std::size_t>(it.task)];
+    const model::Task& task = *info.task;
+    if (task.kind == model::TaskKind::deliver && task.tool &&
+        check::completes_task(task, it.offset, it.length, info.done))
+      c.tool = -1;  // handed over
+  }
+  it.tool_after = c.tool;
+  it.landed_after = it.kind == StepKind::recharge || (it.kind == StepKind::wait && it.station >= 0);
+  c.pos = it.place;
+  c.near_station = it.near_station;
+  c.time = end;
+  c.charge = charge_end;
+  c.landed = it.landed_after;
+  if (it.kind == StepKind::recharge) c.emergency = false;
+  return true;
+}
+
+Cursor Engine::cursor_before(const UavSched& u, std::size_t pos) const {
+  if (pos == 0) return u.initial;
+  const Item& it = u.items[pos - 1];
+  Cursor c;
+  c.pos = it.place;
+  c.time = it.end;
+  c.charge = it.charge_end;
+  c.tool = it.tool_after;
+  c.landed = it.landed_after;
+  c.emergency = false;
+  c.dist = it.dist_cum;
+  c.max_exec_end = it.max_exec_end;
+  c.near_station = it.near_station;
+  return c;
+}
+
+bool Engine::resimulate(UavSched& u, std::size_t from) {
+  Cursor c = cursor_before(u, from);
+  for (std::size_t i = from; i < u.items.size(); ++i) {
+    if (!advance(u, c, u.items[i])) return false;
+  }
+  return true;
+}
+
+void Engine::refresh_makespan() {
+  makespan_ = now_;
+  for (const auto& u : uavs_) {
+    if (!u.items.empty()) makespan_ = std::max(makespan_, u.items.back().max_exec_end);
+  }
+}
+
+}  // namespace linecrew::planner::greedy

@@ -1,0 +1,86 @@
+// Improvement: relocate local search. Each movable single-UAV task (crew 1, split none, no
+// tool, not pinned, not a continuation) is removed and re-inserted at the best position of any
+// UAV if that strictly lowers the estimated cost.
+#include <algorithm>
+
+#include "engine.hpp"
+#include "linecrew/check/objective.hpp"
+
+namespace linecrew::planner::greedy {
+
+using model::SplitPolicy;
+using model::StepKind;
+
+double Engine::relocatable_cost(const UavSched& u) const {
+  // The per-UAV part of the estimated cost that a relocation can change.
+  double cost = u.items.empty() ? 0.0 : weights_.travel_distance * u.items.back().dist_cum;
+  for (const auto& it : u.items) {
+    if (it.kind == StepKind::execute && it.last_piece && !it.anchored) {
+      cost += completion_cost(tasks_[static_cast<std::size_t>(it.task)], it.end);
+    }
+  }
+  return cost;
+}
+
+void Engine::improve() {
+  const double t0 = options_.clock ? options_.clock() : 0.0;
+  auto out_of_time = [&] {
+    return options_.clock && options_.time_limit_seconds > 0.0 &&
+           options_.clock() - t0 > options_.time_limit_seconds;
+  };
+  std::uint64_t iterations = 0;
+  const std::uint64_t budget = options_.improvement_iterations;
+  bool improved = true;
+  while (improved && iterations < budget && !out_of_time()) {
+    improved = false;
+    for (std::size_t ui = 0; ui < uavs_.size() && iterations < budget; ++ui) {
+      for (std::size_t i = 0; i < uavs_[ui].items.size() && iterations < budget; ++i) {
+        const UavSched& u = uavs_[ui];
+        const Item& item = u.items[i];
+        if (item.kind != StepKind::execute || item.anchored || item.pinned || !item.last_piece)
+          continue;
+        const TaskInfo& info = tasks_[static_cast<std::size_t>(item.task)];
+        if (info.tool >= 0 || info.task->split != SplitPolicy::none || info.task->crew_size != 1)
+          continue;
+        if (i == 0 && u.current_priority > 0.0) continue;
+        ++iterations;
+        if ((iterations & 63) == 0 && out_of_time()) return;
+        improved = try_relocate(ui, i) || improved;
+      }
+    }
+  }
+}
+
+bool Engine::try_relocate(std::size_t ui, std::size_t i) {
+  UavSched& u = uavs_[ui];
+  const Item item = u.items[i];
+  const TaskInfo& info = tasks_[static_cast<std::size_t>(item.task)];
+  const std::vector<Item> backup = u.items;
+  const double before = relocatable_cost(u) + weights_.makespan * makespan_;
+  u.items.erase(u.items.begin() + static_cast<std::ptrdiff_t>(i));
+  if (!resimulate(u, i)) {
+    u.items = backup;
+    return false;
+  }
+  const double saved_makespan = makespan_;
+  refresh_makespan();
+  // Gain of removing it: its own completion and type cost, the shift of later work, travel.
+  const double gain =
+      before - (relocatable_cost(u) + weights_.makespan * makespan_) +
+      weights_.type_cost * check::fragment_type_cost(problem_, *u.uav, *info.task, item.length);
+  // Only strict improvements count, so the bar starts at the gain: pruning does the rest.
+  Candidate best;
+  best.cost = gain - 1e-6;
+  for (std::size_t vi = 0; vi < uavs_.size(); ++vi)
+    eval_single(item.task, static_cast<int>(vi), best, true);
+  if (best.uav >= 0) {
+    commit(best);
+    ++moves;
+    return true;
+  }
+  u.items = backup;
+  makespan_ = saved_makespan;
+  return false;
+}
+
+}  // namespace linecrew::planner::greedy
