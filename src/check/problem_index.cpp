@@ -1,5 +1,7 @@
 #include "linecrew/check/problem_index.hpp"
 
+#include "linecrew/check/tolerance.hpp"
+
 namespace linecrew::check {
 
 ProblemIndex::ProblemIndex(const model::Problem& problem) : problem_(&problem) {
@@ -22,7 +24,9 @@ double ProblemIndex::done(const std::string& task) const {
 
 bool ProblemIndex::finished(const std::string& task) const {
   const auto* p = find(progress_, task);
-  return p && p->finished;
+  if (!p) return false;
+  const model::Task* t = find(tasks_, task);
+  return p->finished || (t && work_finished(p->done, t->duration));
 }
 
 }  // namespace linecrew::check

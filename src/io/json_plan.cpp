@@ -248,6 +248,12 @@ void check_fleet_state(const model::Problem& problem, const model::FleetState& s
     const model::TaskProgress& p = state.progress[i];
     const model::Task* task = problem.find_task(p.task);
     if (!task) progress[i].at("task").fail("unknown task \"" + p.task + "\"");
+    // Work done beyond the task is no state a mission can reach (done >= duration - 1e-6
+    // already counts as finished, check::work_finished).
+    if (p.done > task->duration) {
+      progress[i].at("done").fail("must be <= the task's duration (" +
+                                  format_number(task->duration) + ")");
+    }
   }
 }
 

@@ -24,6 +24,8 @@ class ProblemIndex {
   }
   /// Seconds of work already done on a task (0 when none recorded).
   double done(const std::string& task) const;
+  /// Finished: its progress says `finished`, or its work done reaches the duration
+  /// (check::work_finished).
   bool finished(const std::string& task) const;
 
  private:

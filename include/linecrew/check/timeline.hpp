@@ -11,6 +11,7 @@
 
 #include "linecrew/battery/battery_model.hpp"
 #include "linecrew/check/problem_index.hpp"
+#include "linecrew/check/tolerance.hpp"
 #include "linecrew/model/plan.hpp"
 #include "linecrew/model/problem.hpp"
 
@@ -80,8 +81,6 @@ double step_energy(const model::Uav& uav, const model::Step& step,
 /// `fragment_overhead` that is not work. A deliver task hands its tool over then.
 bool completes_task(const model::Task& task, double offset, double length, double done);
 
-/// Tolerance for time and charge comparisons, seconds / energy units.
-inline constexpr double kTolerance = 1e-6;
 
 /// Getting to a step: the travel from where the UAV is and the wait until the step starts.
 struct Leg {

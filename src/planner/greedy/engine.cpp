@@ -70,7 +70,7 @@ void Engine::index_tasks() {
       info.home_dist.push_back(known ? nearest_station_dist(task.slot_position(k), &station) : 0.0);
       info.home_station.push_back(station);
     }
-    if (info.open && info.done >= task.duration - kEps) info.open = false;
+    if (info.open && check::work_finished(info.done, task.duration)) info.open = false;
     tasks_.push_back(std::move(info));
   }
 }

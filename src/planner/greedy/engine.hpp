@@ -22,6 +22,7 @@
 #include <utility>
 #include <vector>
 
+#include "linecrew/check/tolerance.hpp"
 #include "linecrew/planner/planner.hpp"
 
 namespace linecrew::planner::greedy {
@@ -264,8 +265,8 @@ class Engine {
   std::vector<Item> insertion_scratch_;  // eval_single_at's variant, reused across positions
 };
 
-/// Internal comparisons are tighter than the validator's tolerance so that accumulated
-/// rounding never crosses it.
-inline constexpr double kEps = 1e-7;
+/// Planning margin inside every limit (check/tolerance.hpp): tighter than the validator's slack
+/// so that accumulated rounding never crosses it.
+inline constexpr double kEps = check::kPlanningMargin;
 
 }  // namespace linecrew::planner::greedy

@@ -184,7 +184,10 @@ bool Engine::advance(const UavSched& u, Cursor& c, Item& it) const {
   const double reserve = v.battery.reserve;
   if (it.kind == StepKind::recharge) {
     const double lowest = std::min(leg.charge_at_arrival, charge_start);
-    if (lowest < (c.emergency ? 0.0 : reserve) + kEps) return false;
+    // A stranded start may spend its reserve on the way to a first recharge: the validator's
+    // own rule (floor 0, its tolerance), so the planner sends it exactly when the validator
+    // says a station is reachable. Otherwise keep the planning margin above reserve.
+    if (c.emergency ? !check::at_least(lowest, 0.0) : lowest < reserve + kEps) return false;
   } else {
     if (c.emergency) return false;  // a UAV below reserve must fly straight to a recharge
     // Invariant: after every item the UAV can still reach a station above reserve, so a
