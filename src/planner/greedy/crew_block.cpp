@@ -16,44 +16,54 @@ namespace linecrew::planner::greedy {
 using model::SplitPolicy;
 using model::StepKind;
 
-bool Engine::plan_block(int t, int slots, bool continuation) {
-  std::vector<std::size_t> saved(uavs_.size());
-  for (std::size_t i = 0; i < uavs_.size(); ++i) saved[i] = uavs_[i].items.size();
-  const double saved_makespan = makespan_;
-  auto rollback = [&] {
-    for (std::size_t i = 0; i < uavs_.size(); ++i) uavs_[i].items.resize(saved[i]);
-    makespan_ = saved_makespan;
-  };
+namespace {
+
+/// How often a block is retried later when only a late relief was missing (each retry starts
+/// it as much later as that relief was late).
+constexpr int kDelayAttempts = 16;
+
+}  // namespace
+
+Engine::Proposal Engine::propose_block(int t, int slots, bool continuation) {
+  const Snapshot snap = snapshot();
   BlockBuild b;
   b.task = t;
   b.slots = slots;
   b.continuation = continuation;
   b.relay = tasks_[static_cast<std::size_t>(t)].task->split == SplitPolicy::relay;
+  Proposal best;
+  const bool prompt = try_block_strategies(b, snap, best);
+  if (!b.relay || prompt) return best;
+  // Battery cuts alone failed or made the block wait: rotations that cut early and bring the
+  // relieved members back through recharges. Larger spacings cut less often (less travel), so
+  // the first one that starts on time ends the search.
+  for (const double delta : rotation_deltas(t, slots)) {
+    b.policy.delta = delta;
+    if (try_block_strategies(b, snap, best)) break;
+  }
+  return best;
+}
 
+bool Engine::try_block_strategies(BlockBuild& b, const Snapshot& snap, Proposal& best) {
   // Strategies: 0 nearest members as they are; 1 nearest members recharged first; 2 longest
   // endurance first. When only a late relay is missing, the block is delayed (members wait).
-  const int strategies = continuation ? 1 : 3;
-  double best_cost = kInf;
-  int best_strategy = -1;
-  double best_delay = 0.0;
+  const int strategies = b.continuation ? 1 : 3;
+  bool prompt = false;
   for (int s = 0; s < strategies; ++s) {
     double delay = 0.0;
-    for (int attempt = 0; attempt < 4; ++attempt) {
-      const double cost = build_block(b, s, delay, saved_makespan);
-      rollback();
-      if (cost < best_cost - 1e-12) {
-        best_cost = cost;
-        best_strategy = s;
-        best_delay = delay;
+    for (int attempt = 0; attempt < kDelayAttempts; ++attempt) {
+      const double cost = build_block(b, s, delay, snap.makespan);
+      if (std::isfinite(cost)) {
+        Proposal p = capture(snap, cost);
+        if (better(p, best)) best = std::move(p);
+        prompt = prompt || delay == 0.0;
       }
-      if (std::isfinite(cost) || continuation || !std::isfinite(b.lateness)) break;
+      rollback(snap);
+      if (std::isfinite(cost) || b.continuation || !std::isfinite(b.lateness)) break;
       delay += b.lateness + 1e-3;
     }
   }
-  if (best_strategy < 0) return false;
-  build_block(b, best_strategy, best_delay, saved_makespan);
-  tasks_[static_cast<std::size_t>(t)].covered = true;
-  return true;
+  return prompt;
 }
 
 double Engine::build_block(BlockBuild& b, int strategy, double delay, double saved_makespan) {
@@ -134,34 +144,39 @@ bool Engine::choose_members(BlockBuild& b, int strategy) {
 }
 
 bool Engine::place_first_pieces(BlockBuild& b) {
-  const double done = tasks_[static_cast<std::size_t>(b.task)].done;
+  const TaskInfo& info = tasks_[static_cast<std::size_t>(b.task)];
+  const double done = info.done;
+  std::vector<Approach> apps(static_cast<std::size_t>(b.slots));
+  std::vector<double> limits(static_cast<std::size_t>(b.slots), 0.0);
   for (int k = 0; k < b.slots; ++k) {
-    const int ui = b.member[static_cast<std::size_t>(k)];
+    const auto ks = static_cast<std::size_t>(k);
+    const UavSched& u = uavs_[static_cast<std::size_t>(b.member[ks])];
     if (!b.continuation) {
-      if (!place_piece(b, ui, k, b.start, done, nullptr)) return false;
-      continue;
+      apps[ks] = best_approach(u, b.task, k, b.start, done);
+    } else {
+      // Continue in place: the first step is the task itself, starting now, no travel.
+      Item ex = execute_item(b.task, k, done);
+      ex.anchored = true;
+      ex.anchor = now_;
+      Cursor c = cursor_before(u, 0);
+      if (!advance(u, c, ex)) return false;
+      apps[ks].charge_start = ex.charge_end;
+      apps[ks].items.push_back(ex);
     }
-    // Continue in place: the first step is the task itself, starting now, no travel.
-    UavSched& u = uavs_[static_cast<std::size_t>(ui)];
-    Approach app;
-    Item ex;
-    ex.kind = StepKind::execute;
-    ex.task = b.task;
-    ex.slot = k;
-    ex.offset = done;
-    ex.anchored = true;
-    ex.anchor = now_;
-    Cursor c = cursor_before(u, 0);
-    if (!advance(u, c, ex)) return false;
-    app.charge_start = ex.charge_end;
-    app.items.push_back(ex);
-    if (!place_piece(b, ui, k, b.start, done, &app)) return false;
+    if (apps[ks].items.empty()) return false;
+    limits[ks] = piece_capacity(u, info, k, apps[ks].charge_start);
+  }
+  b.forced.assign(static_cast<std::size_t>(b.slots), kInf);
+  for (int k = 0; k < b.slots; ++k) {
+    const auto ks = static_cast<std::size_t>(k);
+    if (!place_piece(b, b.member[ks], k, b.start, done, &apps[ks], first_stint(b, k, limits)))
+      return false;
   }
   return true;
 }
 
 bool Engine::place_piece(BlockBuild& b, int ui, int k, double at, double offset,
-                         const Approach* app) {
+                         const Approach* app, double stint) {
   const TaskInfo& info = tasks_[static_cast<std::size_t>(b.task)];
   const auto& task = *info.task;
   UavSched& u = uavs_[static_cast<std::size_t>(ui)];
@@ -174,6 +189,8 @@ bool Engine::place_piece(BlockBuild& b, int ui, int k, double at, double offset,
   const double rem = task.duration - offset;
   const double cap = piece_capacity(u, info, k, app->charge_start);
   double w = std::min(rem, cap);
+  // A rotation stint; a remainder too short to be worth a relief of its own stays with it.
+  if (stint > 0.0 && w > stint && !(cap >= rem && rem - stint < 0.25 * stint)) w = stint;
   if (w >= rem - kEps) w = rem;
   if (!(w > kEps) || (w < task.min_fragment && w < rem)) return false;
   if (!b.relay && w < rem) return false;
@@ -185,10 +202,12 @@ bool Engine::place_piece(BlockBuild& b, int ui, int k, double at, double offset,
     u.items.resize(from);
     return false;
   }
+  const auto ks = static_cast<std::size_t>(k);
   b.extra_dist += app->distance;
   b.type_cost += check::fragment_type_cost(problem_, *u.uav, task, w);
-  b.cut[static_cast<std::size_t>(k)] = at + w;
-  b.reached[static_cast<std::size_t>(k)] = offset + w;
+  b.cut[ks] = at + w;
+  b.reached[ks] = offset + w;
+  if (!b.forced.empty()) b.forced[ks] = at + std::min(cap, rem);
   return true;
 }
 

@@ -3,6 +3,7 @@
 // model, model::distance and check::fragment_type_cost; final feasibility and cost are left to
 // check::validate / check::evaluate (see greedy_planner.cpp).
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <tuple>
 #include <unordered_map>
@@ -124,23 +125,144 @@ void Engine::plan_queue() {
 }
 
 void Engine::plan_task(int t) {
-  TaskInfo& info = tasks_[static_cast<std::size_t>(t)];
-  const auto& task = *info.task;
-  if (banned.count(task.id)) {
+  if (banned.count(tasks_[static_cast<std::size_t>(t)].task->id)) {
     fail(t);
     return;
   }
-  bool ok = false;
-  if (task.split == SplitPolicy::relay || task.crew_size > 1) {
-    const int lowest = task.hard_crew ? task.crew_size : 1;
-    for (int slots = task.crew_size; slots >= lowest && !ok; --slots)
-      ok = plan_block(t, slots, false);
-  } else if (task.split == SplitPolicy::fragment) {
-    ok = plan_single(t) || plan_fragmented(t);
-  } else {
-    ok = plan_single(t);
+  const Proposal best = propose(t);
+  if (!best.valid()) {
+    fail(t);
+    return;
   }
-  if (!ok) fail(t);
+  apply(best, t);
+}
+
+Engine::Proposal Engine::propose(int t) {
+  const TaskInfo& info = tasks_[static_cast<std::size_t>(t)];
+  const auto& task = *info.task;
+  const bool fragment = task.split == SplitPolicy::fragment;
+  Proposal best;
+  const auto consider = [&](Proposal p) {
+    if (p.valid()) p.cost += interruption_cost(p, t);
+    if (better(p, best)) best = std::move(p);
+  };
+  if (task.crew_size == 1 && task.split != SplitPolicy::relay) {
+    consider(propose_single(t));
+    if (fragment) consider(propose_pieces(t, 0));
+    return best;
+  }
+  bool held = false;  // work in progress some UAV may continue as one block
+  for (const auto& u : uavs_) {
+    const model::UavState* s = problem_.state.find(u.uav->id);
+    held = held || (s && holds(u, info, s->current_slot));
+  }
+  for (const int slots : crew_sizes(task)) {
+    // One member in one piece may go anywhere in a schedule, not only at its end.
+    if (slots == 1) consider(propose_single(t));
+    if (fragment) consider(slots == 1 ? propose_pieces(t, 0) : propose_rounds(t, slots));
+    if (held) consider(propose_block(t, slots, true));
+    consider(propose_block(t, slots, false));
+  }
+  return best;
+}
+
+std::vector<int> Engine::crew_sizes(const model::Task& task) const {
+  const int most = std::max(1, task.crew_size);
+  if (task.hard_crew) return {most};
+  std::vector<int> sizes;
+  if (most <= 8) {
+    for (int n = most; n >= 1; --n) sizes.push_back(n);
+    return sizes;
+  }
+  // Large soft crews: the ends and a spread between them (each size is a full construction).
+  for (const int n : {most, most - 1, (3 * most) / 4, most / 2, most / 4, 3, 2, 1})
+    if (std::find(sizes.begin(), sizes.end(), n) == sizes.end() && n >= 1) sizes.push_back(n);
+  return sizes;
+}
+
+bool Engine::better(const Proposal& a, const Proposal& b) {
+  if (!a.valid()) return false;
+  if (!b.valid()) return true;
+  const double tie = 1e-9 * std::max(1.0, std::abs(b.cost));
+  if (a.cost < b.cost - tie) return true;
+  if (a.cost > b.cost + tie) return false;
+  return a.busy < b.busy - 1e-9;
+}
+
+Engine::Snapshot Engine::snapshot() const {
+  Snapshot s;
+  s.sizes.reserve(uavs_.size());
+  for (const auto& u : uavs_) s.sizes.push_back(u.items.size());
+  s.makespan = makespan_;
+  return s;
+}
+
+void Engine::rollback(const Snapshot& s) {
+  for (std::size_t i = 0; i < uavs_.size(); ++i) uavs_[i].items.resize(s.sizes[i]);
+  makespan_ = s.makespan;
+}
+
+Engine::Proposal Engine::capture(const Snapshot& s, double cost) const {
+  Proposal p;
+  p.cost = cost;
+  for (std::size_t i = 0; i < uavs_.size(); ++i) {
+    const UavSched& u = uavs_[i];
+    const std::size_t from = s.sizes[i];
+    if (u.items.size() <= from) continue;
+    const double old_end = from == 0 ? u.initial.time : u.items[from - 1].end;
+    p.busy += u.items.back().end - old_end;
+    p.tails.emplace_back(
+        static_cast<int>(i),
+        std::vector<Item>(u.items.begin() + static_cast<std::ptrdiff_t>(from), u.items.end()));
+  }
+  return p;
+}
+
+void Engine::apply(const Proposal& p, int t) {
+  if (p.single.uav >= 0) {
+    commit(p.single);
+  } else {
+    for (const auto& [ui, items] : p.tails) {
+      UavSched& u = uavs_[static_cast<std::size_t>(ui)];
+      const std::size_t from = u.items.size();
+      u.items.insert(u.items.end(), items.begin(), items.end());
+      resimulate(u, from);
+      makespan_ = std::max(makespan_, u.items.back().max_exec_end);
+    }
+  }
+  tasks_[static_cast<std::size_t>(t)].covered = true;
+}
+
+double Engine::shortfall_cost(const TaskInfo& info, int slots) const {
+  const auto& task = *info.task;
+  if (task.hard_crew) return 0.0;
+  return weights_.crew_shortfall * task.priority * (task.crew_size - slots) *
+         (task.duration - info.done);
+}
+
+bool Engine::holds(const UavSched& u, const TaskInfo& info, int slot) const {
+  if (!u.usable || !u.items.empty() || u.initial.emergency) return false;
+  const model::UavState* s = problem_.state.find(u.uav->id);
+  return s && s->current_task && *s->current_task == info.task->id && s->current_slot == slot;
+}
+
+double Engine::interruption_cost(const Proposal& p, int t) const {
+  const TaskInfo& info = tasks_[static_cast<std::size_t>(t)];
+  double cost = 0.0;
+  for (std::size_t ui = 0; ui < uavs_.size(); ++ui) {
+    const UavSched& u = uavs_[ui];
+    const model::UavState* state = problem_.state.find(u.uav->id);
+    if (!state || !holds(u, info, state->current_slot)) continue;
+    const std::vector<Item>* first = nullptr;
+    if (p.single.uav == static_cast<int>(ui) && p.single.pos == 0) first = &p.single.items;
+    for (const auto& [vi, items] : p.tails)
+      if (vi == static_cast<int>(ui)) first = &items;
+    const int slot = state->current_slot;
+    const bool continued = first && !first->empty() && first->front().kind == StepKind::execute &&
+                           first->front().task == t && first->front().slot == slot;
+    if (!continued) cost += weights_.interruption * info.task->priority;
+  }
+  return cost;
 }
 
 void Engine::commit(const Candidate& c) {

@@ -10,7 +10,8 @@
 //   single_insertion.cpp  one UAV, one piece, at the best position of any schedule
 //   crew_block.cpp        crew / relay blocks: members, approaches, strategies
 //   relay_chain.cpp       relay cuts inside a block: who relieves whom, when
-//   parallel_pieces.cpp   fragment tasks cut into pieces (one UAV after recharges)
+//   parallel_pieces.cpp   fragment work in pieces on one or several UAVs at once
+//   fragment_rounds.cpp   crew fragment tasks in synchronised rounds
 //   improvement.cpp       relocate local search
 //   unassignable.cpp      the reason and detail of a task left out
 
@@ -126,11 +127,27 @@ class Engine {
     model::UnassignableReason reason;
     std::string detail;
   };
+  /// A single-UAV insertion: `items` go before position `pos` of UAV `uav`.
   struct Candidate {
     int uav = -1;
     std::size_t pos = 0;
     std::vector<Item> items;
     double cost = kInf;
+    double busy = 0.0;  // how much later the UAV's schedule ends
+  };
+  /// Schedule lengths and makespan before a tentative construction (append-only ones).
+  struct Snapshot {
+    std::vector<std::size_t> sizes;
+    double makespan = 0.0;
+  };
+  /// One way to place a task, costed and not yet applied: a single-UAV insertion, or items
+  /// appended to some UAVs' schedules (blocks, relay chains, rounds, pieces).
+  struct Proposal {
+    double cost = kInf;  // estimated objective increase with the weights in use
+    double busy = 0.0;   // Σ how much later each touched schedule ends (tie-break: less)
+    Candidate single;    // used when single.uav >= 0
+    std::vector<std::pair<int, std::vector<Item>>> tails;  // UAV, items appended
+    bool valid() const { return cost < kInf; }
   };
 
   // ---- engine.cpp: setup, dispatch, commit --------------------------------------------------
@@ -140,7 +157,23 @@ class Engine {
   void build_queue();
   void index_uavs();
   void plan_task(int task);
+  /// Every construction that applies to `task`, costed; the cheapest (then least busy).
+  Proposal propose(int task);
+  /// Soft crew sizes worth costing, from `most` down (all of them for small crews).
+  std::vector<int> crew_sizes(const model::Task& task) const;
+  static bool better(const Proposal& a, const Proposal& b);
+  Snapshot snapshot() const;
+  void rollback(const Snapshot& s);
+  /// The items appended since `s` as a proposal of `cost` (the schedules are left as they are).
+  Proposal capture(const Snapshot& s, double cost) const;
+  void apply(const Proposal& p, int task);
   void commit(const Candidate& c);
+  /// Shortfall cost of a soft crew filled with `slots` members.
+  double shortfall_cost(const TaskInfo& info, int slots) const;
+  /// Whether UAV `u` holds `task` (slot `slot`) as work in progress and has nothing planned yet.
+  bool holds(const UavSched& u, const TaskInfo& info, int slot) const;
+  /// J3 of `p`: work in progress on `task` that p does not continue as the holder's first step.
+  double interruption_cost(const Proposal& p, int task) const;
 
   // ---- evaluation.cpp: the shared evaluation core -------------------------------------------
   /// Arithmetic of one item from a cursor (the timeline's rules, through the battery model);
@@ -151,6 +184,7 @@ class Engine {
   /// Start of an item reached `earliest`; false when it breaks an anchor or a tool rule.
   bool item_start(const Cursor& c, const Item& it, double earliest, double& start) const;
   Cursor cursor_before(const UavSched& u, std::size_t pos) const;
+  Cursor end_cursor(const UavSched& u) const { return cursor_before(u, u.items.size()); }
   bool resimulate(UavSched& u, std::size_t from);
   void refresh_makespan();
   double home_energy(const UavSched& u, double dist) const;
@@ -163,19 +197,25 @@ class Engine {
   double completion_cost(const TaskInfo& t, double end) const;
   /// Longest work a UAV starting a piece at `charge_start` can do at slot `slot` of `t`.
   double piece_capacity(const UavSched& u, const TaskInfo& t, int slot, double charge_start) const;
+  /// An execute item of `task` at `slot` (length 0: to be set).
+  Item execute_item(int task, int slot, double offset) const;
 
   // ---- fleet_state.cpp: seeding and loading -------------------------------------------------
   bool seed_emergency(UavSched& u);
   void seed_continuation(UavSched& u);
-  void seed_held_blocks();
+  void seed_held_work();
   /// What loading one step of a previous plan gave: an item, nothing (done, dropped, no work
   /// left), or a plan that cannot be loaded (unknown station or tool).
   enum class Loaded { kept, skipped, broken };
   Loaded load_step(const model::Step& step, const std::unordered_map<std::string, int>& task_index,
                    const std::set<std::string>& drop, Item& it);
+  /// Pieces of fragment tasks in progress at another offset than the work done so far: the
+  /// fleet state cannot tell how far they got, so such a plan is not loaded (full replan).
+  bool parallel_work_in_progress(const model::Plan& previous) const;
 
   // ---- single_insertion.cpp -----------------------------------------------------------------
-  bool plan_single(int task);
+  /// The least-cost insertion of the whole remaining work as one piece (soft crews: one slot).
+  Proposal propose_single(int task);
   void eval_single(int task, int uav, Candidate& best, bool allow_middle);
   /// Evaluates the insertion variants at position `p` of `u`'s schedule into `best`; false when
   /// the position's lower bound already loses (later positions only cost more).
@@ -185,9 +225,10 @@ class Engine {
   bool single_variant(const UavSched& u, const TaskInfo& info, const Cursor& c, int option,
                       const Item& ex, std::vector<Item>& ins, bool& stop) const;
   /// Estimated cost of inserting `ins` (ending at cursor `w`) before item `p`; inf when a later
-  /// item no longer fits or the partial cost already reaches `bar`.
+  /// item no longer fits or the partial cost already reaches `bar`. `end` gets the new end of
+  /// the schedule.
   double suffix_cost(const UavSched& u, std::size_t p, Cursor w, double cost, double floor,
-                     double bar) const;
+                     double bar, double& end) const;
 
   // ---- crew_block.cpp -----------------------------------------------------------------------
   struct Approach {
@@ -195,27 +236,41 @@ class Engine {
     double charge_start = -kInf;
     double distance = 0.0;
   };
+  /// How relay members are cut: at their battery limit only (delta 0), or on a rotation that
+  /// staggers the cuts `delta` seconds apart (first stints delta, 2·delta, ... per slot, later
+  /// stints slots·delta) so that relieved members are back before they are needed again.
+  struct CutPolicy {
+    double delta = 0.0;
+  };
   /// State of one tentative block build (members per slot, cut times, work reached).
   struct BlockBuild {
     int task = -1;
     int slots = 0;
     bool continuation = false;
     bool relay = false;
+    CutPolicy policy;
     std::vector<int> member;
     std::vector<double> cut;
     std::vector<double> reached;
+    std::vector<double> forced;  // latest cut the current member's charge allows
     double start = 0.0;
     double extra_dist = 0.0;
     double type_cost = 0.0;
     double lateness = kInf;  // how much later the block must start for a relay to make it
   };
-  bool plan_block(int task, int slots, bool continuation);
+  /// The cheapest block of `slots` members (strategies, delays, cut policies).
+  Proposal propose_block(int task, int slots, bool continuation);
+  /// Tries the strategies and delays with `policy`; keeps the cheapest in `best`. True when one
+  /// succeeded at the task's earliest start (no delay).
+  bool try_block_strategies(BlockBuild& b, const Snapshot& snap, Proposal& best);
   double build_block(BlockBuild& b, int strategy, double delay, double saved_makespan);
   bool choose_continuing_members(BlockBuild& b);
   bool choose_members(BlockBuild& b, int strategy);
   bool place_first_pieces(BlockBuild& b);
-  /// Appends an anchored piece for `ui` at slot k from `at`; false when it cannot work at all.
-  bool place_piece(BlockBuild& b, int ui, int k, double at, double offset, const Approach* app);
+  /// Appends an anchored piece for `ui` at slot k from `at` of at most `stint` seconds (0: no
+  /// limit but the battery); false when it cannot work at all.
+  bool place_piece(BlockBuild& b, int ui, int k, double at, double offset, const Approach* app,
+                   double stint = 0.0);
   double earliest_arrival(const UavSched& u, const TaskInfo& t, int slot, bool recharge_first,
                           double* dist) const;
   Approach best_approach(const UavSched& u, int task, int slot, double start, double offset) const;
@@ -230,14 +285,78 @@ class Engine {
   int best_relief(const BlockBuild& b, int k, double at, double offset, int leaving, Approach& app);
   /// The relieved member flies to recharge at the station nearest its viewpoint.
   void send_to_recharge(BlockBuild& b, int leaving, int k);
+  /// A planned cut found no relief: keep the member on until the earliest relief can be there
+  /// (within its battery). False when no relief comes in time.
+  bool postpone_cut(BlockBuild& b, int k, int leaving);
+  /// The first-stint length of slot k under the policy (its rank among the members' limits).
+  double first_stint(const BlockBuild& b, int k, const std::vector<double>& limits) const;
+  /// Rotation cut spacings worth trying for a relay of `slots` members, largest first.
+  std::vector<double> rotation_deltas(int task, int slots) const;
 
-  // ---- parallel_pieces.cpp ------------------------------------------------------------------
-  bool plan_fragmented(int task);
-  /// The pieces of `task` on UAV `ui` appended after its schedule, separated by recharges.
-  bool pieces_on(int task, int ui, Candidate& best);
+  // ---- parallel_pieces.cpp: fragment work in pieces, several crews at once ------------------
+  /// One possible piece (or round) of a crew: earliest start and longest length.
+  struct PieceSlot {
+    double start = 0.0;
+    double cap = 0.0;
+  };
+  /// A crew that can work on a fragment task: one UAV (pieces) or `slots` UAVs (rounds), with
+  /// up to two ways to begin (as it is; recharged first), each a list of pieces at full length.
+  struct Crew {
+    std::vector<int> uavs;  // member per slot
+    std::vector<int> slots;
+    bool in_place = false;  // the members hold the task now: the first piece continues it
+    std::vector<std::vector<PieceSlot>> variants;
+    std::vector<std::vector<Item>> prefixes;  // pieces: the items before the first piece
+  };
+  /// A piece as placed: crew, variant, start, length and offset.
+  struct PlacedPiece {
+    int crew = -1;
+    double start = 0.0;
+    double length = 0.0;
+    double offset = 0.0;
+  };
+  /// Crew-1 fragment task (or a soft crew shrunk to one slot): pieces on one or several UAVs
+  /// at once, balanced so that they end together; the cheapest number of UAVs wins.
+  Proposal propose_pieces(int task, int slot);
+  /// The pieces UAV `ui` could do, one list per way to begin.
+  Crew single_crew(int task, int slot, int ui);
+  /// Pieces at full length from cursor `c` (after `prefix`), until `work` is covered.
+  std::vector<PieceSlot> piece_list(int task, int slot, int ui, Cursor c,
+                                    std::vector<Item> prefix) const;
+  /// Effective work of a piece `length` long (overhead and minimum fragment applied).
+  double piece_work(const model::Task& task, double length) const;
+  /// Work all `crews` can do with pieces ending by `t` (each with its best variant).
+  double work_by(const model::Task& task, const std::vector<Crew>& crews, double t) const;
+  /// The earliest end time by which `crews` together cover `work`; inf when they cannot.
+  double balanced_end(const model::Task& task, const std::vector<Crew>& crews, double work) const;
+  /// The pieces of `crews` truncated at `end`, with offsets, covering the remaining work.
+  std::vector<PlacedPiece> place_pieces(const TaskInfo& info, const std::vector<Crew>& crews,
+                                        double end, std::vector<int>& variant) const;
+  /// Appends the pieces of single-UAV crews to their schedules; inf when one does not fit.
+  double build_pieces(int task, int slot, const std::vector<Crew>& crews,
+                      const std::vector<PlacedPiece>& pieces, const std::vector<int>& variant);
+
+  // ---- fragment_rounds.cpp: synchronised rounds of a crew fragment task ---------------------
+  /// Crew fragment task with `slots` members: rounds in which every member works the same
+  /// interval, recharges, and the next round starts; several crews may run rounds at once.
+  Proposal propose_rounds(int task, int slots);
+  /// Crews of `slots` members each (work-in-progress holders first), by earliest availability.
+  std::vector<Crew> round_crews(int task, int slots);
+  /// The rounds a crew could do at full length (tentatively appended, then rolled back).
+  std::vector<PieceSlot> round_list(int task, const Crew& crew, bool recharged);
+  /// Appends one round for every member of `crew`; false when a member cannot make it.
+  bool append_round(int task, const Crew& crew, double start, double length, double offset,
+                    bool recharge_after, bool first_in_place);
+  /// Appends the rounds to the members' schedules; inf when one does not fit.
+  double build_rounds(int task, const std::vector<Crew>& crews,
+                      const std::vector<PlacedPiece>& pieces);
 
   // ---- unassignable.cpp ---------------------------------------------------------------------
   void fail(int task);
+  /// A proof that no plan of the model can hold the task (reason out_of_range), or empty.
+  std::string impossibility(const TaskInfo& info) const;
+  /// What was tried, for a task left out for lack of a construction (reason other).
+  std::string tried(const TaskInfo& info) const;
 
   // ---- improvement.cpp ----------------------------------------------------------------------
   double relocatable_cost(const UavSched& u) const;

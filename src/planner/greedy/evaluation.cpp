@@ -94,6 +94,15 @@ double Engine::piece_capacity(const UavSched& u, const TaskInfo& t, int slot,
   return battery_.work_seconds_for(*u.uav, spare) * (1.0 - 1e-12);
 }
 
+Item Engine::execute_item(int task, int slot, double offset) const {
+  Item ex;
+  ex.kind = StepKind::execute;
+  ex.task = task;
+  ex.slot = slot;
+  ex.offset = offset;
+  return ex;
+}
+
 bool Engine::locate(const Cursor& c, Item& it, double& home) const {
   home = 0.0;
   switch (it.kind) {

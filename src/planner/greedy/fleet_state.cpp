@@ -19,7 +19,7 @@ void Engine::seed_state() {
     seed_continuation(u);
   }
   refresh_makespan();
-  seed_held_blocks();
+  seed_held_work();
 }
 
 bool Engine::seed_emergency(UavSched& u) {
@@ -55,7 +55,8 @@ void Engine::seed_continuation(UavSched& u) {
     TaskInfo& info = tasks_[t];
     if (!info.open || info.covered || info.task->id != *state->current_task) continue;
     const auto& task = *info.task;
-    if (task.crew_size != 1 || task.split == SplitPolicy::relay || state->current_slot != 0) return;
+    // Crew, relay and fragment work in progress is seed_held_work's (blocks, rounds, pieces).
+    if (task.crew_size != 1 || task.split != SplitPolicy::none || state->current_slot != 0) return;
     Item ex;
     ex.kind = StepKind::execute;
     ex.task = static_cast<int>(t);
@@ -73,24 +74,43 @@ void Engine::seed_continuation(UavSched& u) {
   }
 }
 
-void Engine::seed_held_blocks() {
-  // Crew and relay tasks in progress continue as one block from now when every slot is held.
+void Engine::seed_held_work() {
+  // Tasks some UAV is working on now are placed first, so that the holders can continue them
+  // (a block from now when every slot is held, a round in place, a piece in place), before
+  // other work is given to the holders.
   for (const int t : queue_) {
     const auto& info = tasks_[static_cast<std::size_t>(t)];
-    if (info.covered) continue;
-    const auto& task = *info.task;
-    if (task.crew_size == 1 && task.split != SplitPolicy::relay) continue;
+    if (info.covered || banned.count(info.task->id)) continue;
     bool held = false;
-    for (const auto& s : problem_.state.uavs)
-      held = held || (s.current_task && *s.current_task == task.id);
-    if (held) plan_block(t, task.crew_size, true);
+    for (const auto& u : uavs_) {
+      const model::UavState* s = problem_.state.find(u.uav->id);
+      held = held || (s && holds(u, info, s->current_slot));
+    }
+    if (!held) continue;
+    const Proposal p = propose(t);
+    if (p.valid()) apply(p, t);
   }
 }
 
 // ---------------------------------------------------------------------------------------------
 // Repair: load a previous plan.
 
+bool Engine::parallel_work_in_progress(const model::Plan& previous) const {
+  for (const auto& plan : previous.uavs) {
+    for (const auto& step : plan.steps) {
+      if (step.kind != StepKind::execute || !(step.start < now_ - kEps) || step.end <= now_)
+        continue;
+      const model::Task* task = problem_.find_task(step.task);
+      if (task && task->split == SplitPolicy::fragment &&
+          step.offset > problem_.state.done(task->id) + check::kTolerance)
+        return true;
+    }
+  }
+  return false;
+}
+
 bool Engine::load(const model::Plan& previous, const std::set<std::string>& drop) {
+  if (parallel_work_in_progress(previous)) return false;
   std::unordered_map<std::string, int> task_index;
   for (std::size_t t = 0; t < tasks_.size(); ++t) {
     if (tasks_[t].open) task_index.emplace(tasks_[t].task->id, static_cast<int>(t));

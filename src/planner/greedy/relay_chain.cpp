@@ -1,12 +1,15 @@
-// Relay chains inside a crew block (split relay): when a member's charge ends its piece before
-// the work does, the capable UAV that can be on station by the cut and work longest takes over
-// exactly at the cut (offset and start continue, so start − offset is the block's origin for
-// every piece) and the relieved member flies to recharge (the paper's Fig. 3). Cuts are taken in
-// time order across slots.
+// Relay chains inside a crew block (split relay): when a member's piece ends before the work
+// does, the capable UAV that can be on station by the cut and work longest takes over exactly at
+// the cut (offset and start continue, so start − offset is the block's origin for every piece)
+// and the relieved member flies to recharge (the paper's Fig. 3). Cuts are taken in time order
+// across slots. A cut is where the battery forces it, or — on a rotation — chosen earlier, so
+// that members leave one at a time and are back, recharged, before they are needed again: with
+// fewer than twice the crew's UAVs that is the only way to cover a long relay.
 #include <algorithm>
 #include <cmath>
 
 #include "engine.hpp"
+#include "linecrew/check/objective.hpp"
 
 namespace linecrew::planner::greedy {
 
@@ -28,6 +31,7 @@ bool Engine::run_relays(BlockBuild& b) {
     Approach app;
     const int relief = best_relief(b, k, at, offset, leaving, app);
     if (relief < 0) {
+      if (b.policy.delta > 0.0 && postpone_cut(b, k, leaving)) continue;
       for (std::size_t ui = 0; ui < uavs_.size(); ++ui) {
         if (static_cast<int>(ui) == leaving || !capable(uavs_[ui], info)) continue;
         const double a = earliest_arrival(uavs_[ui], info, k, true, nullptr);
@@ -37,7 +41,8 @@ bool Engine::run_relays(BlockBuild& b) {
     }
     send_to_recharge(b, leaving, k);
     // The relief's approach does not depend on the leaving UAV's recharge.
-    if (!place_piece(b, relief, k, at, offset, &app)) return false;
+    const double stint = b.policy.delta > 0.0 ? b.slots * b.policy.delta : 0.0;
+    if (!place_piece(b, relief, k, at, offset, &app, stint)) return false;
     b.member[static_cast<std::size_t>(k)] = relief;
   }
   return true;
@@ -82,6 +87,82 @@ void Engine::send_to_recharge(BlockBuild& b, int leaving, int k) {
     b.extra_dist +=
         model::distance(task.slot_position(k), stations_[static_cast<std::size_t>(station)]);
   }
+}
+
+bool Engine::postpone_cut(BlockBuild& b, int k, int leaving) {
+  const TaskInfo& info = tasks_[static_cast<std::size_t>(b.task)];
+  const auto ks = static_cast<std::size_t>(k);
+  const double at = b.cut[ks];
+  const double rest = info.task->duration - b.reached[ks];
+  const double limit = std::min(b.forced[ks], at + rest);
+  if (!(limit > at + kEps)) return false;
+  double next = kInf;  // the earliest a relief can be at the viewpoint after `at`
+  for (std::size_t ui = 0; ui < uavs_.size(); ++ui) {
+    if (static_cast<int>(ui) == leaving || !capable(uavs_[ui], info)) continue;
+    for (const bool recharge_first : {false, true}) {
+      const double a = earliest_arrival(uavs_[ui], info, k, recharge_first, nullptr);
+      if (a > at + 1e-6 && a < next) next = a;
+    }
+  }
+  const double until = std::min(limit, next);
+  if (!(until < kInf) || !(until > at)) return false;
+  // The member's current piece is the last item of its schedule: work on until then.
+  UavSched& u = uavs_[static_cast<std::size_t>(leaving)];
+  Item& piece = u.items.back();
+  if (piece.kind != StepKind::execute || piece.task != b.task || piece.slot != k) return false;
+  const double extra = until - at;
+  piece.length += extra;
+  if (!resimulate(u, u.items.size() - 1)) {
+    u.items.back().length -= extra;
+    resimulate(u, u.items.size() - 1);
+    return false;
+  }
+  b.type_cost += check::fragment_type_cost(problem_, *u.uav, *info.task, extra);
+  b.cut[ks] = until;
+  b.reached[ks] += extra;
+  return true;
+}
+
+double Engine::first_stint(const BlockBuild& b, int k, const std::vector<double>& limits) const {
+  if (!(b.policy.delta > 0.0)) return 0.0;
+  // The member with the least endurance leaves first, then the next: cuts delta apart.
+  int rank = 0;
+  const auto ks = static_cast<std::size_t>(k);
+  for (int j = 0; j < b.slots; ++j) {
+    const auto js = static_cast<std::size_t>(j);
+    if (limits[js] < limits[ks] || (limits[js] == limits[ks] && j < k)) ++rank;
+  }
+  return (rank + 1) * b.policy.delta;
+}
+
+std::vector<double> Engine::rotation_deltas(int t, int slots) const {
+  const TaskInfo& info = tasks_[static_cast<std::size_t>(t)];
+  int capable_count = 0;
+  double work = kInf;  // the shortest stint any capable UAV can do on a full battery
+  double away = 0.0;   // the longest time one needs to fly to recharge and back
+  for (const auto& u : uavs_) {
+    if (!capable(u, info)) continue;
+    ++capable_count;
+    const model::Uav& v = *u.uav;
+    const double home = info.home_dist[0];
+    work = std::min(work, piece_capacity(u, info, 0, v.battery.capacity));
+    const double low = v.battery.reserve + home_energy(u, home);
+    away = std::max(away, 2.0 * home / v.speed + battery_.recharge_duration(v, low));
+  }
+  std::vector<double> deltas;
+  if (capable_count <= slots || !(work < kInf) || !(work > 0.0)) return deltas;
+  // Steady rotation: one cut every delta, each UAV's turn every `capable` cuts, so a relieved
+  // member is back in time when capable · delta >= slots · delta + away.
+  const double steady = away / (capable_count - slots);
+  const double hi = work / slots;
+  const double lo = std::max({steady * 1.01, info.task->min_fragment, 1.0});
+  const int steps = 6;
+  for (int i = 0; i <= steps; ++i) {
+    const double d =
+        lo < hi ? hi * std::pow(lo / hi, static_cast<double>(i) / steps) : hi * (1.0 - 0.15 * i);
+    if (d >= std::max(info.task->min_fragment, 1.0)) deltas.push_back(d);
+  }
+  return deltas;
 }
 
 }  // namespace linecrew::planner::greedy

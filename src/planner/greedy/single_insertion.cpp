@@ -10,14 +10,18 @@ namespace linecrew::planner::greedy {
 
 using model::StepKind;
 
-bool Engine::plan_single(int t) {
+Engine::Proposal Engine::propose_single(int t) {
   Candidate best;
-  const bool middle = tasks_[static_cast<std::size_t>(t)].tool < 0;
+  const TaskInfo& info = tasks_[static_cast<std::size_t>(t)];
+  const bool middle = info.tool < 0;
   for (std::size_t ui = 0; ui < uavs_.size(); ++ui)
     eval_single(t, static_cast<int>(ui), best, middle);
-  if (best.uav < 0) return false;
-  commit(best);
-  return true;
+  Proposal p;
+  if (best.uav < 0) return p;
+  p.cost = best.cost + shortfall_cost(info, 1);
+  p.busy = best.busy;
+  p.single = std::move(best);
+  return p;
 }
 
 void Engine::eval_single(int t, int ui, Candidate& best, bool allow_middle) {
@@ -84,13 +88,16 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
     for (auto& x : ins) ok = ok && advance(u, w, x);
     if (!ok) continue;
     const double own = type_cost + j3 + completion_cost(info, ins.back().end);
-    const double cost = suffix_cost(u, p, w, own, weights_.travel_distance * detour, best.cost);
+    double end = 0.0;
+    const double cost =
+        suffix_cost(u, p, w, own, weights_.travel_distance * detour, best.cost, end);
     if (!(cost < kInf)) continue;
     if (cost < best.cost - 1e-12) {
       best.cost = cost;
       best.uav = ui;
       best.pos = p;
       best.items = ins;
+      best.busy = end - (n ? u.items.back().end : u.initial.time);
     }
     if (option == 0) break;
   }
@@ -137,7 +144,7 @@ bool Engine::single_variant(const UavSched& u, const TaskInfo& info, const Curso
 }
 
 double Engine::suffix_cost(const UavSched& u, std::size_t p, Cursor w, double cost, double floor,
-                           double bar) const {
+                           double bar, double& end) const {
   const std::size_t n = u.items.size();
   const double old_dist = n ? u.items.back().dist_cum : 0.0;
   // Later work only gets later, so the partial cost is a lower bound: stop once it loses.
@@ -152,6 +159,7 @@ double Engine::suffix_cost(const UavSched& u, std::size_t p, Cursor w, double co
   }
   cost += weights_.travel_distance * (w.dist - old_dist) +
           weights_.makespan * (std::max(makespan_, w.max_exec_end) - makespan_);
+  end = w.time;
   return cost;
 }
 

@@ -1,5 +1,17 @@
-// The reason and detail of a task the constructions could not place.
+// The reason and detail of a task the constructions could not place. A reason other than
+// `other` is a claim about the model, so it is made only with a proof (numbers in the detail):
+//   no_capable_uav / tool_missing / crew_unavailable — by counting;
+//   out_of_range — by bounds that hold for every plan: the most a UAV can work in one visit
+//   (from a full battery at the station nearest the work, or from its state, straight there,
+//   no hover, back to the nearest station above reserve), the least time it is away between
+//   visits (two flights and a recharge from full), and what that allows in any window as long as
+//   the work (relays), in one piece (split none) or per round (fragment crews).
+// Anything else is `other`, with what was tried.
+#include <algorithm>
+#include <cmath>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "engine.hpp"
 
@@ -7,35 +19,49 @@ namespace linecrew::planner::greedy {
 
 using model::SplitPolicy;
 
+namespace {
+
+std::string num(double x) {
+  std::ostringstream out;
+  out.precision(x < 100.0 ? 3 : 6);
+  out << x;
+  return out.str();
+}
+
+/// What one capable UAV can do for a task at most, whatever the plan.
+struct Reach {
+  const model::Uav* uav = nullptr;
+  double visit = 0.0;   // longest work of one visit (from its state or a full battery), s
+  double full = 0.0;    // longest work of a visit from a full battery, s
+  double away = 0.0;    // shortest time between two visits (fly, recharge from full, fly), s
+  double flight = 0.0;  // flight time between the work and its nearest station, s
+};
+
+/// Most work in any window of `window` s: v visits, each ≤ its bound, v − 1 absences between.
+double window_work(const Reach& r, double window) {
+  double best = 0.0;
+  for (int v = 1; v <= 64; ++v) {
+    const double time_left = window - (v - 1) * r.away;
+    if (!(time_left > 0.0)) break;
+    best = std::max(best, std::min(time_left, r.visit + (v - 1) * r.full));
+    if (!(r.full > 0.0)) break;
+  }
+  return std::max(0.0, best);
+}
+
+}  // namespace
+
 void Engine::fail(int t) {
   TaskInfo& info = tasks_[static_cast<std::size_t>(t)];
   const auto& task = *info.task;
   ++failures_;
   int capable_count = 0;
   bool tool_reachable = info.tool < 0 || tool_depot_[static_cast<std::size_t>(info.tool)] >= 0;
-  bool in_range = false;
-  int whole = 0;  // capable UAVs that can do all the remaining work on one battery
   for (const auto& u : uavs_) {
     const model::UavState* s = problem_.state.find(u.uav->id);
     if (!s || !s->available || !u.uav->has_capability(task.capability)) continue;
     ++capable_count;
     if (info.tool >= 0 && u.initial.tool == info.tool) tool_reachable = true;
-    // Full battery from the nearest station: go, work (all of it unless relays may cut), return.
-    const double need_work = task.split == SplitPolicy::none ? task.duration - info.done : kEps;
-    const double round_trip = 2.0 * home_energy(u, info.home_dist[0]);
-    const double spare = u.uav->battery.capacity - u.uav->battery.reserve - round_trip;
-    // A tool is fetched on its own leg: station, depot, back to a station (recharge), then the
-    // task.
-    bool tool_leg = true;
-    if (info.tool >= 0 && u.initial.tool != info.tool &&
-        tool_depot_[static_cast<std::size_t>(info.tool)] >= 0) {
-      const auto depot = static_cast<std::size_t>(tool_depot_[static_cast<std::size_t>(info.tool)]);
-      tool_leg = u.uav->battery.capacity - u.uav->battery.reserve >=
-                 2.0 * home_energy(u, depot_home_[depot]) +
-                     battery_.hover_energy(*u.uav, problem_.scenario.tool_handling_time);
-    }
-    if (tool_leg && spare >= battery_.work_energy(*u.uav, need_work)) in_range = true;
-    if (tool_leg && spare >= battery_.work_energy(*u.uav, task.duration - info.done)) ++whole;
   }
   Unplaced out{t, model::UnassignableReason::other, ""};
   if (banned.count(task.id)) {
@@ -50,16 +76,137 @@ void Engine::fail(int t) {
     out.reason = model::UnassignableReason::crew_unavailable;
     out.detail = "crew of " + std::to_string(task.crew_size) + " but only " +
                  std::to_string(capable_count) + " capable UAV(s)";
-  } else if (!in_range) {
+  } else if (std::string proof = impossibility(info); !proof.empty()) {
     out.reason = model::UnassignableReason::out_of_range;
-    out.detail = "no capable UAV can reach it, work and return to a station on a full battery";
-  } else if (whole < task.crew_size && capable_count <= task.crew_size) {
-    out.reason = model::UnassignableReason::out_of_range;
-    out.detail = "longer than one battery allows and no spare capable UAV to relay";
+    out.detail = std::move(proof);
   } else {
-    out.detail = "no feasible position in any capable UAV's schedule";
+    out.detail = tried(info);
   }
   unplaced_.push_back(std::move(out));
+}
+
+std::string Engine::impossibility(const TaskInfo& info) const {
+  const auto& task = *info.task;
+  const double work = task.duration - info.done;
+  const int crew = task.hard_crew ? std::max(1, task.crew_size) : 1;
+  std::vector<Reach> reach;
+  int fetchers = 0;  // capable UAVs that carry the tool or can fetch it and land
+  for (const auto& u : uavs_) {
+    const model::UavState* s = problem_.state.find(u.uav->id);
+    if (!s || !s->available || !u.uav->has_capability(task.capability)) continue;
+    const model::Uav& v = *u.uav;
+    // Without stations nothing recharges and nothing must be kept to land (docs/model.md).
+    const bool landable = !stations_.empty();
+    const auto flight = [&](double d) { return landable ? home_energy(u, d) : 0.0; };
+    Reach r;
+    r.uav = &v;
+    const bool stranded = u.initial.emergency;
+    for (int k = 0; k < std::max(1, task.crew_size); ++k) {
+      const double home = info.home_dist[static_cast<std::size_t>(k)];
+      const model::Vec3& p = task.slot_position(k);
+      const double full =
+          landable ? v.battery.capacity - v.battery.reserve - 2.0 * flight(home) : -kInf;
+      const double now = stranded ? -kInf
+                                  : s->charge - v.battery.reserve -
+                                        flight(model::distance(s->position, p)) - flight(home);
+      const auto seconds = [&](double energy) {
+        return energy > 0.0 ? battery_.work_seconds_for(v, energy) : 0.0;
+      };
+      r.full = std::max(r.full, seconds(full));
+      r.visit = std::max({r.visit, seconds(full), seconds(now)});
+      const double fly = home / v.speed;
+      r.away = k == 0 ? 2.0 * fly : std::min(r.away, 2.0 * fly);
+      r.flight = k == 0 ? fly : std::min(r.flight, fly);
+    }
+    r.away = landable ? r.away + battery_.recharge_duration(v, v.battery.capacity) : kInf;
+    if (info.tool < 0 || u.initial.tool == info.tool) {
+      ++fetchers;
+    } else {
+      const auto depot = static_cast<std::size_t>(tool_depot_[static_cast<std::size_t>(info.tool)]);
+      const double hover = battery_.hover_energy(v, problem_.scenario.tool_handling_time);
+      const double at_depot = std::max(
+          stranded ? -kInf : s->charge - flight(model::distance(s->position, depot_pos_[depot])),
+          v.battery.capacity - flight(depot_home_[depot]));
+      if (at_depot - hover - v.battery.reserve - flight(depot_home_[depot]) >= -kEps) ++fetchers;
+    }
+    reach.push_back(r);
+  }
+  if (fetchers == 0) {
+    return "no capable UAV carries tool \"" + *task.tool +
+           "\" or can fetch it at its depot and still land above reserve";
+  }
+  std::sort(reach.begin(), reach.end(),
+            [](const Reach& a, const Reach& b) { return a.visit > b.visit; });
+  const Reach& best = reach.front();
+  const std::string visit_why = " (" + best.uav->id + ": battery " +
+                                num(best.uav->battery.capacity) + ", reserve " +
+                                num(best.uav->battery.reserve) + ", " + num(best.flight) +
+                                " s from the nearest station each way)";
+  if (!(best.visit > kEps)) {
+    return "no capable UAV can reach it and still land above reserve" + visit_why;
+  }
+  const auto nth = static_cast<std::size_t>(crew - 1);
+  if (task.split == SplitPolicy::none || task.split == SplitPolicy::fragment) {
+    // One piece (or one round) of the whole work by `crew` UAVs at once.
+    if (nth < reach.size() && reach[nth].visit >= work - kEps) return "";
+    if (task.split == SplitPolicy::none) {
+      return "needs " + num(work) + " s in one piece by " + std::to_string(crew) +
+             " UAV(s) at once; the most one capable UAV can work in one visit is " +
+             num(best.visit) + " s" + visit_why;
+    }
+    // Pieces: every one after the first carries the overhead and all but the last are at least
+    // min_fragment long; a crew's piece is as short as its weakest member's.
+    std::vector<double> full;
+    for (const auto& r : reach) full.push_back(r.full);
+    std::sort(full.rbegin(), full.rend());
+    const double later = nth < full.size() ? full[nth] - task.fragment_overhead : 0.0;
+    const double first = nth < reach.size() ? reach[nth].visit : 0.0;
+    if (later > kEps && later >= task.min_fragment - kEps && first >= task.min_fragment - kEps)
+      return "";
+    return "needs " + num(work) + " s; a piece by " + std::to_string(crew) +
+           " UAV(s) at once can be at most " + num(first) + " s, and a later one (overhead " +
+           num(task.fragment_overhead) + " s, minimum " + num(task.min_fragment) +
+           " s) adds no work" + visit_why;
+  }
+  // Relay: the crew works crew × work slot-seconds within one block of `work` seconds.
+  double most = 0.0;
+  double away = kInf;
+  for (const auto& r : reach) {
+    most += window_work(r, work);
+    away = std::min(away, r.away);
+  }
+  if (most >= crew * work - kEps) return "";
+  return "a crew of " + std::to_string(crew) + " must work " + std::to_string(crew) + " x " +
+         num(work) + " s within the " + num(work) + " s of the relay; the " +
+         std::to_string(reach.size()) + " capable UAV(s) can work at most " + num(most) +
+         " s in any " + num(work) + " s (one visit at most " + num(best.visit) + " s, at least " +
+         num(away) + " s away to recharge between visits)" + visit_why;
+}
+
+std::string Engine::tried(const TaskInfo& info) const {
+  const auto& task = *info.task;
+  int capable_count = 0;
+  for (const auto& u : uavs_) capable_count += capable(u, info) ? 1 : 0;
+  std::string what;
+  const bool fragment = task.split == SplitPolicy::fragment;
+  if (task.crew_size == 1 || !task.hard_crew) what += "single-UAV insertion at every position";
+  if (fragment) {
+    what += what.empty() ? "" : ", ";
+    what += task.crew_size == 1 || !task.hard_crew ? "pieces on one or several UAVs" : "";
+    if (task.crew_size > 1) {
+      what += task.hard_crew ? "" : ", ";
+      what += "synchronised rounds of " +
+              std::string(task.hard_crew ? std::to_string(task.crew_size) : "each crew size");
+    }
+  }
+  if (task.crew_size > 1 || task.split == SplitPolicy::relay) {
+    what += what.empty() ? "" : ", ";
+    what += task.split == SplitPolicy::relay
+                ? "relay blocks with battery cuts and with rotations (early cuts)"
+                : "one block with the whole crew";
+  }
+  return "not placed by any construction (tried " + what + "; " + std::to_string(capable_count) +
+         " capable UAV(s)), although no bound of the model rules it out";
 }
 
 }  // namespace linecrew::planner::greedy
