@@ -54,8 +54,7 @@ bool Engine::try_block_strategies(BlockBuild& b, const Snapshot& snap, Proposal&
     for (int attempt = 0; attempt < kDelayAttempts; ++attempt) {
       const double cost = build_block(b, s, delay, snap.makespan);
       if (std::isfinite(cost)) {
-        Proposal p = capture(snap, cost);
-        if (better(p, best)) best = std::move(p);
+        keep_if_better(snap, b.task, cost, best);
         prompt = prompt || delay == 0.0;
       }
       rollback(snap);
@@ -96,7 +95,7 @@ bool Engine::choose_continuing_members(BlockBuild& b) {
   const auto& task = *tasks_[static_cast<std::size_t>(b.task)].task;
   b.start = now_;
   for (std::size_t ui = 0; ui < uavs_.size(); ++ui) {
-    const auto* s = problem_.state.find(uavs_[ui].uav->id);
+    const auto* s = uavs_[ui].state;
     if (!s || !s->current_task || *s->current_task != task.id) continue;
     if (!uavs_[ui].usable || !uavs_[ui].items.empty() || s->current_slot < 0 ||
         s->current_slot >= b.slots)

@@ -101,6 +101,7 @@ void Engine::index_uavs() {
     UavSched u;
     u.uav = &uav;
     const model::UavState* state = problem_.state.find(uav.id);
+    u.state = state;
     u.usable = state && state->available && uav.speed > 0.0;
     if (state) {
       u.initial.pos = state->position;
@@ -142,23 +143,27 @@ Engine::Proposal Engine::propose(int t) {
   const auto& task = *info.task;
   const bool fragment = task.split == SplitPolicy::fragment;
   Proposal best;
+  // A task no plan of the model can hold is not worth any construction (fail() says why).
+  if (!impossibility(info).empty()) return best;
   const auto consider = [&](Proposal p) {
-    if (p.valid()) p.cost += interruption_cost(p, t);
     if (better(p, best)) best = std::move(p);
   };
+  // One piece needs one visit long enough (a cheap bound spares the insertion search).
+  const bool one_piece =
+      task.split == SplitPolicy::none || longest_visit(info) >= task.duration - info.done - kEps;
   if (task.crew_size == 1 && task.split != SplitPolicy::relay) {
-    consider(propose_single(t));
+    if (one_piece) consider(propose_single(t));
     if (fragment) consider(propose_pieces(t, 0));
     return best;
   }
   bool held = false;  // work in progress some UAV may continue as one block
   for (const auto& u : uavs_) {
-    const model::UavState* s = problem_.state.find(u.uav->id);
+    const model::UavState* s = u.state;
     held = held || (s && holds(u, info, s->current_slot));
   }
   for (const int slots : crew_sizes(task)) {
     // One member in one piece may go anywhere in a schedule, not only at its end.
-    if (slots == 1) consider(propose_single(t));
+    if (slots == 1 && one_piece) consider(propose_single(t));
     if (fragment) consider(slots == 1 ? propose_pieces(t, 0) : propose_rounds(t, slots));
     if (held) consider(propose_block(t, slots, true));
     consider(propose_block(t, slots, false));
@@ -218,6 +223,30 @@ Engine::Proposal Engine::capture(const Snapshot& s, double cost) const {
   return p;
 }
 
+void Engine::keep_if_better(const Snapshot& s, int t, double cost, Proposal& best) const {
+  const TaskInfo& info = tasks_[static_cast<std::size_t>(t)];
+  Proposal probe;
+  for (std::size_t i = 0; i < uavs_.size(); ++i) {
+    const UavSched& u = uavs_[i];
+    const std::size_t from = s.sizes[i];
+    if (from == 0 && u.state && u.state->current_task == info.task->id && u.usable &&
+        !u.initial.emergency) {
+      // A holder of this task: continued only when its first item is the task at its slot.
+      const bool continued = !u.items.empty() && u.items.front().kind == StepKind::execute &&
+                             u.items.front().task == t &&
+                             u.items.front().slot == u.state->current_slot;
+      if (!continued) cost += weights_.interruption * info.task->priority;
+    }
+    if (u.items.size() <= from) continue;
+    probe.busy += u.items.back().end - (from == 0 ? u.initial.time : u.items[from - 1].end);
+  }
+  probe.cost = cost;
+  if (better(probe, best)) {
+    best = capture(s, cost);
+    best.busy = probe.busy;
+  }
+}
+
 void Engine::apply(const Proposal& p, int t) {
   if (p.single.uav >= 0) {
     commit(p.single);
@@ -242,7 +271,7 @@ double Engine::shortfall_cost(const TaskInfo& info, int slots) const {
 
 bool Engine::holds(const UavSched& u, const TaskInfo& info, int slot) const {
   if (!u.usable || !u.items.empty() || u.initial.emergency) return false;
-  const model::UavState* s = problem_.state.find(u.uav->id);
+  const model::UavState* s = u.state;
   return s && s->current_task && *s->current_task == info.task->id && s->current_slot == slot;
 }
 
@@ -251,7 +280,7 @@ double Engine::interruption_cost(const Proposal& p, int t) const {
   double cost = 0.0;
   for (std::size_t ui = 0; ui < uavs_.size(); ++ui) {
     const UavSched& u = uavs_[ui];
-    const model::UavState* state = problem_.state.find(u.uav->id);
+    const model::UavState* state = u.state;
     if (!state || !holds(u, info, state->current_slot)) continue;
     const std::vector<Item>* first = nullptr;
     if (p.single.uav == static_cast<int>(ui) && p.single.pos == 0) first = &p.single.items;

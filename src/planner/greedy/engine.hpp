@@ -72,6 +72,7 @@ struct Cursor {
 /// One UAV's schedule.
 struct UavSched {
   const model::Uav* uav = nullptr;
+  const model::UavState* state = nullptr;  // its entry in the fleet state (nullptr: none)
   Cursor initial;
   bool usable = true;
   double current_priority = 0.0;  // priority of a floating in-progress continuation (J3)
@@ -166,6 +167,9 @@ class Engine {
   void rollback(const Snapshot& s);
   /// The items appended since `s` as a proposal of `cost` (the schedules are left as they are).
   Proposal capture(const Snapshot& s, double cost) const;
+  /// Keeps the items appended since `s` for `task` in `best` when they beat it (copied only
+  /// then); J3 of holders the tentative schedules do not continue is added to `cost`.
+  void keep_if_better(const Snapshot& s, int task, double cost, Proposal& best) const;
   void apply(const Proposal& p, int task);
   void commit(const Candidate& c);
   /// Shortfall cost of a soft crew filled with `slots` members.
@@ -306,6 +310,7 @@ class Engine {
     std::vector<int> slots;
     bool in_place = false;  // the members hold the task now: the first piece continues it
     std::vector<std::vector<PieceSlot>> variants;
+    int chosen = 0;                           // the variant used (balance() picks it)
     std::vector<std::vector<Item>> prefixes;  // pieces: the items before the first piece
   };
   /// A piece as placed: crew, variant, start, length and offset.
@@ -325,16 +330,20 @@ class Engine {
                                     std::vector<Item> prefix) const;
   /// Effective work of a piece `length` long (overhead and minimum fragment applied).
   double piece_work(const model::Task& task, double length) const;
-  /// Work all `crews` can do with pieces ending by `t` (each with its best variant).
-  double work_by(const model::Task& task, const std::vector<Crew>& crews, double t) const;
-  /// The earliest end time by which `crews` together cover `work`; inf when they cannot.
+  /// Work one list of pieces does with pieces cut at `t`.
+  double work_by(const model::Task& task, const std::vector<PieceSlot>& list, double t) const;
+  /// The earliest end time by which the chosen variants of `crews` together cover `work`
+  /// (a sweep over the pieces' start and end times: the work done by t is piecewise linear);
+  /// inf when they cannot.
   double balanced_end(const model::Task& task, const std::vector<Crew>& crews, double work) const;
+  /// Chooses each crew's variant (the one doing most by the common end) and returns that end.
+  double balance(const model::Task& task, std::vector<Crew>& crews, double work) const;
   /// The pieces of `crews` truncated at `end`, with offsets, covering the remaining work.
   std::vector<PlacedPiece> place_pieces(const TaskInfo& info, const std::vector<Crew>& crews,
-                                        double end, std::vector<int>& variant) const;
+                                        double end) const;
   /// Appends the pieces of single-UAV crews to their schedules; inf when one does not fit.
   double build_pieces(int task, int slot, const std::vector<Crew>& crews,
-                      const std::vector<PlacedPiece>& pieces, const std::vector<int>& variant);
+                      const std::vector<PlacedPiece>& pieces);
 
   // ---- fragment_rounds.cpp: synchronised rounds of a crew fragment task ---------------------
   /// Crew fragment task with `slots` members: rounds in which every member works the same
@@ -355,6 +364,9 @@ class Engine {
   void fail(int task);
   /// A proof that no plan of the model can hold the task (reason out_of_range), or empty.
   std::string impossibility(const TaskInfo& info) const;
+  /// The most work any capable UAV can do in one visit at slot 0 of the task (an upper bound:
+  /// from a full battery at the nearest station or from its state, straight there, no hover).
+  double longest_visit(const TaskInfo& info) const;
   /// What was tried, for a task left out for lack of a construction (reason other).
   std::string tried(const TaskInfo& info) const;
 
@@ -362,6 +374,16 @@ class Engine {
   double relocatable_cost(const UavSched& u) const;
   /// Tries to relocate item `i` of UAV `ui`; true when it moved.
   bool try_relocate(std::size_t ui, std::size_t i);
+  /// What the last failed relocation of a task saw: the move count then and the makespan. A
+  /// UAV not changed since (changed_at_ <= moves_at) cannot offer anything better now.
+  struct FailedRelocation {
+    std::uint64_t moves_at = 0;
+    double makespan = 0.0;
+    bool valid = false;
+  };
+  std::vector<FailedRelocation> failed_relocation_;  // per task
+  std::vector<std::uint64_t> changed_at_;            // per UAV: move count of its last change
+  std::uint64_t move_count_ = 0;
 
   const model::Problem& problem_;
   const PlannerOptions& options_;

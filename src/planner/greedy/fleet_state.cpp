@@ -49,7 +49,7 @@ bool Engine::seed_emergency(UavSched& u) {
 }
 
 void Engine::seed_continuation(UavSched& u) {
-  const model::UavState* state = problem_.state.find(u.uav->id);
+  const model::UavState* state = u.state;
   if (!state || !state->current_task) return;
   for (std::size_t t = 0; t < tasks_.size(); ++t) {
     TaskInfo& info = tasks_[t];
@@ -83,7 +83,7 @@ void Engine::seed_held_work() {
     if (info.covered || banned.count(info.task->id)) continue;
     bool held = false;
     for (const auto& u : uavs_) {
-      const model::UavState* s = problem_.state.find(u.uav->id);
+      const model::UavState* s = u.state;
       held = held || (s && holds(u, info, s->current_slot));
     }
     if (!held) continue;

@@ -42,16 +42,12 @@ Engine::Proposal Engine::propose_rounds(int t, int slots) {
   std::vector<Crew> used;
   for (const auto& crew : crews) {
     used.push_back(crew);
-    const double end = balanced_end(task, used, work);
+    const double end = balance(task, used, work);
     if (!(end < kInf)) continue;
-    std::vector<int> variant;  // the start of each crew's rounds already says how it began
-    const std::vector<PlacedPiece> pieces = place_pieces(info, used, end, variant);
+    const std::vector<PlacedPiece> pieces = place_pieces(info, used, end);
     if (pieces.empty()) continue;
     const double cost = build_rounds(t, used, pieces);
-    if (cost < kInf) {
-      Proposal p = capture(snap, cost + shortfall_cost(info, slots));
-      if (better(p, best)) best = std::move(p);
-    }
+    if (cost < kInf) keep_if_better(snap, t, cost + shortfall_cost(info, slots), best);
     rollback(snap);
   }
   return best;

@@ -30,6 +30,9 @@ void Engine::improve() {
   };
   std::uint64_t iterations = 0;
   const std::uint64_t budget = options_.improvement_iterations;
+  failed_relocation_.assign(tasks_.size(), FailedRelocation{});
+  changed_at_.assign(uavs_.size(), 0);
+  move_count_ = 0;
   bool improved = true;
   while (improved && iterations < budget && !out_of_time()) {
     improved = false;
@@ -55,6 +58,20 @@ bool Engine::try_relocate(std::size_t ui, std::size_t i) {
   UavSched& u = uavs_[ui];
   const Item item = u.items[i];
   const TaskInfo& info = tasks_[static_cast<std::size_t>(item.task)];
+  // Only the UAVs changed since this task last failed to move can offer something better (the
+  // rest would give the same costs against the same bar), unless its own UAV or the makespan
+  // changed. Exact: the same moves are found, only sooner.
+  FailedRelocation& failed = failed_relocation_[static_cast<std::size_t>(item.task)];
+  const bool same =
+      failed.valid && changed_at_[ui] <= failed.moves_at && failed.makespan == makespan_;
+  if (same) {
+    bool any = false;
+    for (std::size_t vi = 0; vi < uavs_.size() && !any; ++vi)
+      any = changed_at_[vi] > failed.moves_at;
+    if (!any) return false;
+  }
+  const std::uint64_t seen = failed.moves_at;
+  failed = {move_count_, makespan_, true};
   const std::vector<Item> backup = u.items;
   const double before = relocatable_cost(u) + weights_.makespan * makespan_;
   u.items.erase(u.items.begin() + static_cast<std::ptrdiff_t>(i));
@@ -71,11 +88,17 @@ bool Engine::try_relocate(std::size_t ui, std::size_t i) {
   // Only strict improvements count, so the bar starts at the gain: pruning does the rest.
   Candidate best;
   best.cost = gain - 1e-6;
-  for (std::size_t vi = 0; vi < uavs_.size(); ++vi)
+  for (std::size_t vi = 0; vi < uavs_.size(); ++vi) {
+    if (same && changed_at_[vi] <= seen) continue;
     eval_single(item.task, static_cast<int>(vi), best, true);
+  }
   if (best.uav >= 0) {
     commit(best);
     ++moves;
+    ++move_count_;
+    changed_at_[ui] = move_count_;
+    changed_at_[static_cast<std::size_t>(best.uav)] = move_count_;
+    failed.valid = false;
     return true;
   }
   u.items = backup;

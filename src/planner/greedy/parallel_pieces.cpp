@@ -51,17 +51,13 @@ Engine::Proposal Engine::propose_pieces(int t, int slot) {
   if (all.empty()) return best;
   std::sort(order.begin(), order.end());
   const Snapshot snap = snapshot();
-  const auto evaluate = [&](const std::vector<Crew>& crews) {
-    const double end = balanced_end(task, crews, work);
+  const auto evaluate = [&](std::vector<Crew> crews) {
+    const double end = balance(task, crews, work);
     if (!(end < kInf)) return;
-    std::vector<int> variant;
-    const std::vector<PlacedPiece> pieces = place_pieces(info, crews, end, variant);
+    const std::vector<PlacedPiece> pieces = place_pieces(info, crews, end);
     if (pieces.empty()) return;
-    const double cost = build_pieces(t, slot, crews, pieces, variant);
-    if (cost < kInf) {
-      Proposal p = capture(snap, cost + shortfall_cost(info, 1));
-      if (better(p, best)) best = std::move(p);
-    }
+    const double cost = build_pieces(t, slot, crews, pieces);
+    if (cost < kInf) keep_if_better(snap, t, cost + shortfall_cost(info, 1), best);
     rollback(snap);
   };
   for (const auto& c : all) evaluate({c});
@@ -139,59 +135,92 @@ double Engine::piece_work(const model::Task& task, double length) const {
   return work >= std::max(task.min_fragment, kShortestPiece) ? work : 0.0;
 }
 
-double Engine::work_by(const model::Task& task, const std::vector<Crew>& crews, double t) const {
-  double total = 0.0;
-  for (const auto& crew : crews) {
-    double best = 0.0;
-    for (const auto& list : crew.variants) {
-      double w = 0.0;
-      for (const auto& p : list) {
-        if (p.start >= t) break;
-        w += piece_work(task, std::min(p.cap, t - p.start));
-      }
-      best = std::max(best, w);
-    }
-    total += best;
+double Engine::work_by(const model::Task& task, const std::vector<PieceSlot>& list,
+                       double t) const {
+  double w = 0.0;
+  for (const auto& p : list) {
+    if (p.start >= t) break;
+    w += piece_work(task, std::min(p.cap, t - p.start));
   }
-  return total > 0.0 ? total + task.fragment_overhead : 0.0;
+  return w;
 }
 
 double Engine::balanced_end(const model::Task& task, const std::vector<Crew>& crews,
                             double work) const {
-  double lo = kInf, hi = 0.0;
+  // A piece adds nothing until it is worth making (start + overhead + shortest), then jumps to
+  // the shortest piece and grows by 1 s per s until it is full: events with jumps and slopes.
+  const double overhead = task.fragment_overhead;
+  const double shortest = std::max(task.min_fragment, kShortestPiece);
+  struct Event {
+    double t;
+    double jump;
+    int slope;
+    bool operator<(const Event& o) const { return t < o.t; }
+  };
+  std::vector<Event> events;
   for (const auto& crew : crews) {
-    for (const auto& list : crew.variants) {
-      lo = std::min(lo, list.front().start);
-      hi = std::max(hi, list.back().start + list.back().cap);
+    for (const auto& p : crew.variants[static_cast<std::size_t>(crew.chosen)]) {
+      if (p.cap - overhead < shortest) continue;
+      const double on = p.start + overhead + shortest;
+      const double off = p.start + p.cap;
+      events.push_back({on, shortest, off > on ? 1 : 0});
+      if (off > on) events.push_back({off, 0.0, -1});
     }
   }
-  if (!(lo < kInf) || work_by(task, crews, hi) < work - kEps) return kInf;
-  for (int i = 0; i < 80 && hi - lo > 1e-12 * std::max(1.0, std::abs(hi)); ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (work_by(task, crews, mid) >= work ? hi : lo) = mid;
+  std::sort(events.begin(), events.end());
+  // The first piece in offset order carries no overhead: once any piece counts, add it back.
+  const double need = work - overhead;
+  double value = 0.0, previous = 0.0;
+  int slope = 0;
+  for (std::size_t i = 0; i < events.size();) {
+    const double t = events[i].t;
+    if (i > 0) {
+      const double at = value + slope * (t - previous);
+      if (at >= need && slope > 0) return previous + (need - value) / slope;
+      value = at;
+    }
+    for (; i < events.size() && events[i].t == t; ++i) {
+      value += events[i].jump;
+      slope += events[i].slope;
+    }
+    previous = t;
+    if (value >= need) return t;
   }
-  return hi;
+  return kInf;
+}
+
+double Engine::balance(const model::Task& task, std::vector<Crew>& crews, double work) const {
+  for (auto& crew : crews) crew.chosen = 0;
+  double end = balanced_end(task, crews, work);
+  for (int round = 0; round < 3 && end < kInf; ++round) {
+    bool changed = false;
+    for (auto& crew : crews) {
+      int best = crew.chosen;
+      double most = work_by(task, crew.variants[static_cast<std::size_t>(best)], end);
+      for (std::size_t v = 0; v < crew.variants.size(); ++v) {
+        const double w = work_by(task, crew.variants[v], end);
+        if (w > most + kEps) {
+          most = w;
+          best = static_cast<int>(v);
+        }
+      }
+      changed = changed || best != crew.chosen;
+      crew.chosen = best;
+    }
+    if (!changed) break;
+    end = balanced_end(task, crews, work);
+  }
+  return end;
 }
 
 std::vector<Engine::PlacedPiece> Engine::place_pieces(const TaskInfo& info,
-                                                      const std::vector<Crew>& crews, double end,
-                                                      std::vector<int>& variant) const {
+                                                      const std::vector<Crew>& crews,
+                                                      double end) const {
   const auto& task = *info.task;
-  // Each crew's best way to begin at `end`, and its pieces cut there, in start order.
+  // Each crew's pieces cut at `end`, in start order.
   std::vector<std::tuple<double, int, double>> candidates;  // start, crew, length
-  variant.assign(crews.size(), 0);
   for (std::size_t c = 0; c < crews.size(); ++c) {
-    double best = -1.0;
-    for (std::size_t v = 0; v < crews[c].variants.size(); ++v) {
-      double w = 0.0;
-      for (const auto& p : crews[c].variants[v])
-        if (p.start < end) w += piece_work(task, std::min(p.cap, end - p.start));
-      if (w > best) {
-        best = w;
-        variant[c] = static_cast<int>(v);
-      }
-    }
-    for (const auto& p : crews[c].variants[static_cast<std::size_t>(variant[c])])
+    for (const auto& p : crews[c].variants[static_cast<std::size_t>(crews[c].chosen)])
       if (p.start < end)
         candidates.emplace_back(p.start, static_cast<int>(c), std::min(p.cap, end - p.start));
   }
@@ -202,8 +231,8 @@ std::vector<Engine::PlacedPiece> Engine::place_pieces(const TaskInfo& info,
     const double overhead = out.empty() ? 0.0 : task.fragment_overhead;
     const double rest = task.duration - offset;
     double work = std::min(length - overhead, rest);
-    if (work < rest - kEps && (out.empty() ? length : piece_work(task, length)) <
-                                  std::max(task.min_fragment, kShortestPiece))
+    const double worth = out.empty() ? length : piece_work(task, length);
+    if (work < rest - kEps && worth < std::max(task.min_fragment, kShortestPiece))
       continue;  // too short to be worth a piece (the last one may be short)
     if (!(work > kEps)) continue;
     if (work >= rest - kEps) work = rest;
@@ -219,8 +248,7 @@ std::vector<Engine::PlacedPiece> Engine::place_pieces(const TaskInfo& info,
 }
 
 double Engine::build_pieces(int t, int slot, const std::vector<Crew>& crews,
-                            const std::vector<PlacedPiece>& pieces,
-                            const std::vector<int>& variant) {
+                            const std::vector<PlacedPiece>& pieces) {
   const TaskInfo& info = tasks_[static_cast<std::size_t>(t)];
   const auto& task = *info.task;
   double type_cost = 0.0, distance = 0.0, end = now_, makespan = makespan_;
@@ -233,7 +261,7 @@ double Engine::build_pieces(int t, int slot, const std::vector<Crew>& crews,
     for (const auto& p : pieces) {
       if (p.crew != static_cast<int>(c)) continue;
       if (!any) {
-        const auto& prefix = crews[c].prefixes[static_cast<std::size_t>(variant[c])];
+        const auto& prefix = crews[c].prefixes[static_cast<std::size_t>(crews[c].chosen)];
         u.items.insert(u.items.end(), prefix.begin(), prefix.end());
       } else {
         Item rc;

@@ -57,6 +57,9 @@ int Engine::best_relief(const BlockBuild& b, int k, double at, double offset, in
   double best_work = 0.0;
   for (std::size_t ui = 0; ui < uavs_.size(); ++ui) {
     if (static_cast<int>(ui) == leaving || !capable(uavs_[ui], info)) continue;
+    // Busy past the cut (working another slot, or away recharging): it cannot be there.
+    const UavSched& u = uavs_[ui];
+    if ((u.items.empty() ? u.initial.time : u.items.back().end) > at + kEps) continue;
     ++nodes;
     Approach app = best_approach(uavs_[ui], b.task, k, at, offset);
     if (app.items.empty()) continue;

@@ -18,9 +18,9 @@ Engine::Proposal Engine::propose_single(int t) {
     eval_single(t, static_cast<int>(ui), best, middle);
   Proposal p;
   if (best.uav < 0) return p;
-  p.cost = best.cost + shortfall_cost(info, 1);
   p.busy = best.busy;
   p.single = std::move(best);
+  p.cost = p.single.cost + shortfall_cost(info, 1) + interruption_cost(p, t);
   return p;
 }
 

@@ -58,7 +58,7 @@ void Engine::fail(int t) {
   int capable_count = 0;
   bool tool_reachable = info.tool < 0 || tool_depot_[static_cast<std::size_t>(info.tool)] >= 0;
   for (const auto& u : uavs_) {
-    const model::UavState* s = problem_.state.find(u.uav->id);
+    const model::UavState* s = u.state;
     if (!s || !s->available || !u.uav->has_capability(task.capability)) continue;
     ++capable_count;
     if (info.tool >= 0 && u.initial.tool == info.tool) tool_reachable = true;
@@ -89,10 +89,25 @@ std::string Engine::impossibility(const TaskInfo& info) const {
   const auto& task = *info.task;
   const double work = task.duration - info.done;
   const int crew = task.hard_crew ? std::max(1, task.crew_size) : 1;
+  // Quick way out for the common case: `crew` capable UAVs that can each do all of it in one
+  // visit from a full battery at the nearest station (and carry or fetch its tool) prove
+  // nothing is impossible.
+  if (info.tool < 0 && !stations_.empty()) {
+    int whole = 0;
+    for (const auto& u : uavs_) {
+      if (!u.state || !u.state->available || !u.uav->has_capability(task.capability)) continue;
+      const model::Uav& v = *u.uav;
+      const double spare =
+          v.battery.capacity - v.battery.reserve - 2.0 * home_energy(u, info.home_dist[0]);
+      if (task.viewpoints.empty() && spare > 0.0 && battery_.work_seconds_for(v, spare) >= work)
+        ++whole;
+      if (whole >= crew) return "";
+    }
+  }
   std::vector<Reach> reach;
   int fetchers = 0;  // capable UAVs that carry the tool or can fetch it and land
   for (const auto& u : uavs_) {
-    const model::UavState* s = problem_.state.find(u.uav->id);
+    const model::UavState* s = u.state;
     if (!s || !s->available || !u.uav->has_capability(task.capability)) continue;
     const model::Uav& v = *u.uav;
     // Without stations nothing recharges and nothing must be kept to land (docs/model.md).
@@ -121,7 +136,7 @@ std::string Engine::impossibility(const TaskInfo& info) const {
     r.away = landable ? r.away + battery_.recharge_duration(v, v.battery.capacity) : kInf;
     if (info.tool < 0 || u.initial.tool == info.tool) {
       ++fetchers;
-    } else {
+    } else if (tool_depot_[static_cast<std::size_t>(info.tool)] >= 0) {
       const auto depot = static_cast<std::size_t>(tool_depot_[static_cast<std::size_t>(info.tool)]);
       const double hover = battery_.hover_energy(v, problem_.scenario.tool_handling_time);
       const double at_depot = std::max(
@@ -131,6 +146,8 @@ std::string Engine::impossibility(const TaskInfo& info) const {
     }
     reach.push_back(r);
   }
+  // propose() asks before fail() has ruled out these cases: say so rather than read past them.
+  if (reach.empty()) return "no available UAV has capability \"" + task.capability + "\"";
   if (fetchers == 0) {
     return "no capable UAV carries tool \"" + *task.tool +
            "\" or can fetch it at its depot and still land above reserve";
@@ -138,12 +155,14 @@ std::string Engine::impossibility(const TaskInfo& info) const {
   std::sort(reach.begin(), reach.end(),
             [](const Reach& a, const Reach& b) { return a.visit > b.visit; });
   const Reach& best = reach.front();
-  const std::string visit_why = " (" + best.uav->id + ": battery " +
-                                num(best.uav->battery.capacity) + ", reserve " +
-                                num(best.uav->battery.reserve) + ", " + num(best.flight) +
-                                " s from the nearest station each way)";
+  // Built only for a proof (formatting numbers is far dearer than the bounds).
+  const auto visit_why = [&best] {
+    return " (" + best.uav->id + ": battery " + num(best.uav->battery.capacity) + ", reserve " +
+           num(best.uav->battery.reserve) + ", " + num(best.flight) +
+           " s from the nearest station each way)";
+  };
   if (!(best.visit > kEps)) {
-    return "no capable UAV can reach it and still land above reserve" + visit_why;
+    return "no capable UAV can reach it and still land above reserve" + visit_why();
   }
   const auto nth = static_cast<std::size_t>(crew - 1);
   if (task.split == SplitPolicy::none || task.split == SplitPolicy::fragment) {
@@ -152,7 +171,7 @@ std::string Engine::impossibility(const TaskInfo& info) const {
     if (task.split == SplitPolicy::none) {
       return "needs " + num(work) + " s in one piece by " + std::to_string(crew) +
              " UAV(s) at once; the most one capable UAV can work in one visit is " +
-             num(best.visit) + " s" + visit_why;
+             num(best.visit) + " s" + visit_why();
     }
     // Pieces: every one after the first carries the overhead and all but the last are at least
     // min_fragment long; a crew's piece is as short as its weakest member's.
@@ -166,7 +185,7 @@ std::string Engine::impossibility(const TaskInfo& info) const {
     return "needs " + num(work) + " s; a piece by " + std::to_string(crew) +
            " UAV(s) at once can be at most " + num(first) + " s, and a later one (overhead " +
            num(task.fragment_overhead) + " s, minimum " + num(task.min_fragment) +
-           " s) adds no work" + visit_why;
+           " s) adds no work" + visit_why();
   }
   // Relay: the crew works crew × work slot-seconds within one block of `work` seconds.
   double most = 0.0;
@@ -180,7 +199,27 @@ std::string Engine::impossibility(const TaskInfo& info) const {
          num(work) + " s within the " + num(work) + " s of the relay; the " +
          std::to_string(reach.size()) + " capable UAV(s) can work at most " + num(most) +
          " s in any " + num(work) + " s (one visit at most " + num(best.visit) + " s, at least " +
-         num(away) + " s away to recharge between visits)" + visit_why;
+         num(away) + " s away to recharge between visits)" + visit_why();
+}
+
+double Engine::longest_visit(const TaskInfo& info) const {
+  if (stations_.empty()) return kInf;  // nothing to keep for landing: no cheap bound
+  const auto& task = *info.task;
+  const model::Vec3& p = task.slot_position(0);
+  double best = 0.0;
+  for (const auto& u : uavs_) {
+    if (!capable(u, info) || !u.state) continue;
+    const model::Uav& v = *u.uav;
+    const double home = home_energy(u, info.home_dist[0]);
+    double spare = v.battery.capacity - v.battery.reserve - 2.0 * home;
+    if (!u.initial.emergency) {
+      const double now = u.state->charge - v.battery.reserve -
+                         home_energy(u, model::distance(u.state->position, p)) - home;
+      spare = std::max(spare, now);
+    }
+    if (spare > 0.0) best = std::max(best, battery_.work_seconds_for(v, spare));
+  }
+  return best;
 }
 
 std::string Engine::tried(const TaskInfo& info) const {
