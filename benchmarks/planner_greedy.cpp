@@ -43,6 +43,41 @@ BENCHMARK(BM_GreedyPlan)
     ->Args({100, 1000, 0})
     ->Unit(benchmark::kMillisecond);
 
+// The long-work family (issue 12): tasks of 0.35 to 2.5 batteries, fragment rounds, parallel
+// pieces, relay rotations, soft crews. Objective: 0 default weights, 1 makespan only.
+void BM_GreedyLong(benchmark::State& state) {
+  planner::GeneratorOptions g;
+  g.family = planner::ScenarioFamily::long_work;
+  g.uavs = static_cast<int>(state.range(0));
+  g.tasks = static_cast<int>(state.range(1));
+  g.seed = 42;
+  const model::Problem problem = model::make_problem(planner::generate_scenario(g));
+  planner::PlannerOptions options;
+  options.improve = state.range(2) != 0;
+  if (state.range(3) != 0) options.weights = model::ObjectiveWeights::makespan_only();
+  planner::GreedyPlanner planner;
+  double objective = 0.0;
+  double unassignable = 0.0;
+  for (auto _ : state) {
+    auto result = planner.plan(problem, options);
+    objective = result.stats.objective;
+    unassignable = static_cast<double>(result.plan.unassignable.size());
+    benchmark::DoNotOptimize(result);
+  }
+  state.counters["objective"] = objective;
+  state.counters["unassignable"] = unassignable;
+}
+BENCHMARK(BM_GreedyLong)
+    ->ArgNames({"uavs", "tasks", "improve", "makespan"})
+    ->Args({3, 6, 1, 0})
+    ->Args({10, 50, 1, 0})
+    ->Args({10, 50, 1, 1})
+    ->Args({100, 1000, 1, 0})
+    ->Args({100, 1000, 1, 1})
+    ->Args({10, 50, 0, 0})
+    ->Args({100, 1000, 0, 0})
+    ->Unit(benchmark::kMillisecond);
+
 // One new inspect action at 10×50: repair against a full replan.
 struct NewActionCase {
   model::Problem after;
