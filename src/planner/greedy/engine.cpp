@@ -59,9 +59,13 @@ void Engine::index_world() {
 
 void Engine::index_tasks() {
   std::unordered_map<std::string, bool> seen;
+  std::unordered_map<std::string, int> capability_index;
   for (const auto& task : problem_.tasks) {
     TaskInfo info;
     info.task = &task;
+    const auto cap = capability_index.emplace(task.capability, capability_index.size());
+    if (cap.second) capability_names_.push_back(task.capability);
+    info.capability = cap.first->second;
     info.open = seen.emplace(task.id, true).second && !problem_.state.finished(task.id);
     info.done = problem_.state.done(task.id);
     if (task.tool) info.tool = tool_index(*task.tool);
@@ -103,6 +107,8 @@ void Engine::index_uavs() {
     const model::UavState* state = problem_.state.find(uav.id);
     u.state = state;
     u.usable = state && state->available && uav.speed > 0.0;
+    // Capabilities are strings: compared once here, not at every candidate.
+    for (const auto& name : capability_names_) u.has_capability.push_back(uav.has_capability(name));
     if (state) {
       u.initial.pos = state->position;
       u.initial.time = std::max(state->ready_time, now_);

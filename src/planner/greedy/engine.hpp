@@ -73,6 +73,7 @@ struct Cursor {
 struct UavSched {
   const model::Uav* uav = nullptr;
   const model::UavState* state = nullptr;  // its entry in the fleet state (nullptr: none)
+  std::vector<char> has_capability;        // per capability the tasks name (Engine's index)
   Cursor initial;
   bool usable = true;
   double current_priority = 0.0;  // priority of a floating in-progress continuation (J3)
@@ -117,7 +118,8 @@ class Engine {
   struct TaskInfo {
     const model::Task* task = nullptr;
     double done = 0.0;
-    int tool = -1;  // index of the required tool, -1 none
+    int tool = -1;        // index of the required tool, -1 none
+    int capability = -1;  // index into capability_names_
     bool open = false;
     bool covered = false;
     std::vector<double> home_dist;  // per slot: distance to the nearest station
@@ -394,7 +396,8 @@ class Engine {
   std::vector<model::Vec3> stations_;
   std::vector<std::string> station_ids_;
   std::vector<std::string> tool_ids_;
-  std::vector<int> tool_depot_;  // per tool: depot index or -1
+  std::vector<std::string> capability_names_;  // the tasks' capabilities, each once
+  std::vector<int> tool_depot_;                // per tool: depot index or -1
   std::vector<model::Vec3> depot_pos_;
   std::vector<double> depot_home_;
   std::vector<int> depot_station_;

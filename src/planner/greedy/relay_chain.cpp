@@ -15,6 +15,11 @@ namespace linecrew::planner::greedy {
 
 using model::StepKind;
 
+namespace {
+/// Slack for bounds compared with values built from sums of legs (rounding, not modelling).
+constexpr double kBoundSlack = 1e-6;
+}  // namespace
+
 bool Engine::run_relays(BlockBuild& b) {
   const TaskInfo& info = tasks_[static_cast<std::size_t>(b.task)];
   const auto& task = *info.task;
@@ -59,7 +64,17 @@ int Engine::best_relief(const BlockBuild& b, int k, double at, double offset, in
     if (static_cast<int>(ui) == leaving || !capable(uavs_[ui], info)) continue;
     // Busy past the cut (working another slot, or away recharging): it cannot be there.
     const UavSched& u = uavs_[ui];
-    if ((u.items.empty() ? u.initial.time : u.items.back().end) > at + kEps) continue;
+    const Cursor c0 = cursor_before(u, u.items.size());
+    if (c0.time > at + kEps) continue;
+    // Bounds that cannot lose a winner: no approach beats a full battery's work or the
+    // straight flight's distance and arrival (a small slack covers rounding of sums of legs).
+    const double direct = model::distance(c0.pos, task.slot_position(k));
+    if (c0.time + direct / u.uav->speed > at + kEps + kBoundSlack) continue;
+    if (best >= 0) {
+      const double most = std::min(rem, piece_capacity(u, info, k, u.uav->battery.capacity));
+      if (most < best_work - 1e-9) continue;
+      if (most <= best_work + 1e-9 && direct - kBoundSlack >= best_app.distance) continue;
+    }
     ++nodes;
     Approach app = best_approach(uavs_[ui], b.task, k, at, offset);
     if (app.items.empty()) continue;
