@@ -12,6 +12,7 @@
 #include "linecrew/check/validator.hpp"
 #include "linecrew/io/input_error.hpp"
 #include "linecrew/io/json.hpp"
+#include "linecrew/planner/exact_planner.hpp"
 #include "linecrew/planner/greedy_planner.hpp"
 
 namespace linecrew::check {
@@ -54,6 +55,41 @@ TEST(OneTolerance, StrandedUavOnTheToleranceEdgeIsSentToRecharge) {
   ASSERT_FALSE(u2->steps.empty());
   EXPECT_EQ(u2->steps.front().kind, model::StepKind::recharge);
   EXPECT_EQ(u2->steps.front().station, "S1");
+}
+
+// The exact planner decides the same edge with the same rule (floor 0 within the tolerance),
+// also 5e-7 short of the flight: inside the validator's tolerance, outside the planning margin.
+// 11 tasks: the search is bounded by nodes (deterministic), not proven.
+TEST(OneTolerance, ExactPlannerSendsTheStrandedUavOnTheToleranceEdgeToo) {
+  for (const double charge : {18.29999999999407, 18.3 - 5e-7}) {
+    model::Problem problem = load_case("plan-invalid-stranded-tolerance");
+    for (auto& u : problem.state.uavs)
+      if (u.uav == "U2") u.charge = charge;
+    planner::PlannerOptions options;
+    options.node_limit = 20000;
+    const auto result = planner::ExactPlanner().plan(problem, options);
+    EXPECT_NE(result.stats.status, planner::PlanStatus::infeasible) << charge;
+    expect_valid(problem, result.plan);
+    const model::UavPlan* u2 = result.plan.find("U2");
+    ASSERT_NE(u2, nullptr);
+    ASSERT_FALSE(u2->steps.empty()) << charge;
+    EXPECT_EQ(u2->steps.front().kind, model::StepKind::recharge) << charge;
+  }
+}
+
+// Work done within the tolerance of the duration is finished for the exact planner as well:
+// neither planned nor unassignable, and the status is not "infeasible".
+TEST(OneTolerance, ExactPlannerCountsWorkDoneUpToTheDurationAsFinished) {
+  for (const double done : {5.0, 4.9999999999}) {
+    model::Problem problem = load_case("state-done-equals-duration");
+    problem.state.progress.front().done = done;
+    const auto result = planner::ExactPlanner().plan(problem, {});
+    EXPECT_NE(result.stats.status, planner::PlanStatus::infeasible) << done;
+    expect_valid(problem, result.plan);
+    EXPECT_TRUE(result.plan.unassignable.empty()) << done;
+    for (const auto& up : result.plan.uavs)
+      for (const auto& s : up.steps) EXPECT_NE(s.task, "I/wp0") << done;
+  }
 }
 
 // state-done-equals-duration: {"task": "I/wp0", "done": 5} for a 5 s task without `finished`.

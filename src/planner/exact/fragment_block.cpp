@@ -221,7 +221,8 @@ bool Search::fragment_offsets(FragmentRun& run, bool record) {
     double useful = r.length - r.overhead;
     if (last) {
       useful = task.duration - offset;
-      if (useful <= check::kTolerance || std::abs(useful + r.overhead - r.length) > 1e-6)
+      if (useful <= check::kTolerance ||
+          std::abs(useful + r.overhead - r.length) > check::kTolerance)
         return false;
     } else if (useful < task.min_fragment - kEps) {
       return false;

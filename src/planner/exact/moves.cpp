@@ -43,7 +43,9 @@ bool Search::recharge(int u, Cursor& c, int station, std::vector<model::Step>* o
   const double start = c.time + tt(u, c.pos, place);
   double charge = 0.0;
   double arrival = 0.0;
-  const double floor = c.emergency ? 0.0 : uav.battery.reserve;
+  // A stranded start may spend its reserve on the way to its first recharge, down to 0 by the
+  // validator's own rule (check::at_least): go() accepts floor − kEps.
+  const double floor = c.emergency ? kEps - check::kTolerance : uav.battery.reserve;
   if (!go(u, c, place, start, floor, dist, charge, arrival)) return false;
   const double end = start + battery_.recharge_duration(uav, charge);
   if (out) {

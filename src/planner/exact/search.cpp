@@ -149,7 +149,7 @@ void Search::leaf(std::size_t depth) {
   model::Plan plan = rebuild_plan(depth);
   ++stats_.leaves_evaluated;
   const double value = check::evaluate(problem_, plan, weights_, battery_).total;
-  if (mine > value + 1e-6 * std::max(1.0, std::abs(value))) ++stats_.bound_violations;
+  if (mine > value + check::kTolerance * std::max(1.0, std::abs(value))) ++stats_.bound_violations;
   if (value >= best_ - tol) return;
   if (!check::validate(problem_, plan, battery_).empty()) {
     ++stats_.invalid_leaves;

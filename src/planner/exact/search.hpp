@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "linecrew/check/timeline.hpp"
+#include "linecrew/check/tolerance.hpp"
 #include "linecrew/model/plan.hpp"
 #include "linecrew/model/problem.hpp"
 #include "linecrew/planner/exact_planner.hpp"
@@ -27,8 +28,8 @@
 namespace linecrew::planner::exact {
 
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
-/// Own feasibility checks use a tolerance well inside the validator's (check::kTolerance).
-inline constexpr double kEps = 1e-7;
+/// Own feasibility checks keep the planners' margin, inside the validator's check::kTolerance.
+inline constexpr double kEps = check::kPlanningMargin;
 /// A node with more children than this is not expanded completely: the search stops as if a
 /// limit had been hit (its statements then say so).
 inline constexpr std::size_t kMaxChildren = std::size_t{1} << 20;
@@ -205,6 +206,9 @@ class Search {
   double tt(int u, const Vec3& a, const Vec3& b) const;
   /// check::landing_energy. A step that ends below reserve + this strands the UAV.
   double home_energy(int u, const Vec3& at) const;
+  /// The fleet state says the task is finished: its flag, or work done within the tolerance of
+  /// its duration (check::work_finished, as the validator and the greedy planner count it).
+  bool finished(const model::Task& task) const;
   int nearest_station(const Vec3& at) const;
   bool go(int u, Cursor& c, const Vec3& place, double start, double floor, double& dist,
           double& charge_start, double& arrival) const;

@@ -189,9 +189,9 @@ void Search::setup_costs() {
           problem_.scenario.type_costs.cost(uavs_[i].uav->type, tasks_[t].task->kind);
     }
     const model::UavState* state = uavs_[i].state;
-    if (!state || !state->current_task || problem_.state.finished(*state->current_task)) continue;
+    if (!state || !state->current_task) continue;
     const model::Task* current = problem_.find_task(*state->current_task);
-    if (!current) continue;
+    if (!current || finished(*current)) continue;
     interruption_[i] = weights_.interruption * current->priority;
     for (std::size_t t = 0; t < tasks_.size(); ++t) {
       if (tasks_[t].task->id != *state->current_task) continue;
@@ -227,7 +227,7 @@ void Search::setup() {
   for (const auto& task : problem_.tasks) {
     if (std::find(seen.begin(), seen.end(), task.id) != seen.end()) continue;
     seen.push_back(task.id);
-    if (problem_.state.finished(task.id)) continue;
+    if (finished(task)) continue;
     tasks_.push_back(describe_task(task));
   }
   if (tasks_.size() > 64) {
@@ -275,7 +275,7 @@ double Search::longest_sortie(int u, const Vec3& vp) const {
         state.charge - battery_.travel_energy(uav, tt(u, state.position, vp)), from_station);
     spare = charge - uav.battery.reserve - home_energy(u, vp);
   }
-  return battery_.work_seconds_for(uav, std::max(0.0, spare) + 1e-6);
+  return battery_.work_seconds_for(uav, std::max(0.0, spare) + check::kTolerance);
 }
 
 bool Search::crew_can_cover(const TaskInfo& info, int needed, int cap) const {
@@ -290,7 +290,7 @@ bool Search::crew_can_cover(const TaskInfo& info, int needed, int cap) const {
     for (std::size_t sl = 0; sl < slots; ++sl)
       most[i][sl] = longest_sortie(info.capable[i], info.slots[sl]);
   }
-  const double need = info.remaining - 1e-6;
+  const double need = info.remaining - check::kTolerance;
   // Per slot, the best two fragment lengths of its group; a chain alternates them.
   std::vector<std::array<double, 2>> top(slots, {-1.0, -1.0});
   auto holds = [&](const std::array<double, 2>& t) {
@@ -322,6 +322,11 @@ bool Search::crew_can_cover(const TaskInfo& info, int needed, int cap) const {
     return false;
   };
   return rec(rec, 0);
+}
+
+bool Search::finished(const model::Task& task) const {
+  return problem_.state.finished(task.id) ||
+         check::work_finished(problem_.state.done(task.id), task.duration);
 }
 
 }  // namespace linecrew::planner::exact
