@@ -24,3 +24,10 @@ endif()
 # One at a time (they time real processes on a shared machine), each bounded.
 gtest_discover_tests(linecrew_tests_dds_integration DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS "dds" TIMEOUT 200 RUN_SERIAL TRUE)
+
+# GCC 12 warns falsely inside std::regex under the sanitizers (maybe-uninitialized in
+# std::function); the IDL/.msg parser test uses std::regex.
+if(LINECREW_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/unit/idl_msg_agreement_test.cpp
+    PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
