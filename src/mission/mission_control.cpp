@@ -120,6 +120,7 @@ void MissionControl::Impl::on_beacon(const agent::Beacon& beacon, double now) {
   }
   track.last = beacon;
   track.heard = true;
+  if (!beacon.awaiting_plan) track.answered_while_awaiting = false;
   track.min_charge = std::min(track.min_charge, beacon.charge);
   // Queues older than the one it reports are never looked up again (the latest stays).
   std::size_t first = 0;
@@ -129,7 +130,7 @@ void MissionControl::Impl::on_beacon(const agent::Beacon& beacon, double now) {
   say(BeaconHeard{now, beacon});
   if (watchdog->heard(i, now) == WatchdogChange::back) {
     heard_back(i, now);
-  } else if (beacon.awaiting_plan && !track.resync_requested &&
+  } else if (beacon.awaiting_plan && !track.resync_requested && !track.answered_while_awaiting &&
              beacon.plan_version >= track.answered_version) {
     // Back from its own emergency without having been declared lost: it needs a plan.
     say(UavWatch{now, beacon.uav, UavChange::reconnected});

@@ -39,7 +39,11 @@ struct UavTrack {
   std::vector<agent::TaskQueue> issued;
   bool resync_requested = false;  // it asked for a plan; the next plan is sent whatever it holds
   std::uint64_t answered_version = 0;  // version of the queue that answered its last request
-  double known_factor = 1.0;           // drain factor the planner plans it with
+  /// Its request was answered while it still reports awaiting_plan: an empty queue leaves an
+  /// agent in its emergency, and asking again on every beacon would replan once a second.
+  /// Cleared by a beacon without awaiting_plan (the emergency is over; a new one may ask).
+  bool answered_while_awaiting = false;
+  double known_factor = 1.0;  // drain factor the planner plans it with
   std::uint64_t battery_checked_version = 0;
   std::vector<std::pair<double, double>> profile;  // planned (time, charge) of the plan in force
   std::vector<double> recharge_ends;               // planned recharge end times

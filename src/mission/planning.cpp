@@ -236,7 +236,10 @@ void MissionControl::Impl::issue_queues(const model::Problem& problem, double no
 
 void MissionControl::Impl::issue(std::size_t i, agent::TaskQueue queue, double now) {
   UavTrack& track = uavs[i];
-  if (track.resync_requested) track.answered_version = queue.plan_version;
+  if (track.resync_requested) {
+    track.answered_version = queue.plan_version;
+    track.answered_while_awaiting = track.last.awaiting_plan;
+  }
   track.resync_requested = false;
   track.issued.push_back(queue);
   say(QueueIssued{now, std::move(queue)});

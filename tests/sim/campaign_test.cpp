@@ -193,12 +193,14 @@ void check_mission(std::uint64_t seed, sim::AgentKind agent) {
   for (const auto& u : s.uavs) depleted += u.depleted ? 1 : 0;
   EXPECT_LE(trigger_count(s, "uav_lost"), long_dropouts + failures + depleted);
   // A UAV also asks for a plan after its own battery emergency (landing margin crossed after a
-  // battery fault): mission control replans that as uav_back.
-  EXPECT_LE(trigger_count(s, "uav_back"), long_dropouts + battery);
+  // battery fault, or by a monitor following a walking worker beyond its plan): mission control
+  // replans that as uav_back, once per emergency (not on every beacon while it lasts).
+  const int margin_emergencies = battery + worker_moves * uavs;
+  EXPECT_LE(trigger_count(s, "uav_back"), long_dropouts + margin_emergencies);
   if (long_dropouts + failures + depleted == 0) {
     EXPECT_EQ(trigger_count(s, "uav_lost"), 0);
   }
-  if (long_dropouts + battery == 0) {
+  if (long_dropouts + margin_emergencies == 0) {
     EXPECT_EQ(trigger_count(s, "uav_back"), 0);
   }
   int total = 0;
