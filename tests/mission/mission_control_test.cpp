@@ -275,6 +275,40 @@ TEST(MissionControl, AnAgentBackFromItsOwnEmergencyGetsAPlan) {
   EXPECT_EQ(s.all<mission::QueueIssued>().size(), queues + 1);
 }
 
+// An agent that stays in its emergency after the answer (e.g. an empty queue while it flies
+// home) is not replanned on every beacon; a later emergency is a new request.
+TEST(MissionControl, AnEmergencyIsAnsweredOnceWhileItLasts) {
+  Script s(two_uav_scenario());
+  s.tick(0);
+  agent::Beacon b = s.beacon("U2", 3);
+  b.awaiting_plan = true;
+  b.emergency = true;
+  s.hear(b, 3);
+  s.tick(3);
+  ASSERT_EQ(s.replans_with(Trigger::uav_back), 1);
+  const std::uint64_t answer = s.queue("U2").plan_version;
+  for (double t = 4; t <= 12; t += 1) {  // holds the answer, still in its emergency
+    b = s.beacon("U2", t);
+    b.plan_version = answer;
+    b.awaiting_plan = true;
+    b.emergency = true;
+    s.hear(b, t);
+    s.tick(t);
+  }
+  EXPECT_EQ(s.replans_with(Trigger::uav_back), 1);
+  b = s.beacon("U2", 13);  // the emergency is over
+  b.plan_version = answer;
+  s.hear(b, 13);
+  s.tick(13);
+  b = s.beacon("U2", 14);  // a new one
+  b.plan_version = answer;
+  b.awaiting_plan = true;
+  b.emergency = true;
+  s.hear(b, 14);
+  s.tick(14);
+  EXPECT_EQ(s.replans_with(Trigger::uav_back), 2);
+}
+
 TEST(MissionControl, QueuesGoOnlyToUavsWhoseQueueChangedAndToAUavBack) {
   model::Scenario sc = two_uav_scenario();
   sc.uavs[1].capabilities = {"monitor"};  // U2 can do nothing here: its queue stays empty
