@@ -26,8 +26,10 @@ gtest_discover_tests(linecrew_tests_dds_integration DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS "dds" TIMEOUT 200 RUN_SERIAL TRUE)
 
 # GCC 12 warns falsely inside std::regex under the sanitizers (maybe-uninitialized in
-# std::function); the IDL/.msg parser test uses std::regex.
+# std::function); the IDL/.msg parser test and two fault tests use std::regex.
 if(LINECREW_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/unit/idl_msg_agreement_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/integration/links_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/integration/faults_test.cpp
     PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 endif()
