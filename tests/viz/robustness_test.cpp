@@ -103,7 +103,8 @@ TEST(VizRobustness, IdsThatXmlCannotCarryAreReplaced) {
   EXPECT_EQ(xml_problem(map), "");
 
   GanttChart chart = chart_at(0, 10);
-  chart.title = std::string("t\0i\x01tle \xff <b>&", 17);
+  const char raw_title[] = "t\0i\x01tle \xff <b>&";  // the NUL inside is part of the title
+  chart.title = std::string(raw_title, sizeof raw_title - 1);
   chart.rows[0].uav = "U\x1b[31m\r\x7f";
   chart.rows[0].bars[0].label = "\xef\xbf\xbf";
   chart.markers[0].second = "m\x0c";
