@@ -42,7 +42,6 @@ namespace {
 
 constexpr double kMargin = 16.0;
 constexpr double kRightMargin = 24.0;
-constexpr double kTol = 1e-6;
 
 /// Bar height as a share of the row: work fills it, states around work are slimmer so the
 /// work stands out.
