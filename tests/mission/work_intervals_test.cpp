@@ -93,5 +93,81 @@ TEST(MissionWorkIntervals, WorkContinuedAcrossAReBasedPlanCountsFromWhereItsRunB
   EXPECT_EQ(s.control.find_task(task)->state, mission::TaskState::done);
 }
 
+/// A planner restarted among running agents: they report plan version `version`, idle and
+/// landed, and their writers replay `outcomes`; it plans after its start-up wait.
+void restart_among_agents(Script& after, std::uint64_t version,
+                          const std::vector<agent::TaskOutcome>& outcomes, double t) {
+  for (const auto& o : outcomes) after.hear(o, t);
+  for (const char* uav : {"U1", "U2"}) {
+    agent::Beacon b = after.beacon(uav, t);
+    b.plan_version = version;
+    after.hear(b, t);
+  }
+  after.tick(t);
+}
+
+mission::MissionConfig restart_config() {
+  mission::MissionConfig config;
+  config.startup_wait = 3;
+  return config;
+}
+
+// The earlier planner re-based a running step (the agent continued it and reported only the
+// rest, from the new offset); it dies and a new one hears that outcome replayed. It never saw
+// where the run began, yet the task is finished: done, and never planned again.
+TEST(MissionWorkIntervals, AReplayedOutcomeOfAStepReBasedBeforeARestartClosesItsTask) {
+  Script before(two_uav_scenario());
+  before.tick(0);
+  const std::string uav = before.first_execute("U1") >= 0 ? "U1" : "U2";
+  const auto step = static_cast<std::size_t>(before.first_execute(uav));
+  const std::string task = before.queue(uav).steps[step].step.task;
+  before.hear(before.working(uav, 10, step, 2.0), 10);
+  model::Action extra;
+  extra.id = "J";
+  extra.request = model::InspectRequest{{model::Vec3(40, 0, 10)}, 5.0};
+  before.request(mission::NewAction{extra}, 10);
+  before.tick(10);
+  const agent::TaskQueue q = before.queue(uav);
+  ASSERT_FALSE(q.steps.empty());
+  ASSERT_EQ(q.steps.front().step.task, task) << "the work in progress stays with " << uav;
+  ASSERT_NEAR(q.steps.front().step.offset, 2.0, 1e-6);  // re-based
+  const auto finished = before.outcome(uav, 0, 13, agent::OutcomeKind::success);
+  before.hear(finished, 13);
+  ASSERT_EQ(before.control.find_task(task)->state, mission::TaskState::done);
+
+  Script after(two_uav_scenario(), restart_config());
+  after.request(mission::NewAction{extra}, 20);  // crew requests are replayed too
+  restart_among_agents(after, before.control.plan().version, {finished}, 20);
+  ASSERT_TRUE(after.control.has_plan());
+  EXPECT_GT(after.control.plan().version, before.control.plan().version);
+  EXPECT_EQ(after.all<mission::OutcomeHeard>().front().use, mission::OutcomeUse::counted);
+  EXPECT_EQ(after.control.find_task(task)->state, mission::TaskState::done);
+  EXPECT_DOUBLE_EQ(after.control.find_task(task)->slot_done[0], 5.0);
+  EXPECT_FALSE(after.planned_after(0, task));
+  for (const auto& t : after.control.problem(20).tasks) EXPECT_NE(t.id, task);
+  EXPECT_TRUE(after.planned_after(0, "J/wp0"));
+}
+
+// Pieces of a fragment task may run at once: a replayed later piece alone is no progress even
+// from a plan made before the restart (the gap is planned again).
+TEST(MissionWorkIntervals, AReplayedLaterPieceOfAFragmentTaskIsNoProgressAfterARestart) {
+  model::Scenario scenario = two_uav_scenario();
+  model::Task fragment;
+  fragment.id = fragment.action_id = "F";
+  fragment.capability = "inspect";
+  fragment.position = model::Vec3(10, 10, 10);
+  fragment.duration = 10;
+  fragment.split = model::SplitPolicy::fragment;
+  scenario.tasks.push_back(fragment);
+  Script after(scenario, restart_config());
+  agent::TaskOutcome later = Script::done_outcome("U2", 15, 4, 1, "F", 5);
+  later.offset = 5;
+  restart_among_agents(after, 4, {later}, 20);
+  ASSERT_TRUE(after.control.has_plan());
+  EXPECT_EQ(after.control.find_task("F")->state, mission::TaskState::open);
+  EXPECT_DOUBLE_EQ(after.control.find_task("F")->slot_done[0], 0.0);
+  EXPECT_TRUE(after.planned_after(0, "F"));
+}
+
 }  // namespace
 }  // namespace linecrew
