@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <variant>
 
 #include "linecrew/io/json_reader.hpp"
+#include "linecrew/sim/world_event.hpp"
 
 namespace linecrew::dds {
 namespace {
@@ -39,36 +41,28 @@ void SimulatedUav::advance_to(double now) {
   }
 }
 
-// As the simulator applies its world events (Simulator::Impl::apply_event).
+// The simulator's world side of the same event (sim::apply_world_event). This node flies its
+// own UAV only: a fault reaching it is addressed to it, whatever UAV it names.
 void SimulatedUav::apply(const WorldFault& fault) {
-  sim::UavBody& b = world_.uavs[index_];
+  const std::string& self = body().spec->id;
+  sim::Event event;
+  std::vector<model::Vec3> task_places;
   std::visit(
       [&](const auto& f) {
         using T = std::decay_t<decltype(f)>;
-        if constexpr (std::is_same_v<T, sim::BatteryDrop>) {
-          b.charge -= f.amount;
-          b.fault_energy += f.amount;
-          b.min_charge = std::min(b.min_charge, b.charge);
-          if (b.charge <= 0.0 && !b.landed && b.alive) {
-            b.depleted = true;
-            controller_.fail_permanently();
-          }
-        } else if constexpr (std::is_same_v<T, sim::DrainFactor>) {
-          b.drain_factor *= f.factor;
-        } else if constexpr (std::is_same_v<T, sim::UavFailure>) {
-          controller_.fail_permanently();
-        } else if constexpr (std::is_same_v<T, TaskCommandFailure>) {
-          controller_.arm_failure(f.places, f.reason);
+        if constexpr (std::is_same_v<T, TaskCommandFailure>) {
+          event.body = sim::TaskFailure{self, {}, f.reason};
+          task_places = f.places;
         } else if constexpr (std::is_same_v<T, sim::WorkerMove>) {
-          const int wi = world_.worker_index(f.worker);
-          if (wi < 0) return;
-          sim::WorkerBody& w = world_.workers[static_cast<std::size_t>(wi)];
-          w.path = f.path;
-          w.next = 0;
-          w.speed = f.speed;
+          event.body = f;
+        } else {
+          T addressed = f;
+          addressed.uav = self;
+          event.body = std::move(addressed);
         }
       },
       fault);
+  sim::apply_world_event(world_, &controller_, event, task_places);
 }
 
 nlohmann::json SimulatedUav::state_json() const {

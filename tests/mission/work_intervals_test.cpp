@@ -65,32 +65,50 @@ TEST(MissionWorkIntervals, AParallelPieceFinishingFirstDoesNotCloseTheTask) {
   EXPECT_EQ(s.control.find_task(task)->state, mission::TaskState::done);
 }
 
-TEST(MissionWorkIntervals, WorkContinuedAcrossAReBasedPlanCountsFromWhereItsRunBegan) {
-  Script s(two_uav_scenario());
-  s.tick(0);
-  const std::string uav = s.first_execute("U1") >= 0 ? "U1" : "U2";
-  const auto step = static_cast<std::size_t>(s.first_execute(uav));
-  const std::string task = s.queue(uav).steps[step].step.task;
-  ASSERT_DOUBLE_EQ(s.queue(uav).steps[step].step.offset, 0.0);
-  // 2 s into its 5 s, a new action makes a new plan from the reported progress.
-  s.hear(s.working(uav, 10, step, 2.0), 10);
+/// The new action whose plan re-bases the running work.
+model::Action extra_action() {
   model::Action extra;
   extra.id = "J";
   extra.request = model::InspectRequest{{model::Vec3(40, 0, 10)}, 5.0};
-  s.request(mission::NewAction{extra}, 10);
+  return extra;
+}
+
+/// Work a plan re-based: step `step` of `uav`'s latest queue continues `task` from offset 2.
+struct ReBased {
+  std::string uav, task;
+  std::size_t step = 0;
+};
+
+/// The first plan, then 2 s into its 5 s of work a new action makes a new plan from the
+/// reported progress: the running step is re-based.
+void re_base_running_work(Script& s, ReBased& out) {
+  s.tick(0);
+  out.uav = s.first_execute("U1") >= 0 ? "U1" : "U2";
+  const auto step = static_cast<std::size_t>(s.first_execute(out.uav));
+  out.task = s.queue(out.uav).steps[step].step.task;
+  ASSERT_DOUBLE_EQ(s.queue(out.uav).steps[step].step.offset, 0.0);
+  s.hear(s.working(out.uav, 10, step, 2.0), 10);
+  s.request(mission::NewAction{extra_action()}, 10);
   s.tick(10);
   ASSERT_GE(s.control.replans().size(), 2u);
-  const agent::TaskQueue q = s.queue(uav);
+  const agent::TaskQueue q = s.queue(out.uav);
   int again = -1;
   for (std::size_t k = 0; k < q.steps.size(); ++k)
-    if (q.steps[k].step.task == task) again = static_cast<int>(k);
-  ASSERT_GE(again, 0) << "the work in progress stays with " << uav;
-  const model::Step& rest = q.steps[static_cast<std::size_t>(again)].step;
-  ASSERT_NEAR(rest.offset, 2.0, 1e-6);  // re-based on the reported progress
+    if (q.steps[k].step.task == out.task) again = static_cast<int>(k);
+  ASSERT_GE(again, 0) << "the work in progress stays with " << out.uav;
+  out.step = static_cast<std::size_t>(again);
+  ASSERT_NEAR(q.steps[out.step].step.offset, 2.0, 1e-6);  // re-based on the reported progress
+}
+
+TEST(MissionWorkIntervals, WorkContinuedAcrossAReBasedPlanCountsFromWhereItsRunBegan) {
+  Script s(two_uav_scenario());
+  ReBased r;
+  re_base_running_work(s, r);
+  if (HasFatalFailure()) return;
   // The agent continues and reports only the rest, from the new offset.
-  s.hear(s.outcome(uav, static_cast<std::size_t>(again), 13, agent::OutcomeKind::success), 13);
+  s.hear(s.outcome(r.uav, r.step, 13, agent::OutcomeKind::success), 13);
   s.tick(13);
-  EXPECT_EQ(s.control.find_task(task)->state, mission::TaskState::done);
+  EXPECT_EQ(s.control.find_task(r.task)->state, mission::TaskState::done);
 }
 
 /// A planner restarted among running agents: they report plan version `version`, idle and
@@ -117,26 +135,16 @@ mission::MissionConfig restart_config() {
 // where the run began, yet the task is finished: done, and never planned again.
 TEST(MissionWorkIntervals, AReplayedOutcomeOfAStepReBasedBeforeARestartClosesItsTask) {
   Script before(two_uav_scenario());
-  before.tick(0);
-  const std::string uav = before.first_execute("U1") >= 0 ? "U1" : "U2";
-  const auto step = static_cast<std::size_t>(before.first_execute(uav));
-  const std::string task = before.queue(uav).steps[step].step.task;
-  before.hear(before.working(uav, 10, step, 2.0), 10);
-  model::Action extra;
-  extra.id = "J";
-  extra.request = model::InspectRequest{{model::Vec3(40, 0, 10)}, 5.0};
-  before.request(mission::NewAction{extra}, 10);
-  before.tick(10);
-  const agent::TaskQueue q = before.queue(uav);
-  ASSERT_FALSE(q.steps.empty());
-  ASSERT_EQ(q.steps.front().step.task, task) << "the work in progress stays with " << uav;
-  ASSERT_NEAR(q.steps.front().step.offset, 2.0, 1e-6);  // re-based
-  const auto finished = before.outcome(uav, 0, 13, agent::OutcomeKind::success);
+  ReBased r;
+  re_base_running_work(before, r);
+  if (HasFatalFailure()) return;
+  const auto finished = before.outcome(r.uav, r.step, 13, agent::OutcomeKind::success);
   before.hear(finished, 13);
-  ASSERT_EQ(before.control.find_task(task)->state, mission::TaskState::done);
+  ASSERT_EQ(before.control.find_task(r.task)->state, mission::TaskState::done);
+  const std::string& task = r.task;
 
   Script after(two_uav_scenario(), restart_config());
-  after.request(mission::NewAction{extra}, 20);  // crew requests are replayed too
+  after.request(mission::NewAction{extra_action()}, 20);  // crew requests are replayed too
   restart_among_agents(after, before.control.plan().version, {finished}, 20);
   ASSERT_TRUE(after.control.has_plan());
   EXPECT_GT(after.control.plan().version, before.control.plan().version);

@@ -124,6 +124,28 @@ TEST(AgentNode, ItsBeaconsCarryWhatThePlatformMeasures) {
   EXPECT_DOUBLE_EQ(h.at_planner.beacons.back().drain_factor, 1.5);
 }
 
+// World faults act on the body as in the simulator, addressed to this UAV whatever UAV they
+// name (a node flies only its own): a charge drop, a compounding drain factor, a failure.
+TEST(SimulatedUav, WorldFaultsActOnItsOwnBodyAsInTheSimulator) {
+  const model::Scenario scenario = two_waypoints();
+  dds::SimulatedUav uav{scenario, "U", battery::default_battery_model()};
+  const double charge = uav.body().charge;
+  ASSERT_TRUE(uav.body().landed);
+  uav.apply(sim::BatteryDrop{"", charge + 10});
+  EXPECT_DOUBLE_EQ(uav.body().charge, -10);
+  EXPECT_DOUBLE_EQ(uav.body().fault_energy, charge + 10);
+  EXPECT_DOUBLE_EQ(uav.body().min_charge, -10);
+  EXPECT_FALSE(uav.body().depleted);  // landed: it does not fall
+  EXPECT_TRUE(uav.body().alive);
+  uav.apply(sim::DrainFactor{"someone else", 2.0});
+  uav.apply(sim::DrainFactor{"", 1.5});
+  EXPECT_DOUBLE_EQ(uav.body().drain_factor, 3.0);
+  uav.apply(dds::TaskCommandFailure{{model::Vec3(10, 0, 0)}, "camera"});
+  EXPECT_TRUE(uav.body().alive);
+  uav.apply(sim::UavFailure{});
+  EXPECT_FALSE(uav.body().alive);
+}
+
 TEST(MissionClock, RunsScaledFollowsItsReferenceNeverStepsBack) {
   dds::MissionClock clock(100.0, 20.0);
   EXPECT_DOUBLE_EQ(clock.now(5.0), 100.0);  // not running: the start
