@@ -65,32 +65,116 @@ TEST(MissionWorkIntervals, AParallelPieceFinishingFirstDoesNotCloseTheTask) {
   EXPECT_EQ(s.control.find_task(task)->state, mission::TaskState::done);
 }
 
-TEST(MissionWorkIntervals, WorkContinuedAcrossAReBasedPlanCountsFromWhereItsRunBegan) {
-  Script s(two_uav_scenario());
-  s.tick(0);
-  const std::string uav = s.first_execute("U1") >= 0 ? "U1" : "U2";
-  const auto step = static_cast<std::size_t>(s.first_execute(uav));
-  const std::string task = s.queue(uav).steps[step].step.task;
-  ASSERT_DOUBLE_EQ(s.queue(uav).steps[step].step.offset, 0.0);
-  // 2 s into its 5 s, a new action makes a new plan from the reported progress.
-  s.hear(s.working(uav, 10, step, 2.0), 10);
+/// The new action whose plan re-bases the running work.
+model::Action extra_action() {
   model::Action extra;
   extra.id = "J";
   extra.request = model::InspectRequest{{model::Vec3(40, 0, 10)}, 5.0};
-  s.request(mission::NewAction{extra}, 10);
+  return extra;
+}
+
+/// Work a plan re-based: step `step` of `uav`'s latest queue continues `task` from offset 2.
+struct ReBased {
+  std::string uav, task;
+  std::size_t step = 0;
+};
+
+/// The first plan, then 2 s into its 5 s of work a new action makes a new plan from the
+/// reported progress: the running step is re-based.
+void re_base_running_work(Script& s, ReBased& out) {
+  s.tick(0);
+  out.uav = s.first_execute("U1") >= 0 ? "U1" : "U2";
+  const auto step = static_cast<std::size_t>(s.first_execute(out.uav));
+  out.task = s.queue(out.uav).steps[step].step.task;
+  ASSERT_DOUBLE_EQ(s.queue(out.uav).steps[step].step.offset, 0.0);
+  s.hear(s.working(out.uav, 10, step, 2.0), 10);
+  s.request(mission::NewAction{extra_action()}, 10);
   s.tick(10);
   ASSERT_GE(s.control.replans().size(), 2u);
-  const agent::TaskQueue q = s.queue(uav);
+  const agent::TaskQueue q = s.queue(out.uav);
   int again = -1;
   for (std::size_t k = 0; k < q.steps.size(); ++k)
-    if (q.steps[k].step.task == task) again = static_cast<int>(k);
-  ASSERT_GE(again, 0) << "the work in progress stays with " << uav;
-  const model::Step& rest = q.steps[static_cast<std::size_t>(again)].step;
-  ASSERT_NEAR(rest.offset, 2.0, 1e-6);  // re-based on the reported progress
+    if (q.steps[k].step.task == out.task) again = static_cast<int>(k);
+  ASSERT_GE(again, 0) << "the work in progress stays with " << out.uav;
+  out.step = static_cast<std::size_t>(again);
+  ASSERT_NEAR(q.steps[out.step].step.offset, 2.0, 1e-6);  // re-based on the reported progress
+}
+
+TEST(MissionWorkIntervals, WorkContinuedAcrossAReBasedPlanCountsFromWhereItsRunBegan) {
+  Script s(two_uav_scenario());
+  ReBased r;
+  re_base_running_work(s, r);
+  if (HasFatalFailure()) return;
   // The agent continues and reports only the rest, from the new offset.
-  s.hear(s.outcome(uav, static_cast<std::size_t>(again), 13, agent::OutcomeKind::success), 13);
+  s.hear(s.outcome(r.uav, r.step, 13, agent::OutcomeKind::success), 13);
   s.tick(13);
-  EXPECT_EQ(s.control.find_task(task)->state, mission::TaskState::done);
+  EXPECT_EQ(s.control.find_task(r.task)->state, mission::TaskState::done);
+}
+
+/// A planner restarted among running agents: they report plan version `version`, idle and
+/// landed, and their writers replay `outcomes`; it plans after its start-up wait.
+void restart_among_agents(Script& after, std::uint64_t version,
+                          const std::vector<agent::TaskOutcome>& outcomes, double t) {
+  for (const auto& o : outcomes) after.hear(o, t);
+  for (const char* uav : {"U1", "U2"}) {
+    agent::Beacon b = after.beacon(uav, t);
+    b.plan_version = version;
+    after.hear(b, t);
+  }
+  after.tick(t);
+}
+
+mission::MissionConfig restart_config() {
+  mission::MissionConfig config;
+  config.startup_wait = 3;
+  return config;
+}
+
+// The earlier planner re-based a running step (the agent continued it and reported only the
+// rest, from the new offset); it dies and a new one hears that outcome replayed. It never saw
+// where the run began, yet the task is finished: done, and never planned again.
+TEST(MissionWorkIntervals, AReplayedOutcomeOfAStepReBasedBeforeARestartClosesItsTask) {
+  Script before(two_uav_scenario());
+  ReBased r;
+  re_base_running_work(before, r);
+  if (HasFatalFailure()) return;
+  const auto finished = before.outcome(r.uav, r.step, 13, agent::OutcomeKind::success);
+  before.hear(finished, 13);
+  ASSERT_EQ(before.control.find_task(r.task)->state, mission::TaskState::done);
+  const std::string& task = r.task;
+
+  Script after(two_uav_scenario(), restart_config());
+  after.request(mission::NewAction{extra_action()}, 20);  // crew requests are replayed too
+  restart_among_agents(after, before.control.plan().version, {finished}, 20);
+  ASSERT_TRUE(after.control.has_plan());
+  EXPECT_GT(after.control.plan().version, before.control.plan().version);
+  EXPECT_EQ(after.all<mission::OutcomeHeard>().front().use, mission::OutcomeUse::counted);
+  EXPECT_EQ(after.control.find_task(task)->state, mission::TaskState::done);
+  EXPECT_DOUBLE_EQ(after.control.find_task(task)->slot_done[0], 5.0);
+  EXPECT_FALSE(after.planned_after(0, task));
+  for (const auto& t : after.control.problem(20).tasks) EXPECT_NE(t.id, task);
+  EXPECT_TRUE(after.planned_after(0, "J/wp0"));
+}
+
+// Pieces of a fragment task may run at once: a replayed later piece alone is no progress even
+// from a plan made before the restart (the gap is planned again).
+TEST(MissionWorkIntervals, AReplayedLaterPieceOfAFragmentTaskIsNoProgressAfterARestart) {
+  model::Scenario scenario = two_uav_scenario();
+  model::Task fragment;
+  fragment.id = fragment.action_id = "F";
+  fragment.capability = "inspect";
+  fragment.position = model::Vec3(10, 10, 10);
+  fragment.duration = 10;
+  fragment.split = model::SplitPolicy::fragment;
+  scenario.tasks.push_back(fragment);
+  Script after(scenario, restart_config());
+  agent::TaskOutcome later = Script::done_outcome("U2", 15, 4, 1, "F", 5);
+  later.offset = 5;
+  restart_among_agents(after, 4, {later}, 20);
+  ASSERT_TRUE(after.control.has_plan());
+  EXPECT_EQ(after.control.find_task("F")->state, mission::TaskState::open);
+  EXPECT_DOUBLE_EQ(after.control.find_task("F")->slot_done[0], 0.0);
+  EXPECT_TRUE(after.planned_after(0, "F"));
 }
 
 }  // namespace
