@@ -122,6 +122,10 @@ void MissionControl::Impl::on_beacon(const agent::Beacon& beacon, double now) {
     say(RequestRefused{now, "beacon", beacon.uav, "older than a beacon already heard"});
     return;
   }
+  if (track.heard) {
+    track.energy_used += std::max(0.0, track.last.charge - beacon.charge);
+    track.distance += (beacon.position - track.last.position).norm();
+  }
   track.last = beacon;
   track.heard = true;
   if (!beacon.awaiting_plan) track.answered_while_awaiting = false;

@@ -34,6 +34,9 @@ struct UavTrack {
   agent::Beacon last;       // latest report (the scenario's start state before any)
   bool heard = false;       // any beacon received
   double min_charge = 0.0;  // lowest charge reported
+  // Measured from consecutive beacons (the summary's figures; the bodies are on board):
+  double energy_used = 0.0;  // Σ charge decreases (an increase is a recharge, not spending)
+  double distance = 0.0;     // Σ straight lines between reported positions
   /// Queues issued to it, oldest first, from the one its latest beacon refers to on (the
   /// beacon's step is looked up in the queue of the beacon's version).
   std::vector<agent::TaskQueue> issued;

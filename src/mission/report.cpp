@@ -73,6 +73,10 @@ Summary MissionControl::summary(double now, std::string_view unfinished_reason) 
     u.uav = m.scenario.uavs[i].id;
     u.lost = lost(i);
     u.min_charge = m.uavs[i].min_charge;
+    u.energy_used = m.uavs[i].energy_used;
+    u.distance = m.uavs[i].distance;
+    s.energy_used += u.energy_used;
+    s.distance += u.distance;
     s.uavs.push_back(std::move(u));
   }
   return s;

@@ -360,6 +360,37 @@ TEST(MissionControl, BeaconsOfUnknownUavsOrOlderThanTheLastAreRefused) {
   EXPECT_DOUBLE_EQ(s.control.last_report(0).charge, 1000);
 }
 
+TEST(MissionControl, SummaryEnergyAndDistanceAreSummedOverConsecutiveBeacons) {
+  Script s(two_uav_scenario());
+  s.tick(0);
+  auto at = [&s](const std::string& uav, double t, model::Vec3 position, double charge) {
+    agent::Beacon b = s.beacon(uav, t);
+    b.landed = false;
+    b.position = position;
+    b.charge = charge;
+    s.hear(b, t);
+  };
+  using model::Vec3;
+  at("U1", 1, Vec3(0, 0, 0), 1000);   // the first beacon heard starts the sums
+  at("U1", 2, Vec3(3, 4, 0), 990);    // 5 m, 10 spent
+  at("U1", 3, Vec3(3, 4, 12), 985);   // 12 m, 5 spent
+  at("U1", 2.5, Vec3(99, 0, 0), 1);   // older than the last: refused, counts nothing
+  at("U1", 4, Vec3(3, 4, 12), 1000);  // a recharge: +15 is not spending
+  at("U1", 5, Vec3(0, 0, 12), 996);   // 5 m, 4 spent
+  at("U1", 5, Vec3(0, 0, 12), 996);   // a network duplicate adds nothing
+  at("U2", 1, Vec3(100, 0, 0), 900);  // heard once, far from its start: no chord from there
+  const mission::Summary summary = s.control.summary(5);
+  ASSERT_EQ(summary.uavs.size(), 2u);
+  EXPECT_DOUBLE_EQ(summary.uavs[0].energy_used, 10 + 5 + 4);
+  EXPECT_DOUBLE_EQ(summary.uavs[0].distance, 5 + 12 + 5);
+  EXPECT_DOUBLE_EQ(summary.uavs[0].min_charge, 985);
+  EXPECT_DOUBLE_EQ(summary.uavs[1].energy_used, 0);
+  EXPECT_DOUBLE_EQ(summary.uavs[1].distance, 0);
+  EXPECT_DOUBLE_EQ(summary.uavs[1].min_charge, 900);
+  EXPECT_DOUBLE_EQ(summary.energy_used, 19);
+  EXPECT_DOUBLE_EQ(summary.distance, 22);
+}
+
 TEST(MissionControl, ARestartedPlannerContinuesAboveTheAgentsVersionsAndSkipsFinishedWork) {
   mission::MissionConfig config;
   config.startup_wait = 3;

@@ -106,7 +106,8 @@ class MissionControl {
   agent::PlannerBeacon planner_beacon(double now) const;
   /// The summary as mission control knows it at `now`: task fates (open tasks are reported
   /// failed with `unfinished_reason`, or unassignable when the plan says so), replans, trigger
-  /// counts, violations, per-UAV lost flags and lowest reported charge.
+  /// counts, violations, per-UAV lost flags, lowest reported charge, and energy and distance
+  /// summed over consecutive beacons (charge decreases; straight lines between positions).
   Summary summary(double now, std::string_view unfinished_reason =
                                   "not completed when the mission stopped") const;
 

@@ -26,8 +26,10 @@ struct TaskReport {
       0.0;  ///< monitor tasks: slot-seconds with a viewpoint unmanned after the start
 };
 
-/// Per-UAV figures. MissionControl::summary fills `uav`, `lost` and `min_charge` (lowest
-/// charge reported); the simulator replaces the rest with what its world measured.
+/// Per-UAV figures. MissionControl::summary fills `uav`, `lost`, and from the beacons it heard
+/// `min_charge` (lowest charge reported), `energy_used` (Σ charge decreases between consecutive
+/// beacons) and `distance` (Σ straight lines between their positions); the simulator replaces
+/// these with what its world measured and fills the rest.
 struct UavReport {
   std::string uav;
   double energy_used = 0.0;   ///< consumed (faults' drops not included)
@@ -42,8 +44,9 @@ struct UavReport {
   bool faulted = false;  ///< received an injected battery fault
 };
 
-/// The whole mission. MissionControl::summary fills the task and plan parts; a driver adds
-/// what it measured (the simulator: steps, energy, distance, waiting, messages).
+/// The whole mission. MissionControl::summary fills the task and plan parts and the beacons'
+/// energy and distance; a driver adds what it measured (the simulator: steps, energy,
+/// distance, waiting, messages).
 struct Summary {
   double start_time = 0.0;
   double end_time = 0.0;      ///< when the simulation stopped

@@ -51,6 +51,19 @@ TEST_F(Deployment, LaunchOfTheDemoMatchesTheSimulator) {
   EXPECT_NEAR(deployed["mission_time"].get<double>(), simulated.mission_time, tolerance);
   std::cout << "mission time: deployed " << deployed["mission_time"] << " s, simulated "
             << simulated.mission_time << " s\n";
+  // The planner's energy and distance come from the beacons: every UAV that flew in the
+  // simulator shows some in the deployment too (they were 0 before they were summed).
+  ASSERT_EQ(deployed["uavs"].size(), expected["uavs"].size());
+  for (std::size_t i = 0; i < expected["uavs"].size(); ++i) {
+    const auto& d = deployed["uavs"][i];
+    const auto& e = expected["uavs"][i];
+    std::cout << e["uav"] << ": energy deployed " << d["energy_used"] << ", simulated "
+              << e["energy_used"] << "; distance deployed " << d["distance"] << " m, simulated "
+              << e["distance"] << " m\n";
+    if (e["distance"].get<double>() <= 0.0) continue;
+    EXPECT_GT(d["distance"].get<double>(), 0.0) << e["uav"];
+    EXPECT_GT(d["energy_used"].get<double>(), 0.0) << e["uav"];
+  }
 }
 
 }  // namespace
