@@ -480,6 +480,12 @@ model::Scenario scenario_from_json(const json& value) {
   return s;
 }
 
+void check_scenario(const model::Scenario& scenario) {
+  // One source of truth: the loader's own rules. Non-finite doubles survive to_json as JSON
+  // numbers that the cursor refuses ("must be finite") at the field's pointer.
+  (void)scenario_from_json(to_json(scenario));
+}
+
 json to_json(const model::Scenario& s) {
   json uavs = json::array(), actions = json::array(), tasks = json::array();
   for (const auto& u : s.uavs) uavs.push_back(uav_json(u));

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "linecrew/io/json.hpp"
 #include "linecrew/sim/behavior_tree_agent.hpp"
 #include "linecrew/sim/events_json.hpp"
 #include "linecrew/sim/trace_records.hpp"
@@ -25,9 +26,10 @@ std::uint64_t steps_of(double period, double dt) {
 }
 
 std::string number(double v) {
+  if (!std::isfinite(v)) return std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf";
   std::string out;
   TraceLine::append_number(out, v);
-  return out == "null" ? (std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf") : out;
+  return out;
 }
 
 /// The clock start + k × dt must move at every step up to the horizon.
@@ -78,7 +80,10 @@ class Simulator::Impl {
       : scenario_(std::move(scenario)),
         events_(std::move(events)),
         config_(std::move(config)),
-        control_((check_clock(scenario_.start_time, config_.dt, config_.max_time), scenario_),
+        // A scenario built in code is held to the loader's rules before anything reads it
+        // (after the clock, whose own message is the clearer one for a start_time it rejects).
+        control_((check_clock(scenario_.start_time, config_.dt, config_.max_time),
+                  io::check_scenario(scenario_), scenario_),
                  mission_config(config_), std::move(planner)),
         trace_(trace) {
     events_.sort();

@@ -4,6 +4,8 @@
 #include <charconv>
 #include <cmath>
 #include <ostream>
+#include <stdexcept>
+#include <string>
 
 namespace linecrew::sim {
 
@@ -28,9 +30,15 @@ void HashTraceSink::write_line(std::string_view line) {
 }
 
 void TraceLine::append_number(std::string& out, double value) {
+  // Inputs are bounded (io/limits.hpp, checked at load and by io::check_scenario), so every
+  // number a mission derives is finite; a non-finite one is a defect, never written as null.
   if (!std::isfinite(value)) {
-    out += "null";
-    return;
+    throw std::logic_error("trace: non-finite number " +
+                           std::string(std::isnan(value) ? "nan"
+                                       : value > 0       ? "inf"
+                                                         : "-inf") +
+                           " after \"" + out.substr(out.size() > 60 ? out.size() - 60 : 0) +
+                           "\" (a defect: please report it)");
   }
   if (value == 0.0) value = 0.0;  // no "-0"
   char buffer[32];

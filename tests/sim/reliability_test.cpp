@@ -2,8 +2,10 @@
 // folder (tests/data/reliability/<case>, copied from the campaign).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -33,6 +35,17 @@ std::vector<nlohmann::json> parse_trace(const std::string& text) {
     lines.push_back(std::move(j));
   }
   return lines;
+}
+
+/// Whether a null sits anywhere inside `j`.
+bool has_null(const nlohmann::json& j) {
+  if (j.is_null()) return true;
+  if (j.is_structured()) {
+    for (const auto& item : j) {
+      if (has_null(item)) return true;
+    }
+  }
+  return false;
 }
 
 int count_type(const std::vector<nlohmann::json>& lines, const std::string& type) {
@@ -142,6 +155,74 @@ TEST(SimReliabilityClock, SimHangFrozenClock) {
   model::Scenario at_1e9 = at_zero;
   at_1e9.start_time = 1e9;  // the loader's largest start time still resolves a 0.1 s step
   EXPECT_EQ(refused(at_1e9, 0.1, 8 * 3600.0), "");
+}
+
+// extreme-numbers-svg-trace (a scenario built in code): the simulator holds it to the loader's
+// bounds before anything reads it, naming the field, so no trace line can carry a null.
+TEST(SimReliabilityNumbers, CodeBuiltScenarioOutOfBoundsIsRefusedByField) {
+  const auto refusal = [](const model::Scenario& scenario) -> std::string {
+    sim::SimConfig config = testing::fast_config();
+    config.max_time = 600.0;  // bounded even if a bad value were accepted
+    sim::StringTraceSink trace;
+    try {
+      sim::Simulator simulator(scenario, {}, config, nullptr, &trace);
+      simulator.run();
+    } catch (const io::InputError& e) {
+      return e.what();
+    }
+    return "accepted; trace has null: " +
+           std::to_string(trace.text().find("null") != std::string::npos);
+  };
+  const model::Scenario base = testing::sim_scenario(7, 3, 6);
+  ASSERT_EQ(refusal(base).rfind("accepted", 0), 0u);  // the unaltered scenario runs
+
+  model::Scenario inf_speed = base;
+  inf_speed.uavs[1].speed = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(refusal(inf_speed), "/uavs/1/speed: must be finite");
+
+  model::Scenario nan_position = base;
+  nan_position.uavs[2].start_position.y() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(refusal(nan_position), "/uavs/2/start_position/1: must be finite");
+
+  model::Scenario far_station = base;
+  far_station.world.stations[0].position.x() = 1e12;
+  EXPECT_EQ(refusal(far_station), "/world/stations/0/position/0: must be <= 1e7");
+
+  model::Scenario huge_capacity = base;
+  huge_capacity.uavs[0].battery.capacity = 1e300;
+  EXPECT_EQ(refusal(huge_capacity), "/uavs/0/battery/capacity: must be <= 1e9");
+
+  model::Scenario nan_weight = base;
+  nan_weight.weights.travel_distance = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(refusal(nan_weight), "/weights/travel_distance: must be finite");
+}
+
+// The trace writer never writes null: a non-finite number is a defect and says so.
+TEST(SimReliabilityNumbers, TraceWriterRefusesNonFiniteNumbers) {
+  EXPECT_THROW(sim::TraceLine(0.0, "state").field("charge", std::nan("")), std::logic_error);
+  EXPECT_THROW(sim::TraceLine(0.0, "state").vec3("pos", 0.0, HUGE_VAL, 0.0), std::logic_error);
+  EXPECT_THROW(sim::TraceLine(std::numeric_limits<double>::infinity(), "state"), std::logic_error);
+  EXPECT_EQ(std::move(sim::TraceLine(1.5, "state").field("charge", -0.0)).finish(),
+            R"({"t":1.5,"type":"state","charge":0})");
+}
+
+// No null in any trace line of ordinary missions (both agents, several generated scenarios and
+// a checked-in one), every line valid JSON.
+TEST_P(SimReliability, NoNullInAnyTraceLine) {
+  std::vector<model::Scenario> scenarios = {testing::sim_scenario(1, 3, 8),
+                                            testing::sim_scenario(2, 5, 12),
+                                            testing::sim_scenario(3, 2, 5)};
+  scenarios.push_back(
+      io::load_scenario(std::string(LINECREW_SOURCE_DIR) + "/tests/dds/data/demo3_scenario.json"));
+  for (std::size_t k = 0; k < scenarios.size(); ++k) {
+    SCOPED_TRACE(k);
+    sim::StringTraceSink trace;
+    sim::Simulator simulator(scenarios[k], {}, fast_config(), nullptr, &trace);
+    simulator.run();
+    const auto lines = parse_trace(trace.text());
+    EXPECT_GT(lines.size(), 10u);
+    for (const auto& line : lines) EXPECT_FALSE(has_null(line)) << line.dump();
+  }
 }
 
 LINECREW_SIM_BOTH_AGENTS(SimReliability);

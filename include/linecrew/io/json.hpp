@@ -20,6 +20,11 @@ namespace linecrew::io {
 /// fields, unknown fields, unknown references, non-finite or out-of-range numbers, duplicate ids.
 model::Scenario scenario_from_json(const nlohmann::json& json);
 nlohmann::json to_json(const model::Scenario& scenario);
+/// Check a scenario built in code exactly as scenario_from_json checks a file (it is written
+/// with to_json and read back through the loader, so the bounds of io/limits.hpp and every
+/// other rule exist once). Throws InputError naming the field's pointer, e.g.
+/// "/uavs/1/speed: must be finite". Library entry points that take a Scenario call it.
+void check_scenario(const model::Scenario& scenario);
 
 /// Parse a plan (derived fields written by to_json, under "timeline", are accepted and ignored).
 model::Plan plan_from_json(const nlohmann::json& json);

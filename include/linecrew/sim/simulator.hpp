@@ -45,8 +45,10 @@ using AgentFactory = std::function<std::unique_ptr<AgentPort>(
 class Simulator {
  public:
   /// `planner` nullptr: make_planner(config.mission.planner). `trace` may be nullptr (no
-  /// trace). Throws io::InputError when an event names something the scenario lacks
-  /// (check_event_references), std::invalid_argument for an unknown planner or a dt that
+  /// trace). Throws io::InputError naming the field when the scenario breaks a loader rule
+  /// (io::check_scenario: a code-built scenario with a non-finite or out-of-range number) or
+  /// an event names something the scenario lacks (check_event_references),
+  /// std::invalid_argument for an unknown planner or a dt that
   /// cannot advance the clock (not finite, <= 0, or lost in rounding at the scenario's start
   /// time or at its horizon start_time + max_time).
   Simulator(model::Scenario scenario, EventTimeline events, SimConfig config = {},

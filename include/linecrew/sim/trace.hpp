@@ -74,7 +74,8 @@ class TraceLine {
   /// The finished line (without newline); the builder is spent.
   std::string finish() &&;
 
-  /// Shortest round-trip text of a finite number; non-finite numbers become null.
+  /// Shortest round-trip text of a finite number. A non-finite number throws std::logic_error
+  /// (never written as null): bounded inputs keep every derived number finite.
   static void append_number(std::string& out, double value);
   static void append_string(std::string& out, std::string_view value);
 
