@@ -139,10 +139,13 @@ void AgentBehaviorManager::Impl::check_emergencies(bool fresh_queue) {
   // planned recharge's station out of reach): straight to the nearest station, once per plan.
   bool short_of_margin = false;
   if (ctx.landing && !s.landed) {
-    const StationPlace* nearest = ctx.landing->nearest_station(s.position);
-    short_of_margin =
-        recharging ? nearest && ctx.out_of_reach(cur->place) && !ctx.out_of_reach(nearest->second)
-                   : ctx.short_of_landing_margin();
+    if (recharging) {
+      const StationPlace* nearest = ctx.landing->nearest_station(s.position);
+      short_of_margin =
+          nearest && ctx.out_of_reach(cur->place) && !ctx.out_of_reach(nearest->second);
+    } else {
+      short_of_margin = ctx.short_of_landing_margin();
+    }
   }
   // A plan made from an old state (a beacon from before a drop-out) may ask for more than the
   // battery holds: followed, it would cross the reserve. A plan sending the UAV to a recharge

@@ -16,13 +16,21 @@ LandingMargin::LandingMargin(model::Uav uav, std::vector<StationPlace> stations,
       battery_(battery ? battery : &battery::default_battery_model()) {}
 
 const StationPlace* LandingMargin::nearest_station(const model::Vec3& at) const {
-  const StationPlace* best = nullptr;
-  for (const auto& station : stations_) {
-    if (!best || model::distance(at, station.second) < model::distance(at, best->second)) {
-      best = &station;
+  if (stations_.empty()) return nullptr;
+  // Agents ask every tick, mostly from where they asked last (hovering, working): the last
+  // answer is remembered (by index, so copies stay valid).
+  if (nearest_memo_ && nearest_memo_->first == at) return &stations_[nearest_memo_->second];
+  std::size_t best = 0;
+  double best_distance = model::distance(at, stations_[0].second);
+  for (std::size_t i = 1; i < stations_.size(); ++i) {
+    const double d = model::distance(at, stations_[i].second);
+    if (d < best_distance) {  // strict: ties go to the first listed
+      best = i;
+      best_distance = d;
     }
   }
-  return best;
+  nearest_memo_.emplace(at, best);
+  return &stations_[best];
 }
 
 double LandingMargin::flight_energy(const model::Vec3& from, const model::Vec3& to) const {

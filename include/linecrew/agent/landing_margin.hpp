@@ -5,6 +5,7 @@
 /// mission tree and the simulator's plan follower) use this one arithmetic, which goes through
 /// the plan's own rules (check::leg_over, check::flight_energy, battery::BatteryModel).
 
+#include <optional>
 #include <span>
 #include <string>
 #include <utility>
@@ -52,6 +53,7 @@ class LandingMargin {
   const model::Uav& uav() const { return uav_; }
   double reserve() const { return uav_.battery.reserve; }
   /// The station nearest to `at`; nullptr without stations. Ties go to the first listed.
+  /// Remembers its last answer, so concurrent calls on one object are not allowed.
   const StationPlace* nearest_station(const model::Vec3& at) const;
   /// Energy to fly from `from` to `to` at cruise speed.
   double flight_energy(const model::Vec3& from, const model::Vec3& to) const;
@@ -81,6 +83,8 @@ class LandingMargin {
   std::vector<StationPlace> stations_;
   double tool_handling_time_ = 0.0;
   const battery::BatteryModel* battery_;
+  /// The last nearest_station() question and answer (a cache: not for concurrent calls).
+  mutable std::optional<std::pair<model::Vec3, std::size_t>> nearest_memo_;
 };
 
 }  // namespace linecrew::agent
