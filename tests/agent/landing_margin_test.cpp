@@ -42,6 +42,24 @@ TEST(LandingMargin, MarginIsWhatIsLeftAfterReserveAndTheFlightToTheNearestStatio
   EXPECT_LT(m.margin(Vec3(100, 0, 0), 25.0), 0.0);
 }
 
+// nearest_station remembers its last answer: asking again, from elsewhere, after a tie or on a
+// copy (whose answer must point into the copy's own stations) still gives the nearest.
+TEST(LandingMargin, NearestStationStaysRightWhenAskedAgainAndOnCopies) {
+  const LandingMargin m = margin_model();
+  EXPECT_EQ(m.nearest_station(Vec3(400, 0, 0))->first, "S2");
+  EXPECT_EQ(m.nearest_station(Vec3(400, 0, 0))->first, "S2");
+  EXPECT_EQ(m.nearest_station(Vec3(100, 0, 0))->first, "S1");
+  EXPECT_EQ(m.nearest_station(Vec3(250, 0, 0))->first, "S1");  // a tie goes to the first listed
+  EXPECT_EQ(m.nearest_station(Vec3(250.001, 0, 0))->first, "S2");
+  const LandingMargin copy = m;
+  const StationPlace* on_copy = copy.nearest_station(Vec3(250.001, 0, 0));
+  ASSERT_NE(on_copy, nullptr);
+  EXPECT_EQ(on_copy->first, "S2");
+  EXPECT_NE(on_copy, m.nearest_station(Vec3(250.001, 0, 0)));  // each answers from its own list
+  const LandingMargin none(m.uav(), {}, 4.0);
+  EXPECT_EQ(none.nearest_station(Vec3(0, 0, 0)), nullptr);
+}
+
 TEST(LandingMargin, OutOfReachKeepsOneSecondOfHoverToSpare) {
   const LandingMargin m = margin_model();
   EXPECT_FALSE(m.out_of_reach(Vec3(100, 0, 0), 20.6, Vec3(0, 0, 0)));  // 20 + 0.5 covered
