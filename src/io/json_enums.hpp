@@ -36,7 +36,8 @@ inline constexpr std::array kStepKinds{model::StepKind::execute, model::StepKind
 inline constexpr std::array kUnassignableReasons{
     model::UnassignableReason::no_capable_uav, model::UnassignableReason::out_of_range,
     model::UnassignableReason::tool_missing,   model::UnassignableReason::crew_unavailable,
-    model::UnassignableReason::cancelled,      model::UnassignableReason::other};
+    model::UnassignableReason::cancelled,      model::UnassignableReason::time_limit,
+    model::UnassignableReason::other};
 
 /// Largest crew a file may ask for: lowering allocates one viewpoint per member, so an absurd
 /// count must be an input error rather than an allocation failure.

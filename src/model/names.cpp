@@ -69,6 +69,8 @@ std::string_view to_string(UnassignableReason reason) {
       return "crew_unavailable";
     case UnassignableReason::cancelled:
       return "cancelled";
+    case UnassignableReason::time_limit:
+      return "time_limit";
     case UnassignableReason::other:
       return "other";
   }

@@ -47,6 +47,7 @@ enum class UnassignableReason {
   tool_missing,
   crew_unavailable,
   cancelled,
+  time_limit,  ///< the planner's time limit stopped it before this task was tried
   other
 };
 
