@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "deadline.hpp"
 #include "greedy/engine.hpp"
 #include "linecrew/check/objective.hpp"
 #include "linecrew/check/validator.hpp"
@@ -28,17 +29,19 @@ struct Pass {
   model::Plan plan;
   double objective = 0.0;
   std::vector<check::Violation> violations;
-  std::vector<int> queue;     // the queue order used (open task indices)
-  std::vector<int> left_out;  // open tasks the pass did not cover
-  std::vector<int> blocks;    // open tasks that need a block (crew or relay)
+  std::vector<int> queue;         // the queue order used (open task indices)
+  std::vector<int> left_out;      // open tasks the pass did not cover
+  std::vector<int> blocks;        // open tasks that need a block (crew or relay)
+  bool stopped_for_time = false;  // the deadline cut construction short
 };
 
 Pass run_pass(const model::Problem& problem, const PlannerOptions& options,
-              const model::ObjectiveWeights& weights, const battery::BatteryModel& battery,
-              const std::set<std::string>& banned, const std::vector<int>* order,
-              PlannerStats& stats) {
+              const Deadline& deadline, const model::ObjectiveWeights& weights,
+              const battery::BatteryModel& battery, const std::set<std::string>& banned,
+              const std::vector<int>* order, PlannerStats& stats) {
   greedy::Engine engine(problem, options);
   engine.banned = banned;
+  engine.deadline = deadline;
   if (order) engine.set_queue(*order);
   engine.seed_state();
   engine.plan_queue();
@@ -46,7 +49,8 @@ Pass run_pass(const model::Problem& problem, const PlannerOptions& options,
   pass.plan = engine.build_plan();
   pass.objective = check::evaluate(problem, pass.plan, weights, battery).total;
   bool checked = false;
-  if (options.improve && options.improvement_iterations > 0) {
+  pass.stopped_for_time = engine.stopped_for_time();
+  if (options.improve && options.improvement_iterations > 0 && !pass.stopped_for_time) {
     engine.improve();
     model::Plan improved = engine.build_plan();
     const double value = check::evaluate(problem, improved, weights, battery).total;
@@ -123,7 +127,8 @@ std::vector<std::vector<int>> alternative_orders(const Pass& base) {
 }  // namespace
 
 PlanResult GreedyPlanner::plan(const model::Problem& problem, const PlannerOptions& options) {
-  const double t0 = options.clock ? options.clock() : 0.0;
+  // One deadline for the whole run: construction, improvement, the safety net, extra passes.
+  const Deadline deadline(options);
   const model::ObjectiveWeights weights = options.weights.value_or(problem.scenario.weights);
   const auto& battery = options.battery_model();
   PlanResult result;
@@ -132,7 +137,7 @@ PlanResult GreedyPlanner::plan(const model::Problem& problem, const PlannerOptio
   // Safety net: should the validator ever reject a plan, the offending tasks are left out
   // (reported unassignable, reason other) and the plan is rebuilt. Bounded: a few rounds.
   for (int round = 0; round < 4; ++round) {
-    pass = run_pass(problem, options, weights, battery, banned, nullptr, result.stats);
+    pass = run_pass(problem, options, deadline, weights, battery, banned, nullptr, result.stats);
     if (pass.violations.empty()) break;
     const std::size_t before = banned.size();
     for (const auto& v : pass.violations) {
@@ -145,19 +150,22 @@ PlanResult GreedyPlanner::plan(const model::Problem& problem, const PlannerOptio
   // the validator accepts wins; ties keep the earlier one (the plain pass first).
   if (pass.queue.size() > 1 && pass.queue.size() <= kMultiPassMaxTasks) {
     for (const auto& order : alternative_orders(pass)) {
-      if (options.clock && options.time_limit_seconds > 0.0 &&
-          options.clock() - t0 > options.time_limit_seconds)
-        break;
-      Pass other = run_pass(problem, options, weights, battery, banned, &order, result.stats);
-      if (!other.violations.empty()) continue;
+      if (deadline.passed()) break;
+      Pass other =
+          run_pass(problem, options, deadline, weights, battery, banned, &order, result.stats);
+      // A pass the deadline cut short never replaces a complete one.
+      if (!other.violations.empty() || other.stopped_for_time) continue;
       if (pass.violations.empty() && !(other.objective < pass.objective)) continue;
       pass = std::move(other);
     }
   }
   result.plan = std::move(pass.plan);
   result.stats.objective = pass.objective;
-  result.stats.status = PlanStatus::heuristic;
-  result.stats.elapsed_seconds = options.clock ? options.clock() - t0 : 0.0;
+  // A plan whose construction the limit cut short says so (its unassignable list names every
+  // task not tried, reason time_limit).
+  result.stats.status =
+      pass.stopped_for_time ? PlanStatus::feasible_time_limit : PlanStatus::heuristic;
+  result.stats.elapsed_seconds = deadline.elapsed();
   return result;
 }
 

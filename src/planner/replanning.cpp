@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <set>
 
+#include "deadline.hpp"
 #include "greedy/engine.hpp"
 #include "linecrew/check/objective.hpp"
 #include "linecrew/check/validator.hpp"
@@ -20,7 +21,7 @@ PlanResult repair(const model::Problem& new_problem, const model::Plan& previous
                   const RepairEvent& event, const PlannerOptions& options) {
   PlannerOptions opts = options;
   opts.plan_version = std::max(options.plan_version, previous_plan.version + 1);
-  const double t0 = opts.clock ? opts.clock() : 0.0;
+  const Deadline deadline(opts);  // repair and any full replan share one time limit
 
   // What the event invalidates: every piece of a task the lost UAV had a share in (its
   // partners' pieces of a crew or relay block cannot stand alone).
@@ -36,29 +37,36 @@ PlanResult repair(const model::Problem& new_problem, const model::Plan& previous
   for (const auto& u : previous_plan.unassignable) known_unassignable.insert(u.task);
 
   greedy::Engine engine(new_problem, opts);
+  engine.deadline = deadline;
   bool ok = engine.load(previous_plan, drop);
   if (ok) {
     engine.plan_queue();
     model::Plan plan = engine.build_plan();
     // Repair fails when it leaves out a task the previous plan had placed (a full replan
-    // might place it).
-    for (const auto& u : plan.unassignable) ok = ok && known_unassignable.count(u.task) > 0;
+    // might place it) -- unless the time limit stopped it: no time is left for a replan.
+    if (!engine.stopped_for_time()) {
+      for (const auto& u : plan.unassignable) ok = ok && known_unassignable.count(u.task) > 0;
+    }
     if (ok && check::is_feasible(new_problem, plan, opts.battery_model())) {
       PlanResult result;
       result.plan = std::move(plan);
-      result.stats.status = PlanStatus::heuristic;
+      result.stats.status =
+          engine.stopped_for_time() ? PlanStatus::feasible_time_limit : PlanStatus::heuristic;
       result.stats.nodes = engine.nodes;
       result.stats.repaired = true;
       const auto weights = opts.weights.value_or(new_problem.scenario.weights);
       result.stats.objective =
           check::evaluate(new_problem, result.plan, weights, opts.battery_model()).total;
-      result.stats.elapsed_seconds = opts.clock ? opts.clock() - t0 : 0.0;
+      result.stats.elapsed_seconds = deadline.elapsed();
       return result;
     }
   }
+  // The full replan gets what is left of the limit (a positive sliver once it is spent, since
+  // a limit <= 0 would mean none: the replan then lists every open task as time_limit).
+  if (deadline.limited()) opts.time_limit_seconds = std::max(deadline.remaining(), 1e-9);
   PlanResult result = replan(new_problem, opts);
   result.stats.repaired = false;
-  result.stats.elapsed_seconds = opts.clock ? opts.clock() - t0 : 0.0;
+  result.stats.elapsed_seconds = deadline.elapsed();
   return result;
 }
 

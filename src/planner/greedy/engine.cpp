@@ -127,6 +127,13 @@ void Engine::plan_queue() {
   for (const int t : queue_) {
     const TaskInfo& info = tasks_[static_cast<std::size_t>(t)];
     if (!info.open || info.covered) continue;
+    // One clock reading per task tried: negligible next to an insertion search, and a task's
+    // search is short next to the slack the limit allows (docs/planner.md, "Time limit").
+    stopped_for_time_ = stopped_for_time_ || deadline.passed();
+    if (stopped_for_time_) {
+      out_of_time(t);
+      continue;
+    }
     plan_task(t);
   }
 }

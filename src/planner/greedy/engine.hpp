@@ -23,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "../deadline.hpp"
 #include "linecrew/check/tolerance.hpp"
 #include "linecrew/planner/planner.hpp"
 
@@ -87,10 +88,14 @@ class Engine {
 
   /// Emergency recharges and continuation of work in progress.
   void seed_state();
-  /// Plan the open tasks not yet covered, in queue order.
+  /// Plan the open tasks not yet covered, in queue order. Once `deadline` has passed (checked
+  /// before each task), every task left is listed unassignable with reason time_limit.
   void plan_queue();
-  /// Relocate local search within the options' budget; never increases the estimated cost.
+  /// Relocate local search within the options' budget and `deadline`; never increases the
+  /// estimated cost.
   void improve();
+  /// Whether `deadline` stopped construction before every task was tried.
+  bool stopped_for_time() const { return stopped_for_time_; }
   /// Repair: load `previous` (steps ending after now), dropping every piece of `drop` tasks.
   /// False when the kept steps no longer fit the new state.
   bool load(const model::Plan& previous, const std::set<std::string>& drop);
@@ -113,6 +118,7 @@ class Engine {
   std::uint64_t nodes = 0;
   std::uint64_t moves = 0;
   std::set<std::string> banned;  // tasks forced unassignable (validator safety net)
+  Deadline deadline;             // the whole run's time limit; default: none
 
  private:
   struct TaskInfo {
@@ -364,6 +370,8 @@ class Engine {
 
   // ---- unassignable.cpp ---------------------------------------------------------------------
   void fail(int task);
+  /// Lists an open task the deadline kept construction from trying (reason time_limit).
+  void out_of_time(int task);
   /// A proof that no plan of the model can hold the task (reason out_of_range), or empty.
   std::string impossibility(const TaskInfo& info) const;
   /// The most work any capable UAV can do in one visit at slot 0 of the task (an upper bound:
@@ -406,6 +414,8 @@ class Engine {
   std::vector<UavSched> uavs_;
   std::vector<Unplaced> unplaced_;
   int failures_ = 0;
+  bool stopped_for_time_ = false;
+  std::string time_limit_detail_;        // out_of_time()'s detail, formatted once
   std::vector<Item> insertion_scratch_;  // eval_single_at's variant, reused across positions
 };
 

@@ -23,18 +23,15 @@ double Engine::relocatable_cost(const UavSched& u) const {
 }
 
 void Engine::improve() {
-  const double t0 = options_.clock ? options_.clock() : 0.0;
-  auto out_of_time = [&] {
-    return options_.clock && options_.time_limit_seconds > 0.0 &&
-           options_.clock() - t0 > options_.time_limit_seconds;
-  };
+  // The same deadline as construction: the whole run shares one time limit.
+  auto time_up = [&] { return deadline.passed(); };
   std::uint64_t iterations = 0;
   const std::uint64_t budget = options_.improvement_iterations;
   failed_relocation_.assign(tasks_.size(), FailedRelocation{});
   changed_at_.assign(uavs_.size(), 0);
   move_count_ = 0;
   bool improved = true;
-  while (improved && iterations < budget && !out_of_time()) {
+  while (improved && iterations < budget && !time_up()) {
     improved = false;
     for (std::size_t ui = 0; ui < uavs_.size() && iterations < budget; ++ui) {
       for (std::size_t i = 0; i < uavs_[ui].items.size() && iterations < budget; ++i) {
@@ -47,7 +44,7 @@ void Engine::improve() {
           continue;
         if (i == 0 && u.current_priority > 0.0) continue;
         ++iterations;
-        if ((iterations & 63) == 0 && out_of_time()) return;
+        if ((iterations & 63) == 0 && time_up()) return;
         improved = try_relocate(ui, i) || improved;
       }
     }

@@ -85,6 +85,16 @@ void Engine::fail(int t) {
   unplaced_.push_back(std::move(out));
 }
 
+void Engine::out_of_time(int t) {
+  ++failures_;
+  // Formatted once: after the limit, thousands of tasks may get the same words.
+  if (time_limit_detail_.empty()) {
+    time_limit_detail_ = "construction stopped by the time limit of " + num(deadline.limit()) +
+                         " s before this task was tried";
+  }
+  unplaced_.push_back({t, model::UnassignableReason::time_limit, time_limit_detail_});
+}
+
 std::string Engine::impossibility(const TaskInfo& info) const {
   const auto& task = *info.task;
   const double work = task.duration - info.done;
