@@ -1,6 +1,7 @@
 // `linecrew plan SCENARIO`: plan a scenario with a named planner and print a short summary.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -62,6 +63,15 @@ void print_summary(std::ostream& out, const planner::Planner& planner,
       << ", recharges: " << recharges << "\n"
       << "makespan: " << terms.makespan << " s\n"
       << "objective: " << terms.total << "\n";
+  const auto untried =
+      std::count_if(result.plan.unassignable.begin(), result.plan.unassignable.end(),
+                    [](const model::Unassignable& u) {
+                      return u.reason == model::UnassignableReason::time_limit;
+                    });
+  if (untried > 0) {
+    out << "time limit: stopped before trying " << untried
+        << " task(s), listed unassignable (time_limit)\n";
+  }
   if (planner.name() == "exact") {
     out << "lower bound: " << stats.lower_bound
         << ", gap: " << 100.0 * planner::relative_gap(stats.objective, stats.lower_bound) << " %"

@@ -32,5 +32,25 @@ TEST_F(PlanCli, OutOfRangeOptionValuesNameTheOptionPlainly) {
   EXPECT_NE(err.find("--time-limit: must be a number >= 0, got -1"), std::string::npos) << err;
 }
 
+TEST_F(PlanCli, TimeLimitStoppingConstructionIsReportedTaskByTask) {
+  // A limit far below one clock tick apart (1 ns) passes before the first task is tried: a
+  // valid empty plan, every task listed with reason time_limit, exit 1 (unassignable work).
+  ASSERT_EQ(run("generate --uavs 3 --tasks 30 --seed 1 -o " + file("s.json")), 0) << err;
+  EXPECT_EQ(run("plan " + file("s.json") + " --time-limit 1e-9 -o " + file("p.json")), 1) << err;
+  EXPECT_NE(out.find("planner: greedy (feasible_time_limit)"), std::string::npos) << out;
+  EXPECT_NE(out.find("tasks: 30, unassignable: 30"), std::string::npos) << out;
+  EXPECT_NE(out.find("time limit: stopped before trying 30 task(s)"), std::string::npos) << out;
+  EXPECT_NE(out.find(": time_limit (construction stopped by the time limit of 1e-09 s"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("valid: yes"), std::string::npos) << out;
+  // The plan file says the same and passes the validator.
+  EXPECT_EQ(run("validate " + file("s.json") + " " + file("p.json")), 0) << out << err;
+  // No limit (0): everything is tried again.
+  run("plan " + file("s.json") + " --time-limit 0");
+  EXPECT_EQ(out.find("time_limit"), std::string::npos) << out;
+  EXPECT_NE(out.find("planner: greedy (heuristic)"), std::string::npos) << out;
+}
+
 }  // namespace
 }  // namespace linecrew
