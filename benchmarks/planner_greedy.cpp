@@ -1,5 +1,9 @@
-// Greedy planning time for UAVs × tasks, and replan / repair time after one event at 10×50.
+// Greedy planning time for UAVs × tasks, the large sizes with and without a time limit, and
+// replan / repair time after one event at 10×50.
 #include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <ctime>
 
 #include "linecrew/planner/generator.hpp"
 #include "linecrew/planner/greedy_planner.hpp"
@@ -76,6 +80,50 @@ BENCHMARK(BM_GreedyLong)
     ->Args({100, 1000, 1, 1})
     ->Args({10, 50, 0, 0})
     ->Args({100, 1000, 0, 0})
+    ->Unit(benchmark::kMillisecond);
+
+// Large default-family problems (issues 12 and 16): the whole run with improvement, and with a
+// time limit in seconds (0: none) on an injected clock: the steady clock as the CLI uses
+// (clock 0), or this process's CPU time (clock 1: the overshoot past the limit without the
+// waits of a shared machine). Counters: tasks placed, tasks the limit stopped construction
+// before (reason time_limit), the run's elapsed seconds by that clock. One iteration each.
+void BM_GreedyLarge(benchmark::State& state) {
+  const model::Problem problem =
+      generated(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), 1);
+  planner::PlannerOptions options;
+  options.time_limit_seconds = static_cast<double>(state.range(2));
+  if (options.time_limit_seconds > 0.0 && state.range(3) == 0) {
+    options.clock = [] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+          .count();
+    };
+  } else if (options.time_limit_seconds > 0.0) {
+    options.clock = [] { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; };
+  }
+  planner::GreedyPlanner planner;
+  double untried = 0.0;
+  double unassignable = 0.0;
+  double elapsed = 0.0;
+  for (auto _ : state) {
+    auto result = planner.plan(problem, options);
+    unassignable = static_cast<double>(result.plan.unassignable.size());
+    untried = 0.0;
+    for (const auto& u : result.plan.unassignable)
+      untried += u.reason == model::UnassignableReason::time_limit ? 1.0 : 0.0;
+    elapsed = result.stats.elapsed_seconds;
+    benchmark::DoNotOptimize(result);
+  }
+  state.counters["placed"] = static_cast<double>(problem.tasks.size()) - unassignable;
+  state.counters["time_limited"] = untried;
+  state.counters["elapsed_s"] = elapsed;
+}
+BENCHMARK(BM_GreedyLarge)
+    ->ArgNames({"uavs", "tasks", "limit_s", "clock"})
+    ->Args({200, 5000, 0, 0})
+    ->Args({500, 20000, 2, 0})
+    ->Args({500, 20000, 2, 1})
+    ->Args({500, 20000, 10, 1})
+    ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 
 // One new inspect action at 10×50: repair against a full replan.
