@@ -50,4 +50,10 @@ inline model::Scenario fig3_scenario() {
   return s;
 }
 
+/// One more inspect action, "NEW" (tasks NEW/wp0 and NEW/wp1), priority 2, for repair tests.
+inline model::Action new_inspect_action() {
+  return {"NEW", 2.0, 0.0, std::nullopt,
+          model::InspectRequest{{model::Vec3(100, 100, 15), model::Vec3(110, 100, 15)}, 5.0}};
+}
+
 }  // namespace linecrew::planner::testing

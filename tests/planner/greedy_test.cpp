@@ -271,9 +271,7 @@ TEST(Repair, NewActionIsInsertedIncrementally) {
   model::Scenario s = generate_scenario(g);
   const model::Problem before = model::make_problem(s);
   const PlanResult first = GreedyPlanner().plan(before, {});
-  s.actions.push_back(
-      {"NEW", 2.0, 0.0, std::nullopt,
-       model::InspectRequest{{model::Vec3(100, 100, 15), model::Vec3(110, 100, 15)}, 5.0}});
+  s.actions.push_back(testing::new_inspect_action());
   const model::Problem after = model::make_problem(s);
   const PlanResult r = repair(after, first.plan, NewAction{{"NEW/wp0", "NEW/wp1"}}, {});
   expect_valid(after, r.plan);

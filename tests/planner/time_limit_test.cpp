@@ -6,6 +6,7 @@
 #include <set>
 #include <string>
 
+#include "fixtures.hpp"
 #include "linecrew/check/validator.hpp"
 #include "linecrew/planner/generator.hpp"
 #include "linecrew/planner/greedy_planner.hpp"
@@ -14,14 +15,19 @@
 namespace linecrew::planner {
 namespace {
 
-model::Problem generated(int uavs, int tasks, std::uint64_t seed,
+model::Scenario scenario(int uavs, int tasks, std::uint64_t seed,
                          ScenarioFamily family = ScenarioFamily::standard) {
   GeneratorOptions g;
   g.uavs = uavs;
   g.tasks = tasks;
   g.seed = seed;
   g.family = family;
-  return model::make_problem(generate_scenario(g));
+  return generate_scenario(g);
+}
+
+model::Problem generated(int uavs, int tasks, std::uint64_t seed,
+                         ScenarioFamily family = ScenarioFamily::standard) {
+  return model::make_problem(scenario(uavs, tasks, seed, family));
 }
 
 /// A clock that advances `step` seconds at every reading, and the readings' count.
@@ -170,16 +176,9 @@ TEST(GreedyTimeLimit, ImprovementGetsNoFreshLimitOfItsOwn) {
 }
 
 TEST(GreedyTimeLimit, RepairOutOfTimeKeepsThePlanInForceAndListsTheNewWork) {
-  GeneratorOptions g;
-  g.uavs = 10;
-  g.tasks = 50;
-  g.seed = 3;
-  model::Scenario s = generate_scenario(g);
-  const model::Problem before = model::make_problem(s);
-  const PlanResult first = GreedyPlanner().plan(before, {});
-  s.actions.push_back(
-      {"NEW", 2.0, 0.0, std::nullopt,
-       model::InspectRequest{{model::Vec3(100, 100, 15), model::Vec3(110, 100, 15)}, 5.0}});
+  model::Scenario s = scenario(10, 50, 3);
+  const PlanResult first = GreedyPlanner().plan(model::make_problem(s), {});
+  s.actions.push_back(testing::new_inspect_action());
   const model::Problem after = model::make_problem(s);
   FakeClock clock;
   PlannerOptions options;
