@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "deadline.hpp"
 #include "exact/search.hpp"
 #include "linecrew/planner/greedy_planner.hpp"
 
@@ -35,7 +36,7 @@ std::string format_progress(const Progress& p) {
 PlanResult ExactPlanner::plan(const model::Problem& problem, const PlannerOptions& options) {
   stats_ = {};
   // The time limit bounds the whole run, the greedy seed included.
-  const double start = options.clock ? options.clock() : 0.0;
+  const Deadline deadline(options);
   if (!options_.incumbent && options_.seed_with_greedy) {
     // The greedy plan is the first incumbent: the search then only has to beat it. It gets a
     // quarter of the time limit (its construction is fast on the sizes this planner takes).
@@ -45,10 +46,10 @@ PlanResult ExactPlanner::plan(const model::Problem& problem, const PlannerOption
     if (options.clock && options.time_limit_seconds > 0.0)
       greedy_options.time_limit_seconds = 0.25 * options.time_limit_seconds;
     seeded.incumbent = GreedyPlanner().plan(problem, greedy_options).plan;
-    exact::Search search(problem, options, seeded, stats_, start);
+    exact::Search search(problem, options, seeded, stats_, deadline);
     return search.run();
   }
-  exact::Search search(problem, options, options_, stats_, start);
+  exact::Search search(problem, options, options_, stats_, deadline);
   return search.run();
 }
 

@@ -38,14 +38,12 @@ void Search::undo(const Child& c, const Level& level, const std::vector<Cursor>&
 }
 
 double Search::elapsed() const {
-  return options_.clock ? options_.clock() - clock_start_ : 0.0;
+  return deadline_.elapsed();
 }
 
 bool Search::work_limit_hit() {
   if (exact_.block_limit > 0 && stats_.blocks_simulated >= exact_.block_limit) abort_ = true;
-  if (options_.clock && options_.time_limit_seconds > 0.0 &&
-      elapsed() >= options_.time_limit_seconds)
-    abort_ = true;
+  if (deadline_.passed()) abort_ = true;
   return abort_;
 }
 

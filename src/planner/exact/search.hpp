@@ -19,6 +19,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "../deadline.hpp"
 #include "linecrew/check/timeline.hpp"
 #include "linecrew/check/tolerance.hpp"
 #include "linecrew/model/plan.hpp"
@@ -180,7 +181,7 @@ struct FragmentRound;
 class Search {
  public:
   Search(const model::Problem& problem, const PlannerOptions& options, const ExactOptions& exact,
-         ExactStats& stats, double clock_start);
+         ExactStats& stats, Deadline deadline);
 
   PlanResult run();
 
@@ -353,7 +354,7 @@ class Search {
   double model_bound_ = -kInf;  ///< root bound over every plan of the model
   bool abort_ = false;
   std::uint64_t nodes_ = 0;
-  double clock_start_ = 0.0;
+  Deadline deadline_;  ///< the whole run's time limit, started before the greedy seed
   double last_report_ = 0.0;
   std::vector<Level> levels_;
   std::size_t active_ = 0;  ///< levels on the current path

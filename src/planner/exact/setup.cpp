@@ -18,7 +18,7 @@ std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
 }
 
 Search::Search(const model::Problem& problem, const PlannerOptions& options,
-               const ExactOptions& exact, ExactStats& stats, double clock_start)
+               const ExactOptions& exact, ExactStats& stats, Deadline deadline)
     : problem_(problem),
       options_(options),
       exact_(exact),
@@ -26,7 +26,7 @@ Search::Search(const model::Problem& problem, const PlannerOptions& options,
       battery_(options.battery_model()),
       weights_(options.weights.value_or(problem.scenario.weights)),
       t0_(problem.state.time),
-      clock_start_(clock_start) {}
+      deadline_(deadline) {}
 
 int Search::tool_index(const std::string& name) {
   for (std::size_t i = 0; i < tools_.size(); ++i) {
