@@ -63,7 +63,7 @@ set_target_properties(linecrew PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION $
 
 # ---------------------------------------------------------------------------
 # linecrew::dds: the messages over Cyclone DDS and the node front ends (src/dds/CMakeLists.txt).
-if(LINECREW_DDS AND NOT LINECREW_FUZZ)
+if(LINECREW_DDS)
   find_package(CycloneDDS QUIET)
   if(CycloneDDS_FOUND)
     add_subdirectory(src/dds)
@@ -73,18 +73,30 @@ if(LINECREW_DDS AND NOT LINECREW_FUZZ)
 endif()
 
 # ---------------------------------------------------------------------------
-# The subcommands (everything in src/cli but main.cpp) are a static library, so the fuzz target
-# for option parsing (tests/fuzz/fuzz_cli.cpp) builds the same app as the tool.
+# The subcommands are static libraries, so the fuzz target for option parsing
+# (tests/fuzz/fuzz_cli.cpp) builds the same app as the tool:
+# - linecrew_cli_commands: every subcommand that exists with or without Cyclone DDS;
+# - linecrew_cli_core: the application (app.cpp, which registers the node commands only with
+#   LINECREW_DDS) and the node commands (src/cli/dds_*.cpp) when linecrew::dds is built.
+# Only app.cpp differs between the two configurations, so tests/CMakeLists.txt also builds the
+# tool as it is without Cyclone DDS (linecrew_cli_without_dds) from the same objects.
 if(LINECREW_BUILD_CLI OR LINECREW_FUZZ)
   find_package(CLI11 REQUIRED)
   file(GLOB LINECREW_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
-  list(FILTER LINECREW_CLI_SOURCES EXCLUDE REGEX "/src/cli/main\\.cpp$")
-  if(NOT TARGET linecrew_dds)
-    list(FILTER LINECREW_CLI_SOURCES EXCLUDE REGEX "/src/cli/dds_[^/]*$")
+  list(FILTER LINECREW_CLI_SOURCES EXCLUDE REGEX "/src/cli/(main|app)\\.cpp$")
+  list(FILTER LINECREW_CLI_SOURCES EXCLUDE REGEX "/src/cli/dds_[^/]*$")
+  add_library(linecrew_cli_commands STATIC ${LINECREW_CLI_SOURCES})
+  target_include_directories(linecrew_cli_commands PUBLIC ${PROJECT_SOURCE_DIR}/src/cli)
+  target_link_libraries(linecrew_cli_commands PUBLIC linecrew CLI11::CLI11)
+  linecrew_set_warnings(linecrew_cli_commands)
+
+  set(LINECREW_CLI_APP_SOURCES ${PROJECT_SOURCE_DIR}/src/cli/app.cpp)
+  if(TARGET linecrew_dds)
+    file(GLOB LINECREW_CLI_DDS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/dds_*.cpp)
+    list(APPEND LINECREW_CLI_APP_SOURCES ${LINECREW_CLI_DDS_SOURCES})
   endif()
-  add_library(linecrew_cli_core STATIC ${LINECREW_CLI_SOURCES})
-  target_include_directories(linecrew_cli_core PUBLIC ${PROJECT_SOURCE_DIR}/src/cli)
-  target_link_libraries(linecrew_cli_core PUBLIC linecrew CLI11::CLI11)
+  add_library(linecrew_cli_core STATIC ${LINECREW_CLI_APP_SOURCES})
+  target_link_libraries(linecrew_cli_core PUBLIC linecrew_cli_commands)
   if(TARGET linecrew_dds)
     target_link_libraries(linecrew_cli_core PUBLIC linecrew_dds)
     target_compile_definitions(linecrew_cli_core PRIVATE LINECREW_DDS)

@@ -47,6 +47,26 @@ if(TARGET linecrew_dds)
   add_subdirectory(dds)
 endif()
 
+# Builds without Cyclone DDS (label build): no core file includes a DDS header, and the tool
+# as it is built without Cyclone DDS (app.cpp without LINECREW_DDS, linked without
+# linecrew::dds) names the node commands as missing from the build.
+add_test(NAME build_core_without_dds
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/build_checks/core_without_dds.cmake)
+set_tests_properties(build_core_without_dds PROPERTIES LABELS build)
+if(TARGET linecrew_dds AND LINECREW_BUILD_CLI)
+  add_executable(linecrew_cli_without_dds ${PROJECT_SOURCE_DIR}/src/cli/main.cpp ${PROJECT_SOURCE_DIR}/src/cli/app.cpp)
+  target_link_libraries(linecrew_cli_without_dds PRIVATE linecrew_cli_commands)
+  linecrew_set_warnings(linecrew_cli_without_dds)
+  set(linecrew_cli_no_dds $<TARGET_FILE:linecrew_cli_without_dds>)
+elseif(LINECREW_BUILD_CLI)
+  set(linecrew_cli_no_dds $<TARGET_FILE:linecrew_cli>)  # this build has no Cyclone DDS
+endif()
+if(LINECREW_BUILD_CLI)
+  add_test(NAME build_cli_without_dds
+           COMMAND ${CMAKE_COMMAND} -DCLI=${linecrew_cli_no_dds} -P ${CMAKE_CURRENT_SOURCE_DIR}/build_checks/cli_without_dds.cmake)
+  set_tests_properties(build_cli_without_dds PROPERTIES LABELS build)
+endif()
+
 # The replay page in headless Chromium (label "browser"; skipped, saying why, without node or
 # Debian's chromium). Screenshots and generated pages go to build/browser/.
 if(LINECREW_BUILD_CLI AND LINECREW_BUILD_EXAMPLES)

@@ -234,7 +234,8 @@ TEST(XmlReader, MalformedDocumentsNameTheLine) {
       {"<root a=\"1\"b=\"2\"/>", "malformed XML: expected a space before an attribute of <root>"},
   };
   for (const auto& [xml, expected] : cases) {
-    const std::string msg = load_error([&] { bt::parse_xml(xml); });
+    const std::string& document = xml;  // clang 14 cannot capture a structured binding
+    const std::string msg = load_error([&] { bt::parse_xml(document); });
     EXPECT_NE(msg.find(expected), std::string::npos) << xml << "\n -> " << msg;
   }
 }

@@ -13,9 +13,11 @@ target_link_options(linecrew INTERFACE -fsanitize=address,undefined)
 set(LINECREW_FUZZ_SECONDS 60 CACHE STRING "Duration of each run_fuzz_* target, in seconds")
 
 # The CLI's subcommands (fuzz_cli parses options with the tool's own app).
-if(TARGET linecrew_cli_core)
-  target_compile_options(linecrew_cli_core PRIVATE ${LINECREW_FUZZ_FLAGS})
-endif()
+foreach(cli_target IN ITEMS linecrew_cli_commands linecrew_cli_core)
+  if(TARGET ${cli_target})
+    target_compile_options(${cli_target} PRIVATE ${LINECREW_FUZZ_FLAGS})
+  endif()
+endforeach()
 
 file(GLOB LINECREW_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
 foreach(source IN LISTS LINECREW_FUZZ_SOURCES)

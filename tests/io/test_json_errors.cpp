@@ -25,7 +25,8 @@ TEST(JsonErrors, EveryBadFileMatchesItsExpectation) {
   ASSERT_FALSE(expected.empty());
   for (const auto& [name, want] : expected.items()) {
     SCOPED_TRACE(name);
-    expect_input_error([&] { load_scenario(data_dir() / "bad" / (name + ".json")); },
+    const std::string file = name + ".json";  // clang 14 cannot capture a structured binding
+    expect_input_error([&] { load_scenario(data_dir() / "bad" / file); },
                        want.at("pointer").get<std::string>(), want.at("reason").get<std::string>());
   }
 }
