@@ -1,5 +1,8 @@
 // The mission tree's leaf nodes: conditions read the mission state; stateful actions drive
 // the low-level controller one command at a time and never block.
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -201,12 +204,8 @@ class MonitorWorker final : public ControllerAction {
     if (ctx_.now >= *until && !full_length) {
       return fail("monitor: the fragment's time was over on arrival");
     }
-    Command c;
-    c.kind = CommandKind::monitor;
-    c.worker = in<std::string>("worker").value_or("");
-    c.target = in<Vec3>("target").value_or(ctx_.sensors().position);
     ctx_.begin_work();
-    const Status status = begin(c);
+    const Status status = issue();
     if (ctx_.now >= *until) check_margin(until);  // a late fragment, before it spends anything
     return status;
   }
@@ -220,11 +219,37 @@ class MonitorWorker final : public ControllerAction {
       ctx_.cancel(this);
       return Status::Success;
     }
+    // A new queue that asks for more or less work than the command was given re-times it.
+    if (length && ctx_.command_owner() == this && std::abs(work_end() - issued_end_) > 1e-6)
+      issue();
     check_margin(until);
-    return follow();
+    const Status status = follow();
+    // The controller ended the timed work itself, at its exact time within the step.
+    if (status == Status::Success && length) ctx_.finish_work(*length);
+    return status;
   }
 
  private:
+  /// When, at the present pace, the fragment's work is done (+inf without a length).
+  double work_end() const {
+    const auto length = in<double>("length");
+    return length ? ctx_.now + (*length - ctx_.progress())
+                  : std::numeric_limits<double>::infinity();
+  }
+  /// Starts the monitor command; with a length it lasts the work left, so the controller ends
+  /// it within the step instead of on the next tick (which would work up to a tick longer than
+  /// the plan gives energy for).
+  Status issue() {
+    Command c;
+    c.kind = CommandKind::monitor;
+    c.worker = in<std::string>("worker").value_or("");
+    c.target = in<Vec3>("target").value_or(ctx_.sensors().position);
+    issued_end_ = work_end();
+    if (std::isfinite(issued_end_)) c.duration = std::max(0.0, issued_end_ - ctx_.now);
+    return begin(c);
+  }
+  double issued_end_ = 0.0;
+
   /// Monitoring past the fragment's end, or away from the viewpoint (the controller follows a
   /// walking worker), is not in the plan: once the rest of the queue would cross the landing
   /// margin the agent stops and goes to land.
@@ -390,10 +415,7 @@ class WaitUntil final : public ControllerAction {
     const auto time = in<double>("time");
     if (!time) return fail("wait: no time");
     if (ctx_.now >= *time) return Status::Success;
-    Command c;
-    c.kind = CommandKind::hold;
-    c.target = ctx_.sensors().position;
-    return begin(c);
+    return hold_until(*time);
   }
   Status on_running() override {
     const auto time = in<double>("time");
@@ -401,8 +423,22 @@ class WaitUntil final : public ControllerAction {
       ctx_.cancel(this);
       return Status::Success;
     }
+    if (ctx_.command_owner() == this && *time != until_) return hold_until(*time);  // moved
     return follow();
   }
+
+ private:
+  /// A timed hold: the controller ends it at `time` within its step, so the next command
+  /// starts on time instead of a tick later (a tick of hover the plan did not give).
+  Status hold_until(double time) {
+    Command c;
+    c.kind = CommandKind::hold;
+    c.target = ctx_.sensors().position;
+    c.duration = time - ctx_.now;
+    until_ = time;
+    return begin(c);
+  }
+  double until_ = 0.0;
 };
 
 /// LandAtOnce: land where the UAV is, away from any station (no station within reach); SUCCESS

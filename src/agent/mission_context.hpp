@@ -129,6 +129,12 @@ class MissionContext {
   TaskOutcome outcome_for(std::size_t i, OutcomeKind kind, double work_done,
                           const std::string& reason) const;
   void reset_work();
+  /// The controller reports the current step's `length` seconds of work done (a timed
+  /// monitor): progress is that length, whatever the tick grid measured.
+  void finish_work(double length) {
+    work_started_.reset();
+    work_base_ = length;
+  }
   /// The current step's work is dropped (a pause): its progress goes back to zero.
   void stop_work() {
     work_started_.reset();

@@ -110,6 +110,9 @@ dds::PlannerNodeConfig node_config(const PlannerArgs& a, bool restart) {
   c.mission.unconfirmed_window = world.pause_after + world.beacon_period + world.control_period;
   // A restart waits for reports from every UAV before planning, as mission control's start-up.
   c.mission.startup_wait = restart ? 2.0 * world.beacon_period : 0.0;
+  c.mission.scenario_checked = true;  // read_scenario_file loaded it through the loader
+  // Plans keep one agent control tick above every reserve, as in the simulator.
+  c.mission.planner_options.control_period = world.control_period;
   c.heartbeat_period = a.heartbeat;
   c.status_period = world.beacon_period;
   return c;

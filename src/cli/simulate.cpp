@@ -94,8 +94,9 @@ int exit_code_of(const sim::Summary& summary) {
 }
 
 int run_simulate(const SimulateArgs& args) {
-  const sim::SimConfig config = sim_config(args);
+  sim::SimConfig config = sim_config(args);
   const model::Scenario scenario = read_scenario_file(args.scenario);
+  config.mission.scenario_checked = true;  // the loader just checked it
   const sim::EventTimeline events = read_events(args, scenario);
   // Outputs are opened before the run, so a bad -o fails at once.
   std::optional<io::Output> trace_file;

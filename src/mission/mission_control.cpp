@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "linecrew/io/json.hpp"
 #include "mission_state.hpp"
 
 namespace linecrew::mission {
@@ -297,9 +298,19 @@ void MissionControl::Impl::hold_unconfirmed(std::size_t i, double now) {
 }
 
 // --- the public face --------------------------------------------------------------------------
+namespace {
+/// A scenario built in code is held to the loader's rules where it enters mission control
+/// (bounds, references, finite numbers: io::check_scenario), once; a loaded one already was.
+model::Scenario checked(model::Scenario scenario, const MissionConfig& config) {
+  if (!config.scenario_checked) io::check_scenario(scenario);
+  return scenario;
+}
+}  // namespace
+
 MissionControl::MissionControl(model::Scenario scenario, MissionConfig config,
                                std::unique_ptr<planner::Planner> planner)
-    : impl_(std::make_unique<Impl>(std::move(scenario), std::move(config), std::move(planner))) {}
+    : impl_(std::make_unique<Impl>(checked(std::move(scenario), config), std::move(config),
+                                   std::move(planner))) {}
 MissionControl::~MissionControl() = default;
 MissionControl::MissionControl(MissionControl&&) noexcept = default;
 MissionControl& MissionControl::operator=(MissionControl&&) noexcept = default;

@@ -8,6 +8,7 @@
 
 #include "deadline.hpp"
 #include "exact/search.hpp"
+#include "linecrew/planner/execution_allowance.hpp"
 #include "linecrew/planner/greedy_planner.hpp"
 
 namespace linecrew::planner {
@@ -34,6 +35,12 @@ std::string format_progress(const Progress& p) {
 }
 
 PlanResult ExactPlanner::plan(const model::Problem& problem, const PlannerOptions& options) {
+  if (options.control_period > 0.0) {
+    // The search, its bounds and its seed are all over plans keeping the execution allowance.
+    PlannerOptions rest = options;
+    rest.control_period = 0.0;
+    return plan(with_execution_allowance(problem, options), rest);
+  }
   stats_ = {};
   // The time limit bounds the whole run, the greedy seed included.
   const Deadline deadline(options);
@@ -43,8 +50,7 @@ PlanResult ExactPlanner::plan(const model::Problem& problem, const PlannerOption
     ExactOptions seeded = options_;
     PlannerOptions greedy_options = options;
     greedy_options.progress = nullptr;
-    if (options.clock && options.time_limit_seconds > 0.0)
-      greedy_options.time_limit_seconds = 0.25 * options.time_limit_seconds;
+    if (deadline.limited()) greedy_options.time_limit_seconds = 0.25 * deadline.limit();
     seeded.incumbent = GreedyPlanner().plan(problem, greedy_options).plan;
     exact::Search search(problem, options, seeded, stats_, deadline);
     return search.run();

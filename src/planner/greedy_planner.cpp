@@ -13,6 +13,7 @@
 #include "greedy/engine.hpp"
 #include "linecrew/check/objective.hpp"
 #include "linecrew/check/validator.hpp"
+#include "linecrew/planner/execution_allowance.hpp"
 #include "linecrew/util/rng.hpp"
 
 namespace linecrew::planner {
@@ -127,6 +128,12 @@ std::vector<std::vector<int>> alternative_orders(const Pass& base) {
 }  // namespace
 
 PlanResult GreedyPlanner::plan(const model::Problem& problem, const PlannerOptions& options) {
+  if (options.control_period > 0.0) {
+    // Planned with the execution allowance above every reserve, once.
+    PlannerOptions rest = options;
+    rest.control_period = 0.0;
+    return plan(with_execution_allowance(problem, options), rest);
+  }
   // One deadline for the whole run: construction, improvement, the safety net, extra passes.
   const Deadline deadline(options);
   const model::ObjectiveWeights weights = options.weights.value_or(problem.scenario.weights);

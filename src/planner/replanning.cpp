@@ -8,6 +8,7 @@
 #include "greedy/engine.hpp"
 #include "linecrew/check/objective.hpp"
 #include "linecrew/check/validator.hpp"
+#include "linecrew/planner/execution_allowance.hpp"
 #include "linecrew/planner/greedy_planner.hpp"
 
 namespace linecrew::planner {
@@ -19,6 +20,12 @@ PlanResult replan(const model::Problem& problem_at_now, const PlannerOptions& op
 
 PlanResult repair(const model::Problem& new_problem, const model::Plan& previous_plan,
                   const RepairEvent& event, const PlannerOptions& options) {
+  if (options.control_period > 0.0) {
+    // Repaired (or replanned) with the execution allowance above every reserve, once.
+    PlannerOptions rest = options;
+    rest.control_period = 0.0;
+    return repair(with_execution_allowance(new_problem, options), previous_plan, event, rest);
+  }
   PlannerOptions opts = options;
   opts.plan_version = std::max(options.plan_version, previous_plan.version + 1);
   const Deadline deadline(opts);  // repair and any full replan share one time limit

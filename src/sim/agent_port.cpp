@@ -2,6 +2,7 @@
 #include "linecrew/sim/agent_port.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <span>
 #include <string>
@@ -143,6 +144,7 @@ agent::Command PlanFollower::perform_command(const agent::QueuedStep& queued) co
       if (kind == model::TaskKind::monitor) {
         command.kind = CommandKind::monitor;
         command.worker = queued.task ? queued.task->worker : std::string();
+        command.duration = step.length;  // ends at its exact time within the step
       } else if (kind == model::TaskKind::deliver) {
         command.kind = CommandKind::hand_over_tool;
         command.worker = queued.task->worker;
@@ -212,8 +214,12 @@ void PlanFollower::begin_step(double now) {
 
 void PlanFollower::start_perform(double now) {
   const agent::QueuedStep& queued = queue_.steps[index_];
-  const agent::Command command = perform_command(queued);
+  agent::Command command = perform_command(queued);
+  // An airborne wait ends at its planned end within its step, as a hold before a start does.
+  if (queued.step.kind == StepKind::wait && queued.step.station.empty())
+    command.duration = std::max(0.0, queued.step.end - now);
   commanded_ = command.duration;
+  monitor_end_ = now + command.duration;
   issue(command);
   perform_start_ = now;
   work_base_ = 0.0;
@@ -303,7 +309,8 @@ void PlanFollower::run_steps(double now, bool silent) {
       case Phase::pre_wait: {
         const bool timed = queued.step.kind != StepKind::wait;
         if ((timed && now < queued.step.start - kEps) || (silent && discrete(queued))) {
-          hold_once();
+          // Until the start (the controller ends a timed hold on time within its step).
+          hold_once(silent && discrete(queued) ? 0.0 : queued.step.start - now);
           return;
         }
         start_perform(now);
@@ -339,9 +346,19 @@ bool PlanFollower::perform(double now) {
   }
   bool done = state.status == CommandStatus::succeeded;
   if (step.kind == StepKind::execute && issued_ == CommandKind::monitor) {
-    done = work_base_ + (now - perform_start_) >= step.length - kEps;
+    // The timed monitor ends itself at its exact time; a new queue that asks for another
+    // amount of work re-times it.
+    const double left = step.length - (work_base_ + (now - perform_start_));
+    done = done || left <= kEps;
+    if (!done && state.status == CommandStatus::running &&
+        std::abs(now + left - monitor_end_) > 1e-6) {
+      agent::Command command = perform_command(queued);
+      command.duration = left;
+      monitor_end_ = now + left;
+      issue(command);
+    }
   } else if (step.kind == StepKind::wait) {
-    done = now >= step.end - kEps;
+    done = done || now >= step.end - kEps;
   }
   if (!done) return false;
   if (state.status == CommandStatus::running) controller_->cancel();
@@ -406,10 +423,11 @@ void PlanFollower::battery_emergency(double now) {
   go_land();
 }
 
-void PlanFollower::hold_once() {
+void PlanFollower::hold_once(double duration) {
   if (holding_) return;
   agent::Command hold;
   hold.kind = CommandKind::hold;
+  hold.duration = duration;
   issue(hold);
   holding_ = true;
 }

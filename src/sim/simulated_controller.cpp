@@ -149,7 +149,9 @@ void SimulatedController::advance(double dt) {
   }
   // The next command started right away: it runs from where the last one ended within its
   // step, so the plan's timeline does not slip by a step at every command.
-  dt += std::exchange(carry_, 0.0);
+  const double carried = std::exchange(carry_, 0.0);
+  if (elapsed_ == 0.0) started_carry_ = carried;  // the command's first step
+  dt += carried;
   elapsed_ += dt;
   switch (command_.kind) {
     case CommandKind::go_to: {
@@ -176,15 +178,25 @@ void SimulatedController::advance(double dt) {
       break;
     }
     case CommandKind::monitor: {
+      // With a duration the work ends at its exact time within the step, as an image does (a
+      // monitor ended on the next tick would work up to a tick longer than planned); without
+      // one it runs until cancelled.
+      const bool timed = command_.duration > 0.0;
+      const double used =
+          timed ? std::min(dt, std::max(0.0, command_.duration - (elapsed_ - dt))) : dt;
       double moving = 0.0;
       if (worker_ >= 0) {
         // Keep the viewpoint's offset from the worker as they walk.
         const model::Vec3 target =
             world_->workers[static_cast<std::size_t>(worker_)].position + monitor_offset_;
-        moving = move_toward(target, dt);
+        moving = move_toward(target, used);
       }
-      drain(battery.travel_energy(spec, moving) + battery.work_energy(spec, dt - moving));
-      break;  // runs until cancelled
+      drain(battery.travel_energy(spec, moving) + battery.work_energy(spec, used - moving));
+      if (timed && elapsed_ >= command_.duration - 1e-9) {
+        finish(true);
+        carry(dt - used);
+      }
+      break;
     }
     case CommandKind::hand_over_tool: {
       double moving = 0.0;
@@ -255,11 +267,20 @@ void SimulatedController::advance(double dt) {
     }
     case CommandKind::hold: {
       if (!command_.station.empty()) body.landed = true;
+      // With a duration it ends that long after it was started, within the step: the part of
+      // the step carried over from the last command (before the start) is held too.
+      const double until = command_.duration + started_carry_;
+      const bool timed = command_.duration > 0.0;
+      const double used = timed ? std::min(dt, std::max(0.0, until - (elapsed_ - dt))) : dt;
       if (body.landed) {
-        body.landed_wait += dt;
+        body.landed_wait += used;
       } else {
-        body.hover_wait += dt;
-        drain(battery.hover_energy(spec, dt));
+        body.hover_wait += used;
+        drain(battery.hover_energy(spec, used));
+      }
+      if (timed && elapsed_ >= until - 1e-9) {
+        finish(true);
+        carry(dt - used);
       }
       break;
     }

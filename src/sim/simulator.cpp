@@ -58,6 +58,11 @@ mission::MissionConfig mission_config(const SimConfig& config) {
   // pause_after + one beacon period + one step.
   m.watchdog_period = static_cast<double>(steps_of(config.beacon_period, config.dt)) * config.dt;
   m.unconfirmed_window = config.pause_after + config.beacon_period + config.dt;
+  // Plans keep the allowance for the agents' control tick above every reserve, unless the
+  // caller set a period of their own (a negative one: no allowance).
+  if (m.planner_options.control_period == 0.0)
+    m.planner_options.control_period =
+        static_cast<double>(steps_of(config.control_period, config.dt)) * config.dt;
   return m;
 }
 
@@ -80,10 +85,11 @@ class Simulator::Impl {
       : scenario_(std::move(scenario)),
         events_(std::move(events)),
         config_(std::move(config)),
-        // A scenario built in code is held to the loader's rules before anything reads it
-        // (after the clock, whose own message is the clearer one for a start_time it rejects).
-        control_((check_clock(scenario_.start_time, config_.dt, config_.max_time),
-                  io::check_scenario(scenario_), scenario_),
+        // Mission control holds a scenario built in code to the loader's rules before anything
+        // reads it (after the clock, whose own message is the clearer one for a start_time it
+        // rejects); one the caller loaded from a file is not checked twice
+        // (MissionConfig::scenario_checked).
+        control_((check_clock(scenario_.start_time, config_.dt, config_.max_time), scenario_),
                  mission_config(config_), std::move(planner)),
         trace_(trace) {
     events_.sort();
@@ -96,6 +102,7 @@ class Simulator::Impl {
     state_every_ =
         config_.trace_state_period <= 0.0 ? 1 : steps_of(config_.trace_state_period, config_.dt);
     links_.resize(scenario_.uavs.size());
+    queue_arrived_.assign(scenario_.uavs.size(), false);
     for (std::size_t i = 0; i < scenario_.uavs.size(); ++i) {
       const model::Uav& uav = scenario_.uavs[i];
       UavLink& link = links_[i];
@@ -147,6 +154,7 @@ class Simulator::Impl {
         const bool up = link_up(i, q->time);
         if (up) {
           links_[i].agent->receive(q->queue);
+          queue_arrived_[i] = true;
           ++messages_;
         } else {
           ++dropped_;
@@ -176,6 +184,7 @@ class Simulator::Impl {
   // --- the loop ---------------------------------------------------------------------------------
   bool step();
   void send_planner_beacons(double t);
+  void apply_fresh_queues(double t);
   void deliver_outboxes(double t);
   void hear_beacons(double t);
   void advance_world();
@@ -210,6 +219,7 @@ class Simulator::Impl {
   TraceSink* trace_;
   WorldState world_;
   std::vector<UavLink> links_;
+  std::vector<bool> queue_arrived_;  // a queue reached the UAV's agent in this step
   std::vector<model::Vec3> worker_reported_;
   std::vector<bool> worker_traced_walking_;  // walking at the last worker line
   MissionMetrics metrics_;
@@ -285,17 +295,20 @@ bool Simulator::Impl::step() {
   }
   const bool beacon_tick = step_ % beacon_every_ == 0;
   if (beacon_tick) send_planner_beacons(t);
-  if (step_ % control_every_ == 0) {
+  const bool control_tick = step_ % control_every_ == 0;
+  if (control_tick) {
     for (std::size_t i = 0; i < links_.size(); ++i) {
       if (!world_.uavs[i].alive) continue;
       links_[i].agent->tick(t);
       links_[i].agent->take_outcomes(links_[i].outbox);
     }
   }
+  std::fill(queue_arrived_.begin(), queue_arrived_.end(), false);
   deliver_outboxes(t);
   if (beacon_tick) hear_beacons(t);
   control_.tick(t);  // watchdog, held work, replans
   drain();
+  if (control_tick) apply_fresh_queues(t);
   if (tracing() && step_ % state_every_ == 0) {
     trace_states(t);
     trace_workers(t);
@@ -304,6 +317,17 @@ bool Simulator::Impl::step() {
   ++step_;
   if (over(now())) finish(now());
   return !finished_;
+}
+
+void Simulator::Impl::apply_fresh_queues(double t) {
+  // A plan is made from every UAV's state at t: an agent ticks again at t on a queue that
+  // reached it since its tick, so the world does not move a step under the old queue first
+  // (energy and time the new plan, made from the state at t, did not give).
+  for (std::size_t i = 0; i < links_.size(); ++i) {
+    if (!queue_arrived_[i] || !world_.uavs[i].alive) continue;
+    links_[i].agent->tick(t);
+    links_[i].agent->take_outcomes(links_[i].outbox);
+  }
 }
 
 void Simulator::Impl::send_planner_beacons(double t) {

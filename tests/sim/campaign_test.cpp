@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "linecrew/check/tolerance.hpp"
 #include "linecrew/model/lowering.hpp"
 #include "linecrew/sim/fault_generator.hpp"
 #include "linecrew/sim/simulator.hpp"
@@ -170,6 +171,20 @@ void check_mission(std::uint64_t seed, sim::AgentKind agent) {
   for (const auto& u : s.uavs) {
     if (!faulted.count(u.uav)) {
       EXPECT_GE(u.min_charge, 0.0) << u.uav;
+    }
+  }
+  int walks = 0;
+  for (const auto& e : events.events)
+    if (e.time <= s.end_time && e.kind() == sim::EventKind::worker_move) ++walks;
+  if (fault_free) {
+    // Without faults no UAV dips below its reserve: plans keep the execution allowance (one
+    // control tick) above it. A monitor following a walking worker flies where no plan sent it;
+    // the agent checks that against the landing margin, which tolerates 1 % of the capacity.
+    for (std::size_t i = 0; i < s.uavs.size(); ++i) {
+      const auto& battery = scenario.uavs[i].battery;
+      const double floor =
+          battery.reserve - (walks > 0 ? 0.01 * battery.capacity : check::kTolerance);
+      EXPECT_GE(s.uavs[i].min_charge, floor) << s.uavs[i].uav << " (worker walks: " << walks << ")";
     }
   }
 

@@ -137,6 +137,61 @@ TEST_F(SimController, AFlightEndsAtItsArrivalAndTheNextCommandGetsTheRest) {
   EXPECT_EQ(controller.poll().status, CommandStatus::succeeded);
 }
 
+TEST_F(SimController, ATimedMonitorEndsAtItsExactTimeLikeAnImage) {
+  // A monitor given its work length ends within the step (issue 16: ended on the next tick it
+  // worked up to a tick longer than the plan gave energy for); the rest goes to the next command.
+  sim::SimulatedController controller(world, 0);
+  agent::Command monitor;
+  monitor.kind = CommandKind::monitor;
+  monitor.target = world.uavs[0].position;
+  monitor.duration = 0.25;
+  controller.start(monitor);
+  run(controller, 3);
+  ASSERT_EQ(controller.poll().status, CommandStatus::succeeded);
+  EXPECT_NEAR(world.uavs[0].charge, 300.0 - 2.0 * 0.25, 1e-12);  // 0.25 s of work, no more
+  agent::Command go;
+  go.kind = CommandKind::go_to;
+  go.target = model::Vec3(0, 0, 20);
+  controller.start(go);
+  run(controller, 1);
+  EXPECT_NEAR(world.uavs[0].position.x(), 50.0 - 5.0 * 0.15, 1e-9);
+  // Without a duration it runs until cancelled, as before.
+  agent::Command open = monitor;
+  open.duration = 0.0;
+  controller.start(open);
+  run(controller, 30);
+  EXPECT_EQ(controller.poll().status, CommandStatus::running);
+}
+
+TEST_F(SimController, ATimedHoldEndsItsDurationAfterItsStartCountingTheCarriedPart) {
+  sim::SimulatedController controller(world, 0);
+  agent::Command image;
+  image.kind = CommandKind::take_image;
+  image.target = world.uavs[0].position;
+  image.duration = 0.25;
+  controller.start(image);
+  run(controller, 3);  // ends 0.05 s before the step's end
+  ASSERT_EQ(controller.poll().status, CommandStatus::succeeded);
+  // Started at the next tick for 0.12 s: it holds the carried 0.05 s and 0.12 s more, ending
+  // 0.02 s into its second step, which it hands on to the next command.
+  agent::Command hold;
+  hold.kind = CommandKind::hold;
+  hold.duration = 0.12;
+  controller.start(hold);
+  run(controller, 1);
+  EXPECT_EQ(controller.poll().status, CommandStatus::running);
+  run(controller, 1);
+  ASSERT_EQ(controller.poll().status, CommandStatus::succeeded);
+  EXPECT_NEAR(world.uavs[0].hover_wait, 0.17, 1e-12);
+  EXPECT_NEAR(world.uavs[0].charge, 300.0 - 0.5 - 0.5 * 0.17, 1e-12);
+  agent::Command go;
+  go.kind = CommandKind::go_to;
+  go.target = model::Vec3(0, 0, 20);
+  controller.start(go);
+  run(controller, 1);
+  EXPECT_NEAR(world.uavs[0].position.x(), 50.0 - 5.0 * 0.18, 1e-9);
+}
+
 TEST_F(SimController, ACommandEndingAtOnceCarriesAtMostOneStep) {
   sim::SimulatedController controller(world, 0);
   agent::Command stay;

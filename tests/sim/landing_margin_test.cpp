@@ -8,6 +8,7 @@
 #include <set>
 #include <string>
 
+#include "linecrew/check/tolerance.hpp"
 #include "linecrew/io/json.hpp"
 #include "linecrew/sim/behavior_tree_agent.hpp"
 #include "linecrew/sim/events_json.hpp"
@@ -152,12 +153,11 @@ TEST_P(SimLandingMargin, FaultFreeMissionsRaiseNoBatteryFaultAndNeverRunDry) {
     EXPECT_EQ(s.triggers.count("battery_fault"), 0U);
     for (std::size_t i = 0; i < s.uavs.size(); ++i) {
       EXPECT_FALSE(s.uavs[i].depleted) << s.uavs[i].uav;
-      // Plans reach the reserve exactly; following them on a 0.1 s control tick spends a few
-      // ticks' worth more (the planner keeps no allowance for it yet): bounded by 5 ticks of
-      // the highest rate. Anything the agent spent on its own would show far beyond.
-      const auto& battery = scenario.uavs[i].battery;
-      const double rate = std::max({battery.travel_rate, battery.hover_rate, battery.work_rate});
-      EXPECT_GE(s.uavs[i].min_charge, battery.reserve - 5 * 0.1 * rate) << s.uavs[i].uav;
+      // Timed monitors and holds end on time within a step, a queue is applied at the tick of
+      // the state it was planned from, and plans keep one control tick of the highest rate
+      // above the reserve (the execution allowance): no dip below the reserve at all.
+      EXPECT_GE(s.uavs[i].min_charge, scenario.uavs[i].battery.reserve - check::kTolerance)
+          << s.uavs[i].uav;
     }
     if (::testing::Test::HasFailure()) break;
   }

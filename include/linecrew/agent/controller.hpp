@@ -12,15 +12,18 @@ namespace linecrew::agent {
 
 /// The commands a UAV's low-level layer executes, one at a time.
 enum class CommandKind {
-  go_to,            ///< fly to `target`
-  take_image,       ///< take one image at the current place of `target` (a waypoint), `duration` s
-  monitor,          ///< hold `target` (a viewpoint) watching `worker` until cancelled
+  go_to,       ///< fly to `target`
+  take_image,  ///< take one image at the current place of `target` (a waypoint), `duration` s
+  /// Hold `target` (a viewpoint) watching `worker` for `duration` s of work (ends on its own,
+  /// like take_image), or until cancelled when `duration` is 0.
+  monitor,
   pick_tool,        ///< pick `tool` at the depot where the UAV is
   drop_tool,        ///< drop `tool` at the depot where the UAV is
   hand_over_tool,   ///< hand `tool` to `worker`, `duration` s
   land_and_charge,  ///< land at `station` (where the UAV is) and charge to full
-  /// Hover (or stay landed) where it is until cancelled. With `station` set: land there and stay
-  /// landed (a landed wait).
+  /// Hover (or stay landed) where it is until cancelled, or with `duration` > 0 for that many
+  /// seconds from when it is started, then succeed (the end of a wait at its planned time). With
+  /// `station` set: land there and stay landed (a landed wait).
   hold,
   /// Land where the UAV is, station or not, and stay landed; succeeds once landed. Nothing is
   /// charged: the agent's last resort when no station is within reach (docs/agent.md "Landing

@@ -40,6 +40,9 @@ struct MissionConfig {
   /// Check every plan with check::validate against the fleet state it was made from
   /// (PlanViolation records, ReplanRecord::violations; slow for big fleets).
   bool validate_plans = false;
+  /// The scenario has passed io::check_scenario already (io::load_scenario just read it): the
+  /// MissionControl constructor then skips its own check, a JSON round trip of the scenario.
+  bool scenario_checked = false;
   std::string planner = "greedy";  ///< planner::make_planner name when no planner is passed in
   planner::PlannerOptions planner_options;  ///< `clock` is ignored: mission control has no clock
 };

@@ -50,6 +50,11 @@ struct PlannerOptions {
   std::function<double()> clock;   ///< injected time source for limits and statistics
   std::function<void(const Progress&)> progress;   ///< called now and then by long searches
   const battery::BatteryModel* battery = nullptr;  ///< nullptr: the constant-rate default
+  /// Control period (s) of the executor that follows the plan; <= 0: none (plans may reach the
+  /// reserve exactly; the simulator fills in its agents' period when this is 0). Plans keep
+  /// execution_allowance() above every UAV's reserve (docs/planner.md, "Execution allowance"); the
+  /// validator still checks the true reserve.
+  double control_period = 0.0;
 
   const battery::BatteryModel& battery_model() const {
     return battery ? *battery : battery::default_battery_model();

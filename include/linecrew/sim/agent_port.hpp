@@ -114,7 +114,7 @@ class PlanFollower final : public AgentPort {
   agent::Command perform_command(const agent::QueuedStep& step) const;
   void issue(const agent::Command& command);
   /// Hover (or stay landed) until further notice: one hold command, not one per tick.
-  void hold_once();
+  void hold_once(double duration = 0.0);  // hold; with a duration, a timed one
   /// Fly to the nearest station and land there (queue done, or emergency); out of its reach,
   /// land where it is.
   void go_land();
@@ -131,8 +131,9 @@ class PlanFollower final : public AgentPort {
   Phase phase_ = Phase::begin;
   bool has_queue_ = false;
   double perform_start_ = 0.0;
-  double work_base_ = 0.0;  // work already done on the current step before perform_start_
-  double commanded_ = 0.0;  // duration of the running perform command
+  double work_base_ = 0.0;    // work already done on the current step before perform_start_
+  double commanded_ = 0.0;    // duration of the running perform command
+  double monitor_end_ = 0.0;  // when the running timed monitor ends (tick time)
   std::optional<agent::LandingMargin> margin_;  // with a battery configured
   std::uint64_t margin_reported_ = 0;           // plan version of the last battery emergency
   bool margin_reported_any_ = false;

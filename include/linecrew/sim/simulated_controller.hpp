@@ -61,12 +61,13 @@ class SimulatedController final : public agent::Controller {
   agent::Command command_;
   agent::CommandStatus status_ = agent::CommandStatus::idle;
   std::string failure_reason_;
-  double elapsed_ = 0.0;       // seconds since the command started
-  double charge_start_ = 0.0;  // land_and_charge: charge at landing
-  double charge_total_ = 0.0;  // land_and_charge: total duration
-  double carry_ = 0.0;         // seconds left of the step in which the last command ended
-  double step_ = 0.0;          // the world step being advanced
-  bool at_station_ = false;    // land_and_charge: on a station's pad
+  double elapsed_ = 0.0;        // seconds since the command started
+  double charge_start_ = 0.0;   // land_and_charge: charge at landing
+  double charge_total_ = 0.0;   // land_and_charge: total duration
+  double carry_ = 0.0;          // seconds left of the step in which the last command ended
+  double started_carry_ = 0.0;  // of which the current command got at its first step
+  double step_ = 0.0;           // the world step being advanced
+  bool at_station_ = false;     // land_and_charge: on a station's pad
   model::Vec3 monitor_offset_ = model::Vec3::Zero();  // monitor: viewpoint relative to the worker
   int worker_ = -1;                                   // monitor / hand-over: worker index
   int armed_ = 0;
