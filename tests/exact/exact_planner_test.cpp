@@ -197,6 +197,26 @@ TEST(ExactPlanner, TimeLimitUsesInjectedClock) {
   EXPECT_EQ(violations_text(problem, result.plan), "");
 }
 
+TEST(ExactPlanner, TasksTheTimeLimitStoppedBeforeAreListedAsTimeLimit) {
+  // Without a seed and with a clock past the limit at once, the search stops before its first
+  // leaf: the fallback leaves every task out, for the time limit (as the greedy says it).
+  const auto problem = generated(2, 3, 7);
+  double now = 0.0;
+  planner::PlannerOptions options;
+  options.clock = [&now] { return now += 5.0; };
+  options.time_limit_seconds = 1.0;
+  planner::ExactOptions exact_options;
+  exact_options.seed_with_greedy = false;
+  planner::ExactPlanner exact(exact_options);
+  const auto result = exact.plan(problem, options);
+  EXPECT_EQ(violations_text(problem, result.plan), "");
+  ASSERT_EQ(result.plan.unassignable.size(), problem.tasks.size());
+  for (const auto& u : result.plan.unassignable) {
+    EXPECT_EQ(u.reason, model::UnassignableReason::time_limit) << u.task;
+    EXPECT_NE(u.detail.find("time limit of 1 s"), std::string::npos) << u.detail;
+  }
+}
+
 TEST(ExactPlanner, GapStopsEarlyWithHonestBound) {
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     const auto problem = generated(3, 6, seed);

@@ -43,7 +43,7 @@ double Search::elapsed() const {
 
 bool Search::work_limit_hit() {
   if (exact_.block_limit > 0 && stats_.blocks_simulated >= exact_.block_limit) abort_ = true;
-  if (deadline_.passed()) abort_ = true;
+  if (deadline_.passed()) abort_ = stopped_for_time_ = true;
   return abort_;
 }
 

@@ -353,6 +353,7 @@ class Search {
   double open_bound_ = kInf;
   double model_bound_ = -kInf;  ///< root bound over every plan of the model
   bool abort_ = false;
+  bool stopped_for_time_ = false;  // the time limit (not a node or block limit) set abort_
   std::uint64_t nodes_ = 0;
   Deadline deadline_;  ///< the whole run's time limit, started before the greedy seed
   double last_report_ = 0.0;

@@ -2,12 +2,21 @@
 // A status and a bound are statements about the model, not only about the searched space.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "linecrew/check/objective.hpp"
 #include "linecrew/check/validator.hpp"
 #include "search.hpp"
 
 namespace linecrew::planner::exact {
+namespace {
+std::string seconds(double s) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", s);
+  return buffer;
+}
+}  // namespace
 
 void Search::decide_forced(bool proven) {
   // Tasks left out before the search: first those no plan of the model can hold, then (after
@@ -54,10 +63,17 @@ void Search::fallback_plan() {
   for (std::size_t u = 0; u < uavs_.size(); ++u) {
     if (!steps_[u].empty()) plan.uavs.push_back({uavs_[u].uav->id, steps_[u]});
   }
+  // Tasks the search did not reach are the limit's, named as the greedy names them: time_limit
+  // when the time limit stopped it, other (with the limit named) for a node or block limit.
+  const auto stopped =
+      stopped_for_time_ ? model::UnassignableReason::time_limit : model::UnassignableReason::other;
+  const std::string why = stopped_for_time_
+                              ? "exact: stopped by the time limit of " +
+                                    seconds(deadline_.limit()) + " s before placing it"
+                              : "exact: stopped by the node or block limit before placing it";
   for (const auto& info : tasks_) {
-    plan.unassignable.push_back(
-        {info.task->id, info.forced_out ? info.reason : model::UnassignableReason::other,
-         info.forced_out ? info.detail : "exact: stopped by a limit before placing it"});
+    plan.unassignable.push_back({info.task->id, info.forced_out ? info.reason : stopped,
+                                 info.forced_out ? info.detail : why});
   }
   best_ = check::evaluate(problem_, plan, weights_, battery_).total;
   best_plan_ = std::move(plan);
