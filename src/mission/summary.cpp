@@ -1,13 +1,48 @@
 // Mission summary: JSON and a human-readable digest.
 #include "linecrew/mission/summary.hpp"
 
+#include <cmath>
 #include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "linecrew/io/terminal_text.hpp"
 
 namespace linecrew::mission {
 
+namespace {
+
+/// Every number of a summary is derived from bounded inputs and so finite: a NaN or infinity is
+/// a defect, refused (std::logic_error naming the field) rather than printed as null or nan.
+void require_finite(const Summary& s) {
+  const auto check = [](double value, const std::string& field) {
+    if (!std::isfinite(value))
+      throw std::logic_error("summary: non-finite " + field + " (" + std::to_string(value) + ")");
+  };
+  check(s.start_time, "start_time");
+  check(s.end_time, "end_time");
+  check(s.mission_time, "mission_time");
+  check(s.energy_used, "energy_used");
+  check(s.distance, "distance");
+  check(s.waiting, "waiting");
+  for (const auto& t : s.tasks) {
+    check(t.finished_at, "finished_at of " + t.task);
+    check(t.monitor_gap, "monitor_gap of " + t.task);
+  }
+  for (const auto& u : s.uavs) {
+    for (const auto& [value, name] :
+         {std::pair{u.energy_used, "energy_used"}, std::pair{u.fault_energy, "fault_energy"},
+          std::pair{u.distance, "distance"}, std::pair{u.min_charge, "min_charge"},
+          std::pair{u.hover_wait, "hover_wait"}, std::pair{u.landed_wait, "landed_wait"}})
+      check(value, std::string(name) + " of " + u.uav);
+  }
+}
+
+}  // namespace
+
 nlohmann::json to_json(const Summary& s) {
+  require_finite(s);
   using nlohmann::json;
   json tasks = json::array();
   for (const auto& t : s.tasks) {
@@ -57,6 +92,7 @@ nlohmann::json to_json(const Summary& s) {
 }
 
 std::string format_summary(const Summary& s) {
+  require_finite(s);
   std::ostringstream out;
   out << "mission time " << s.mission_time << " s (stopped at " << s.end_time - s.start_time << " s"
       << (s.timed_out ? ", time limit" : "") << ")\n";

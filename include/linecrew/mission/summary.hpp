@@ -66,8 +66,11 @@ struct Summary {
   bool timed_out = false;  ///< stopped by max_time with work left
 };
 
+/// The summary as JSON (the `end` line of a trace, `--summary`). A non-finite number in it is a
+/// defect: std::logic_error naming the field, never a null, nan or inf in the output.
 nlohmann::json to_json(const Summary& summary);
 /// A few human-readable lines; ids pass through io::terminal_safe (no raw control characters).
+/// Refuses a non-finite number as to_json does.
 std::string format_summary(const Summary& summary);
 
 }  // namespace linecrew::mission
