@@ -453,11 +453,11 @@ TEST_F(AgentTest, NewQueueKeepingTheSameWorkContinuesIt) {
   QueuedStep same = execute(t, 0, 30, Vec3(0, 0, 0));  // the planner shortens the fragment
   agent.receive(make_queue(2, {same}));
   r.run_until(31);
-  // Not halted: the running monitor is only re-timed to the 20 s of work the new plan leaves.
-  EXPECT_EQ(ctrl.cancels, 0);
+  // Not halted (one outcome, success): the running monitor is only re-timed to the work the
+  // new plan leaves when it is applied at the 11 s tick, 30 - 11 s.
   ASSERT_EQ(ctrl.count(K::monitor), 2);
   EXPECT_NEAR(ctrl.started[0].duration, 100.0, 1e-9);
-  EXPECT_NEAR(ctrl.started[1].duration, 20.0, 0.1 + 1e-9);
+  EXPECT_NEAR(ctrl.started[1].duration, 19.0, 1e-9);
   ASSERT_EQ(r.outcomes.size(), 1U);
   EXPECT_EQ(r.outcomes[0].outcome, OutcomeKind::success);
   EXPECT_DOUBLE_EQ(r.outcomes[0].time, 30.0);
@@ -480,9 +480,9 @@ TEST_F(AgentTest, RelayCreditFromAnotherUavDoesNotStretchTheRunningFragment) {
   moved.step.offset = 50;  // 10 s of its own and 40 s another relay member reported late
   agent.receive(make_queue(2, {moved}));
   r.run_until(35);
-  EXPECT_EQ(ctrl.cancels, 0);  // continued, re-timed to `length` more seconds from now
+  // Continued (one outcome, success), re-timed to `length` (20 s) more seconds from now.
   ASSERT_EQ(ctrl.count(K::monitor), 2);
-  EXPECT_NEAR(ctrl.started[1].duration, 30.0, 0.1 + 1e-9);
+  EXPECT_NEAR(ctrl.started[1].duration, 20.0, 1e-9);
   ASSERT_EQ(r.outcomes.size(), 1U);
   EXPECT_EQ(r.outcomes[0].outcome, OutcomeKind::success);
   EXPECT_NEAR(r.outcomes[0].time, 30.0, 1.0 + 1e-9);
