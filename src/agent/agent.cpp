@@ -197,6 +197,7 @@ bt::Status AgentBehaviorManager::tick(double now) {
   Impl& m = *impl_;
   auto& ctx = m.ctx;
   ctx.now = now;
+  ctx.forget_sensors();  // the world moved since the last tick
   m.tree.clock().set_time(now);
 
   // Watchdog: contact is stamped with the tick that sees it; the first tick starts the clock.
@@ -230,7 +231,7 @@ bt::Status AgentBehaviorManager::tick(double now) {
 Beacon AgentBehaviorManager::beacon(double now) const {
   const Impl& m = *impl_;
   const auto& ctx = m.ctx;
-  const Sensors s = ctx.sensors();
+  const Sensors s = ctx.controller.sensors();  // between ticks: the controller, not the tick's copy
   Beacon b;
   b.uav = m.config.uav_id;
   b.time = now;

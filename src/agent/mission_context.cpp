@@ -24,7 +24,7 @@ MissionContext::MissionContext(const AgentConfig& cfg, Controller& ctrl)
     : config(cfg), controller(ctrl), landing(landing_margin_of(cfg)) {}
 
 MarginState MissionContext::margin_state() const {
-  const Sensors s = sensors();
+  const Sensors& s = sensors();
   MarginState state;
   state.position = s.position;
   state.charge = s.charge;
@@ -67,13 +67,13 @@ double MissionContext::queue_slack() const {
 
 bool MissionContext::short_of_landing_margin() const {
   if (!landing) return false;
-  const Sensors s = sensors();
+  const Sensors& s = sensors();
   return !s.landed && landing->margin(s.position, s.charge) < -margin_noise();
 }
 
 bool MissionContext::out_of_reach(const model::Vec3& target) const {
   if (!landing) return false;
-  const Sensors s = sensors();
+  const Sensors& s = sensors();
   return !near(target) && landing->out_of_reach(s.position, s.charge, target);
 }
 
@@ -106,17 +106,21 @@ double MissionContext::progress() const {
   return std::max(0.0, work_base_ + running);
 }
 
-std::string MissionContext::current_tool() const {
+namespace {
+const std::string kNoString;
+}  // namespace
+
+const std::string& MissionContext::current_tool() const {
   const QueuedStep* step = current();
-  if (step == nullptr) return {};
+  if (step == nullptr) return kNoString;
   switch (step->step.kind) {
     case model::StepKind::execute:
-      return step->task && step->task->tool ? *step->task->tool : std::string();
+      return step->task && step->task->tool ? *step->task->tool : kNoString;
     case model::StepKind::pick_tool:
     case model::StepKind::drop_tool:
       return step->step.tool;
     default:
-      return {};
+      return kNoString;
   }
 }
 
@@ -136,7 +140,7 @@ std::optional<model::Vec3> MissionContext::depot_of(const std::string& tool) con
 std::optional<std::string> MissionContext::tool_to_drop() const {
   if (emergency) return std::nullopt;  // the protocol goes straight home
   if (own_drop_failures >= config.max_own_drop_attempts) return std::nullopt;  // gave up
-  const Sensors s = sensors();
+  const Sensors& s = sensors();
   if (!s.has_tool || s.tool.empty()) return std::nullopt;
   for (std::size_t i = index; i < queue.steps.size(); ++i) {
     const auto& q = queue.steps[i];
@@ -229,15 +233,10 @@ void MissionContext::update_battery() {
   if (battery_full()) low_battery = false;
 }
 
-namespace {
-const std::string kNoString;
-}  // namespace
-
 void MissionContext::publish() {
   // Every key is written every time so that no leaf ever reads a previous step's value.
-  const Sensors s = sensors();
+  const Sensors& s = sensors();
   const QueuedStep* step = current();
-  auto& bb = *blackboard;
   const model::Vec3 home = refuge ? refuge->second : config.home_position;
   const std::string& home_station = refuge ? refuge->first : config.home_station;
   put(0, keys::home, home);
@@ -246,7 +245,7 @@ void MissionContext::publish() {
   put(3, keys::step_start, step ? step->step.start : now);
   put(4, keys::step_end, step ? step->step.end : now);
   put(5, keys::step_length, step ? step->step.length : 0.0);
-  const std::string tool = current_tool();
+  const std::string& tool = current_tool();
   put(6, keys::task_tool, tool);
   put(7, keys::worker, step && step->task ? step->task->worker : kNoString);
   put(8, keys::station, step ? step->step.station : kNoString);
@@ -255,13 +254,14 @@ void MissionContext::publish() {
   const bool recharge = step && step->step.kind == model::StepKind::recharge;
   put(10, keys::charging_spot, recharge ? step->place : home);
   put(11, keys::charging_station, recharge ? step->step.station : home_station);
-  if (!bb.contains(keys::drop_tool)) bb.set(keys::drop_tool, std::string());
-  if (!bb.contains(keys::drop_depot)) bb.set(keys::drop_depot, s.position);
+  put_once(12, keys::drop_tool, std::string());
+  put_once(13, keys::drop_depot, s.position);
 }
 
 void MissionContext::start(const bt::TreeNode* owner, const Command& command) {
   owner_ = owner;
   controller.start(command);
+  forget_sensors();
 }
 
 void MissionContext::cancel(const bt::TreeNode* owner) {
@@ -269,7 +269,10 @@ void MissionContext::cancel(const bt::TreeNode* owner) {
 }
 
 void MissionContext::cancel_any() {
-  if (owner_ != nullptr) controller.cancel();
+  if (owner_ != nullptr) {
+    controller.cancel();
+    forget_sensors();
+  }
   owner_ = nullptr;
 }
 

@@ -81,13 +81,23 @@ class MissionContext {
   bool mission_over() const { return queue.plan_version > 0 && !emergency && idle(); }
   bool is_current(model::StepKind kind) const;
   bool is_current_task(model::TaskKind kind) const;
-  Sensors sensors() const { return controller.sensors(); }
+  /// The controller's sensors as this tick sees them: read once, then again only after a call
+  /// that may change the controller (start, poll, cancel) or a new tick (forget_sensors()).
+  const Sensors& sensors() const {
+    if (!sensors_fresh_) {
+      sensors_ = controller.sensors();
+      sensors_fresh_ = true;
+    }
+    return sensors_;
+  }
+  /// The next sensors() reads the controller again (called at the start of every tick).
+  void forget_sensors() noexcept { sensors_fresh_ = false; }
   bool near(const model::Vec3& target) const;
   bool battery_full() const;
   /// Seconds of work done on the current step (relative to its offset).
   double progress() const;
   /// Tool the current step needs or handles (execute: the task's tool; pick/drop: the tool).
-  std::string current_tool() const;
+  const std::string& current_tool() const;
   /// Where `tool` is picked / dropped: a pick/drop step of the queue, else the configured
   /// depot; nullopt when unknown.
   std::optional<model::Vec3> depot_of(const std::string& tool) const;
@@ -148,7 +158,11 @@ class MissionContext {
 
   // --- controller ownership: one command at a time, cancelled only by its owner ---------
   void start(const bt::TreeNode* owner, const Command& command);
-  CommandState poll() { return controller.poll(); }
+  CommandState poll() {
+    CommandState state = controller.poll();
+    forget_sensors();
+    return state;
+  }
   void cancel(const bt::TreeNode* owner);
   void cancel_any();
   /// Forgets a command that finished by itself (nothing to cancel).
@@ -159,6 +173,8 @@ class MissionContext {
 
  private:
   const bt::TreeNode* owner_ = nullptr;
+  mutable Sensors sensors_;
+  mutable bool sensors_fresh_ = false;
   std::optional<double> work_started_;
   double work_base_ = 0.0;
 
@@ -171,7 +187,16 @@ class MissionContext {
     bt::detail::write_any(entry->value, std::forward<T>(value));
     ++entry->sequence;
   }
-  std::array<std::shared_ptr<bt::Blackboard::Entry>, 12> published_{};
+  /// Writes `value` once, when the entry holds none (drop_tool, drop_depot: NeedToDropTool's).
+  template <class T>
+  void put_once(std::size_t slot, const char* key, T&& value) {
+    auto& entry = published_[slot];
+    if (!entry) entry = blackboard->get_or_create_entry(key);
+    if (entry->value.has_value()) return;
+    bt::detail::write_any(entry->value, std::forward<T>(value));
+    ++entry->sequence;
+  }
+  std::array<std::shared_ptr<bt::Blackboard::Entry>, 14> published_{};
 };
 
 /// Registers every mission leaf type in `factory`, bound to `ctx`.
