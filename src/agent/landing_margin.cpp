@@ -2,6 +2,7 @@
 #include "linecrew/agent/landing_margin.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "linecrew/check/timeline.hpp"
@@ -20,13 +21,16 @@ const StationPlace* LandingMargin::nearest_station(const model::Vec3& at) const 
   // Agents ask every tick, mostly from where they asked last (hovering, working): the last
   // answer is remembered (by index, so copies stay valid).
   if (nearest_memo_ && nearest_memo_->first == at) return &stations_[nearest_memo_->second];
+  // model::distance is the root of the squared norm and the root is monotone: a station is
+  // nearer only if its square is smaller, and then only if the rounded roots differ too (strict:
+  // ties go to the first listed). So the roots are taken only for a candidate, same answer.
   std::size_t best = 0;
-  double best_distance = model::distance(at, stations_[0].second);
+  double best_squared = (at - stations_[0].second).squaredNorm();
   for (std::size_t i = 1; i < stations_.size(); ++i) {
-    const double d = model::distance(at, stations_[i].second);
-    if (d < best_distance) {  // strict: ties go to the first listed
+    const double squared = (at - stations_[i].second).squaredNorm();
+    if (squared < best_squared && std::sqrt(squared) < std::sqrt(best_squared)) {
       best = i;
-      best_distance = d;
+      best_squared = squared;
     }
   }
   nearest_memo_.emplace(at, best);

@@ -77,10 +77,6 @@ bool MissionContext::out_of_reach(const model::Vec3& target) const {
   return !near(target) && landing->out_of_reach(s.position, s.charge, target);
 }
 
-const QueuedStep* MissionContext::current() const {
-  return index < queue.steps.size() ? &queue.steps[index] : nullptr;
-}
-
 bool MissionContext::is_current(model::StepKind kind) const {
   const QueuedStep* step = current();
   return step != nullptr && step->step.kind == kind;

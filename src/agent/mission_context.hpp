@@ -76,7 +76,9 @@ class MissionContext {
   std::optional<std::uint64_t> margin_reported;
 
   // --- queries -----------------------------------------------------------------------
-  const QueuedStep* current() const;
+  const QueuedStep* current() const {
+    return index < queue.steps.size() ? &queue.steps[index] : nullptr;
+  }
   bool idle() const { return current() == nullptr; }
   bool mission_over() const { return queue.plan_version > 0 && !emergency && idle(); }
   bool is_current(model::StepKind kind) const;

@@ -4,6 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
+
+#include "linecrew/util/rng.hpp"
 
 #include "agent/agent_support.hpp"
 
@@ -58,6 +62,39 @@ TEST(LandingMargin, NearestStationStaysRightWhenAskedAgainAndOnCopies) {
   EXPECT_NE(on_copy, m.nearest_station(Vec3(250.001, 0, 0)));  // each answers from its own list
   const LandingMargin none(m.uav(), {}, 4.0);
   EXPECT_EQ(none.nearest_station(Vec3(0, 0, 0)), nullptr);
+}
+
+// The scan compares squared distances and takes roots only for a candidate: it must pick the
+// same station as the first-listed minimum of model::distance, ties and near-ties included.
+TEST(LandingMargin, NearestStationIsTheFirstListedMinimumOfTheDistance) {
+  util::Rng rng(7);
+  for (int round = 0; round < 200; ++round) {
+    std::vector<StationPlace> stations;
+    const int n = 1 + static_cast<int>(rng.uniform(0.0, 8.0));
+    for (int i = 0; i < n; ++i) {
+      const Vec3 p(rng.uniform(-3000, 3000), rng.uniform(-3000, 3000), rng.uniform(0, 50));
+      // (append, not operator+: GCC 12 emits a false -Wrestrict for the latter)
+      stations.emplace_back(std::string("S").append(std::to_string(i)), p);
+      if (round % 3 == 0) {
+        stations.emplace_back(std::string("T").append(std::to_string(i)), p);  // exact ties
+      }
+    }
+    const LandingMargin m(margin_model().uav(), stations, 4.0);
+    for (int k = 0; k < 20; ++k) {
+      Vec3 at(rng.uniform(-3000, 3000), rng.uniform(-3000, 3000), rng.uniform(0, 50));
+      if (k % 4 == 0) {  // halfway between two stations: equal or nearly equal distances
+        at = 0.5 * (stations.front().second + stations.back().second);
+      }
+      std::size_t expected = 0;
+      for (std::size_t i = 1; i < stations.size(); ++i) {
+        if (model::distance(at, stations[i].second) <
+            model::distance(at, stations[expected].second)) {
+          expected = i;
+        }
+      }
+      ASSERT_EQ(m.nearest_station(at)->first, stations[expected].first) << round << "/" << k;
+    }
+  }
 }
 
 TEST(LandingMargin, OutOfReachKeepsOneSecondOfHoverToSpare) {
