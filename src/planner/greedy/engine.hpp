@@ -55,6 +55,12 @@ struct Item {
   int tool_after = -1;
   bool landed_after = false;
   int near_station = -1;  // station nearest to `place`
+  double home = 0.0;      // distance from `place` to that station (0 for station items)
+  // A delay of the previous item's end reaches this item's end unchanged (it started as early
+  // as the flight allowed, no anchor, no slack of its own, not a recharge whose length depends
+  // on the charge); and what each second of delay here costs in weighted completion.
+  bool passes_delay = false;
+  double delay_weight = 0.0;
 };
 
 /// Where a UAV is between items.
@@ -191,6 +197,9 @@ class Engine {
   /// Arithmetic of one item from a cursor (the timeline's rules, through the battery model);
   /// false when the item cannot be done from there (late, tool, charge).
   bool advance(const UavSched& u, Cursor& c, Item& it) const;
+  /// advance() for an item whose place, nearest station and `home` are already derived (the
+  /// same item re-timed later in its schedule): the time and battery arithmetic only.
+  bool advance_located(const UavSched& u, Cursor& c, Item& it) const;
   /// Place, nearest-station distance and nearest station of an item done from `c`.
   bool locate(const Cursor& c, Item& it, double& home) const;
   /// Start of an item reached `earliest`; false when it breaks an anchor or a tool rule.
@@ -229,6 +238,8 @@ class Engine {
   /// The least-cost insertion of the whole remaining work as one piece (soft crews: one slot).
   Proposal propose_single(int task);
   void eval_single(int task, int uav, Candidate& best, bool allow_middle);
+  /// Fills delay_weight_any_ / delay_weight_plain_ for `u` from position `first` on.
+  void delay_weights(const UavSched& u, std::size_t first);
   /// Evaluates the insertion variants at position `p` of `u`'s schedule into `best`; false when
   /// the position's lower bound already loses (later positions only cost more).
   bool eval_single_at(int task, int ui, std::size_t p, double type_cost, Candidate& best);
@@ -417,6 +428,11 @@ class Engine {
   bool stopped_for_time_ = false;
   std::string time_limit_detail_;        // out_of_time()'s detail, formatted once
   std::vector<Item> insertion_scratch_;  // eval_single_at's variant, reused across positions
+  /// Per position of the schedule eval_single is costing: the completion weight of the items
+  /// a delay there surely reaches, for any insertion variant and for one without a recharge
+  /// (delay_weights). A delay times it bounds the cost of the later work from below.
+  std::vector<double> delay_weight_any_;
+  std::vector<double> delay_weight_plain_;
 };
 
 /// Planning margin inside every limit (check/tolerance.hpp): tighter than the validator's slack

@@ -159,12 +159,17 @@ bool Engine::item_start(const Cursor& c, const Item& it, double earliest, double
 }
 
 bool Engine::advance(const UavSched& u, Cursor& c, Item& it) const {
+  if (!locate(c, it, it.home)) return false;
+  return advance_located(u, c, it);
+}
+
+bool Engine::advance_located(const UavSched& u, Cursor& c, Item& it) const {
   const model::Uav& v = *u.uav;
-  double home = 0.0;
-  if (!locate(c, it, home)) return false;
+  const double home = it.home;
   const double d = model::distance(c.pos, it.place);
   double start = 0.0;
-  if (!item_start(c, it, c.time + d / v.speed, start)) return false;
+  const double earliest = c.time + d / v.speed;
+  if (!item_start(c, it, earliest, start)) return false;
   // The derived timeline's own rule (landed UAVs leave just in time, airborne ones hover).
   const check::Leg leg = check::leg_over(v, d, c.time, c.charge, c.landed, start, battery_);
   const double charge_start = leg.charge_at_start;
@@ -206,6 +211,12 @@ bool Engine::advance(const UavSched& u, Cursor& c, Item& it) const {
   it.start = start;
   it.end = end;
   it.charge_end = charge_end;
+  const bool floating = it.kind != StepKind::execute || !it.anchored;
+  it.passes_delay = floating && start == earliest && (it.kind != StepKind::wait || end == start);
+  it.delay_weight =
+      it.kind == StepKind::execute && it.last_piece && !it.anchored
+          ? weights_.weighted_completion * tasks_[static_cast<std::size_t>(it.task)].task->priority
+          : 0.0;
   c.dist += d;
   it.dist_cum = c.dist;
   if (it.kind == StepKind::execute) c.max_exec_end = std::max(c.max_exec_end, end);

@@ -2,6 +2,7 @@
 // least-cost position of any capable UAV's schedule; the later items of that schedule are
 // re-timed from there in O(suffix) with an early abort once the partial cost loses.
 #include <algorithm>
+#include <cmath>
 
 #include "engine.hpp"
 #include "linecrew/check/objective.hpp"
@@ -35,8 +36,27 @@ void Engine::eval_single(int t, int ui, Candidate& best, bool allow_middle) {
   const std::size_t n = u.items.size();
   std::size_t first = 0;
   while (first < n && u.items[first].pinned) ++first;
+  if (allow_middle) delay_weights(u, first);
   for (std::size_t p = allow_middle ? first : n; p <= n; ++p) {
     if (!eval_single_at(t, ui, p, type_cost, best)) break;
+  }
+}
+
+void Engine::delay_weights(const UavSched& u, std::size_t first) {
+  // Backwards over the schedule: the completion weight a delay at each position surely
+  // carries. Up to the first item that may absorb the delay (a wait, an anchor, an early
+  // arrival) it reaches every item unchanged or larger; a recharge passes it on only when the
+  // insertion itself holds no recharge (the charge arriving there is then lower, so the
+  // recharge is no shorter).
+  const std::size_t n = u.items.size();
+  delay_weight_any_.assign(n + 1, 0.0);
+  delay_weight_plain_.assign(n + 1, 0.0);
+  for (std::size_t j = n; j-- > first;) {
+    const Item& x = u.items[j];
+    if (!x.passes_delay) continue;
+    delay_weight_plain_[j] = x.delay_weight + delay_weight_plain_[j + 1];
+    if (x.kind != StepKind::recharge)
+      delay_weight_any_[j] = x.delay_weight + delay_weight_any_[j + 1];
   }
 }
 
@@ -66,6 +86,19 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
                      weights_.makespan * std::max(0.0, lb_end2 - makespan_) +
                      weights_.travel_distance * detour;
   if (lb2 >= best.cost) return true;
+  // Item p started as soon as the flight from c allowed (else its weights are 0), so every
+  // variant delays it by at least the direct detour's flight time plus the work (a station or
+  // depot on the way only lengthens it). A margin keeps rounding from pruning a winner.
+  double lb_any = lb2;
+  double lb_plain = lb2;
+  if (p < n) {
+    const double delay = std::max(0.0, detour) / u.uav->speed + work;
+    lb_any += delay * delay_weight_any_[p];
+    lb_plain += delay * delay_weight_plain_[p];
+  }
+  const double margin = 1e-9 * std::max(1.0, std::abs(best.cost));
+  if (lb_any - margin >= best.cost) return true;
+  const bool plain_loses = lb_plain - margin >= best.cost;
   Item ex;
   ex.kind = StepKind::execute;
   ex.task = t;
@@ -73,10 +106,10 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
   ex.length = work;
   ex.last_piece = true;
   // Variants (bits): 1 = recharge first; 2 = (tool tasks) recharge after fetching the tool.
-  // The plain variant wins when feasible; otherwise the cheapest of the others.
+  // The plain variant is taken when it beats the best so far; otherwise the cheapest of all.
   const int options = info.tool >= 0 && c.tool != info.tool ? 4 : 2;
   std::vector<Item>& ins = insertion_scratch_;
-  for (int option = 0; option < options; ++option) {
+  for (int option = plain_loses ? 1 : 0; option < options; ++option) {
     ++nodes;
     bool stop = false;
     if (!single_variant(u, info, c, option, ex, ins, stop)) {
@@ -98,8 +131,8 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
       best.pos = p;
       best.items = ins;
       best.busy = end - (n ? u.items.back().end : u.initial.time);
+      if (option == 0) break;
     }
-    if (option == 0) break;
   }
   return true;
 }
@@ -146,20 +179,39 @@ bool Engine::single_variant(const UavSched& u, const TaskInfo& info, const Curso
 double Engine::suffix_cost(const UavSched& u, std::size_t p, Cursor w, double cost, double floor,
                            double bar, double& end) const {
   const std::size_t n = u.items.size();
-  const double old_dist = n ? u.items.back().dist_cum : 0.0;
+  double travel = 0.0;  // metres added by the insertion
+  double final_exec_end = w.max_exec_end;
+  end = w.time;
+  bool synced = false;
   // Later work only gets later, so the partial cost is a lower bound: stop once it loses.
-  for (std::size_t i = p; i < n; ++i) {
-    Item x = u.items[i];
-    if (!advance(u, w, x)) return kInf;
+  for (std::size_t i = p; i < n && !synced; ++i) {
+    const Item& old = u.items[i];
+    Item x = old;
+    // Only an airborne wait right after the insertion changes place (it hovers where the UAV
+    // now is); every other item keeps the place, station and home distance derived before.
+    const bool moved = i == p && x.kind == StepKind::wait && x.station < 0;
+    if (!(moved ? advance(u, w, x) : advance_located(u, w, x))) return kInf;
     if (x.kind == StepKind::execute && x.last_piece && !x.anchored) {
       const auto& other = tasks_[static_cast<std::size_t>(x.task)];
-      cost += completion_cost(other, x.end) - completion_cost(other, u.items[i].end);
+      cost += completion_cost(other, x.end) - completion_cost(other, old.end);
       if (cost + floor >= bar) return kInf;
     }
+    end = w.time;
+    travel = w.dist - old.dist_cum;
+    final_exec_end = w.max_exec_end;
+    // Back in the very state the schedule had after this item (slack absorbed the insertion):
+    // every later item is timed as before, so the rest adds nothing. Exact, not a bound.
+    synced = x.end == old.end && x.charge_end == old.charge_end && x.tool_after == old.tool_after &&
+             x.landed_after == old.landed_after && x.place == old.place &&
+             w.max_exec_end >= old.max_exec_end;
+    if (synced) {
+      end = u.items.back().end;
+      final_exec_end = std::max(w.max_exec_end, u.items.back().max_exec_end);
+    }
   }
-  cost += weights_.travel_distance * (w.dist - old_dist) +
-          weights_.makespan * (std::max(makespan_, w.max_exec_end) - makespan_);
-  end = w.time;
+  if (p == n) travel = w.dist - (n ? u.items.back().dist_cum : 0.0);
+  cost += weights_.travel_distance * travel +
+          weights_.makespan * (std::max(makespan_, final_exec_end) - makespan_);
   return cost;
 }
 
