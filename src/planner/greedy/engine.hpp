@@ -61,6 +61,12 @@ struct Item {
   // on the charge); and what each second of delay here costs in weighted completion.
   bool passes_delay = false;
   double delay_weight = 0.0;
+  double margin = kInf;  // charge above what its own feasibility check needs (recharge: on
+                         // arrival; others: at its end, to reach a station above reserve)
+  // How much later than its earliest start this item starts or ends (a wait) — what it absorbs
+  // of a delay; for an anchored execute, how much later its earliest start may still be.
+  double slack = 0.0;
+  bool hovers = false;  // airborne time before or in it, whose energy a delay would change
 };
 
 /// Where a UAV is between items.
@@ -238,7 +244,7 @@ class Engine {
   /// The least-cost insertion of the whole remaining work as one piece (soft crews: one slot).
   Proposal propose_single(int task);
   void eval_single(int task, int uav, Candidate& best, bool allow_middle);
-  /// Fills delay_weight_any_ / delay_weight_plain_ for `u` from position `first` on.
+  /// Fills delay_weight_any_, delay_weight_plain_ and energy_margin_ for `u` from `first` on.
   void delay_weights(const UavSched& u, std::size_t first);
   /// Evaluates the insertion variants at position `p` of `u`'s schedule into `best`; false when
   /// the position's lower bound already loses (later positions only cost more).
@@ -248,10 +254,11 @@ class Engine {
   bool single_variant(const UavSched& u, const TaskInfo& info, const Cursor& c, int option,
                       const Item& ex, std::vector<Item>& ins, bool& stop) const;
   /// Estimated cost of inserting `ins` (ending at cursor `w`) before item `p`; inf when a later
-  /// item no longer fits or the partial cost already reaches `bar`. `end` gets the new end of
-  /// the schedule.
+  /// item no longer fits or the partial cost (with the delay bound of delay_weights) already
+  /// reaches `bar`; `recharged`: the insertion holds a recharge. `end` gets the new end of the
+  /// schedule.
   double suffix_cost(const UavSched& u, std::size_t p, Cursor w, double cost, double floor,
-                     double bar, double& end) const;
+                     double bar, bool recharged, double& end) const;
 
   // ---- crew_block.cpp -----------------------------------------------------------------------
   struct Approach {
@@ -433,6 +440,14 @@ class Engine {
   /// (delay_weights). A delay times it bounds the cost of the later work from below.
   std::vector<double> delay_weight_any_;
   std::vector<double> delay_weight_plain_;
+  /// Per position: the least margin of the items whose charge drops by exactly what an
+  /// insertion there costs (up to and with the next recharge; delay_weights fills it too).
+  std::vector<double> energy_margin_;
+  /// Per position: the most its earliest start may be delayed before a later anchored execute
+  /// is missed, for an insertion without a recharge (plain) and for any (delay_weights).
+  std::vector<double> delay_tolerance_plain_;
+  std::vector<double> delay_tolerance_any_;
+  std::vector<char> clean_recharge_;  // per item: a recharge with no hovering since the last
 };
 
 /// Planning margin inside every limit (check/tolerance.hpp): tighter than the validator's slack

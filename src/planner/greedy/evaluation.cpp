@@ -202,16 +202,27 @@ bool Engine::advance_located(const UavSched& u, Cursor& c, Item& it) const {
     // own rule (floor 0, its tolerance), so the planner sends it exactly when the validator
     // says a station is reachable. Otherwise keep the planning margin above reserve.
     if (c.emergency ? !check::at_least(lowest, 0.0) : lowest < reserve + kEps) return false;
+    it.margin = c.emergency ? kInf : lowest - (reserve + kEps);
   } else {
     if (c.emergency) return false;  // a UAV below reserve must fly straight to a recharge
     // Invariant: after every item the UAV can still reach a station above reserve, so a
     // recharge can always be appended later.
-    if (charge_end < reserve + home_energy(u, home) + kEps) return false;
+    const double needed = reserve + home_energy(u, home) + kEps;
+    if (charge_end < needed) return false;
+    it.margin = charge_end - needed;
   }
   it.start = start;
   it.end = end;
   it.charge_end = charge_end;
   const bool floating = it.kind != StepKind::execute || !it.anchored;
+  if (!floating) {
+    it.slack = it.anchor + kEps - earliest;
+  } else {
+    it.slack = (it.kind == StepKind::wait ? end : start) - earliest;
+  }
+  const bool on_ground = c.landed && d <= check::kTolerance;
+  it.hovers = (leg.hover > 0.0 && !on_ground) ||
+              (it.kind == StepKind::wait && it.station < 0 && end > start);
   it.passes_delay = floating && start == earliest && (it.kind != StepKind::wait || end == start);
   it.delay_weight =
       it.kind == StepKind::execute && it.last_piece && !it.anchored

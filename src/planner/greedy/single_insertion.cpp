@@ -51,9 +51,38 @@ void Engine::delay_weights(const UavSched& u, std::size_t first) {
   const std::size_t n = u.items.size();
   delay_weight_any_.assign(n + 1, 0.0);
   delay_weight_plain_.assign(n + 1, 0.0);
+  energy_margin_.assign(n + 1, kInf);
+  delay_tolerance_plain_.assign(n + 1, kInf);
+  delay_tolerance_any_.assign(n + 1, kInf);
+  // A recharge lengthens a delay or keeps it when the charge arriving there is lower: true
+  // for an insertion without a recharge, unless some item since the last recharge hovers (a
+  // delay shortens its hover and so leaves more charge).
+  clean_recharge_.assign(n, 0);
+  bool clean = true;
+  for (std::size_t j = 0; j < n; ++j) {
+    const Item& x = u.items[j];
+    if (x.kind == StepKind::recharge) {
+      clean_recharge_[j] = clean;
+      clean = true;
+    }
+    clean = clean && !x.hovers;
+  }
   for (std::size_t j = n; j-- > first;) {
     const Item& x = u.items[j];
+    double& plain = delay_tolerance_plain_[j];
+    double& any = delay_tolerance_any_[j];
+    if (x.kind == StepKind::execute && x.anchored) {
+      plain = any = x.slack;
+    } else {
+      const bool passes = x.kind != StepKind::recharge || clean_recharge_[j];
+      plain = passes ? x.slack + delay_tolerance_plain_[j + 1] : kInf;
+      any = x.kind != StepKind::recharge ? x.slack + delay_tolerance_any_[j + 1] : kInf;
+    }
     if (!x.passes_delay) continue;
+    // Such an item spends the same energy however late it starts, so an insertion before it
+    // lowers its charge by exactly what the insertion costs, up to the next recharge.
+    energy_margin_[j] =
+        x.kind == StepKind::recharge ? x.margin : std::min(x.margin, energy_margin_[j + 1]);
     delay_weight_plain_[j] = x.delay_weight + delay_weight_plain_[j + 1];
     if (x.kind != StepKind::recharge)
       delay_weight_any_[j] = x.delay_weight + delay_weight_any_[j + 1];
@@ -78,9 +107,9 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
                         : 0.0;
   // Tighter bound with the direct detour (a recharge on the way only lengthens it).
   const double d_in = model::distance(c.pos, place);
-  const double detour = d_in + (p < n ? model::distance(place, u.items[p].place) -
-                                            model::distance(c.pos, u.items[p].place)
-                                      : 0.0);
+  const double d_out = p < n ? model::distance(place, u.items[p].place) : 0.0;
+  const double d_old = p < n ? model::distance(c.pos, u.items[p].place) : 0.0;
+  const double detour = d_in + d_out - d_old;
   const double lb_end2 = std::max(c.time + d_in / u.uav->speed, task.arrival_time) + work;
   const double lb2 = type_cost + j3 + completion_cost(info, lb_end2) +
                      weights_.makespan * std::max(0.0, lb_end2 - makespan_) +
@@ -91,14 +120,26 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
   // depot on the way only lengthens it). A margin keeps rounding from pruning a winner.
   double lb_any = lb2;
   double lb_plain = lb2;
+  bool plain_fits = true;
   if (p < n) {
     const double delay = std::max(0.0, detour) / u.uav->speed + work;
+    // Every variant delays item p's earliest start at least this much: past what the schedule
+    // absorbs before an anchored execute, none fits (the plain one, without a recharge, is
+    // held by the recharges too).
+    const double slack = 1e-9 * std::max(1.0, c.time + delay);
+    if (delay > delay_tolerance_any_[p] + slack) return true;
+    plain_fits = delay <= delay_tolerance_plain_[p] + slack;
+    // The plain variant spends at least the work and the detour's flight more before item p.
+    const double spent = battery_.work_energy(*u.uav, work) + home_energy(u, d_in) +
+                         home_energy(u, d_out) - home_energy(u, d_old);
+    plain_fits =
+        plain_fits && spent <= energy_margin_[p] + 1e-9 * std::max(1.0, u.uav->battery.capacity);
     lb_any += delay * delay_weight_any_[p];
     lb_plain += delay * delay_weight_plain_[p];
   }
   const double margin = 1e-9 * std::max(1.0, std::abs(best.cost));
   if (lb_any - margin >= best.cost) return true;
-  const bool plain_loses = lb_plain - margin >= best.cost;
+  const bool plain_loses = !plain_fits || lb_plain - margin >= best.cost;
   Item ex;
   ex.kind = StepKind::execute;
   ex.task = t;
@@ -120,10 +161,21 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
     bool ok = true;
     for (auto& x : ins) ok = ok && advance(u, w, x);
     if (!ok) continue;
+    // Energy: item p and the ones energy_margin_ covers start with less charge by exactly the
+    // insertion's cost; more than their margin (plus rounding) cannot fit.
+    if (p < n && (c.charge - home_energy(u, d_old)) - (w.charge - home_energy(u, d_out)) >
+                     energy_margin_[p] + 1e-9 * std::max(1.0, u.uav->battery.capacity))
+      continue;
+    // Time: the delay of item p's earliest start against what the schedule can absorb before
+    // an anchored execute (a crew block) would be missed.
+    if (p < n && (w.time + d_out / u.uav->speed) - (c.time + d_old / u.uav->speed) >
+                     (option == 0 ? delay_tolerance_plain_[p] : delay_tolerance_any_[p]) +
+                         1e-9 * std::max(1.0, std::abs(w.time)))
+      continue;
     const double own = type_cost + j3 + completion_cost(info, ins.back().end);
     double end = 0.0;
     const double cost =
-        suffix_cost(u, p, w, own, weights_.travel_distance * detour, best.cost, end);
+        suffix_cost(u, p, w, own, weights_.travel_distance * detour, best.cost, option != 0, end);
     if (!(cost < kInf)) continue;
     if (cost < best.cost - 1e-12) {
       best.cost = cost;
@@ -177,7 +229,7 @@ bool Engine::single_variant(const UavSched& u, const TaskInfo& info, const Curso
 }
 
 double Engine::suffix_cost(const UavSched& u, std::size_t p, Cursor w, double cost, double floor,
-                           double bar, double& end) const {
+                           double bar, bool recharged, double& end) const {
   const std::size_t n = u.items.size();
   double travel = 0.0;  // metres added by the insertion
   double final_exec_end = w.max_exec_end;
@@ -195,6 +247,14 @@ double Engine::suffix_cost(const UavSched& u, std::size_t p, Cursor w, double co
       const auto& other = tasks_[static_cast<std::size_t>(x.task)];
       cost += completion_cost(other, x.end) - completion_cost(other, old.end);
       if (cost + floor >= bar) return kInf;
+    }
+    // The delay reached here goes on to the next items (delay_weights): stop once it loses.
+    // Past a recharge of the schedule both timings continue from a full battery.
+    const double delay = x.end - old.end;
+    recharged = recharged && x.kind != StepKind::recharge;
+    if (delay > 0.0) {
+      const double weight = (recharged ? delay_weight_any_ : delay_weight_plain_)[i + 1];
+      if (cost + floor + delay * weight - 1e-9 * std::max(1.0, std::abs(bar)) >= bar) return kInf;
     }
     end = w.time;
     travel = w.dist - old.dist_cum;
