@@ -214,7 +214,9 @@ double Engine::earliest_arrival(const UavSched& u, const TaskInfo& t, int slot, 
                                 double* dist) const {
   Cursor c = cursor_before(u, u.items.size());
   const model::Vec3& place = t.task->slot_position(slot);
-  std::vector<Item> ins;
+  // Called for every capable UAV at every relay cut: the scratch keeps its capacity.
+  std::vector<Item>& ins = arrival_scratch_;
+  ins.clear();
   if (recharge_first || c.emergency) {
     Item rc;
     rc.kind = StepKind::recharge;
@@ -251,8 +253,9 @@ Engine::Approach Engine::best_approach(const UavSched& u, int task, int slot, do
   ex.anchored = true;
   ex.anchor = start;
   Approach best;
+  std::vector<Item> ins;  // a losing variant's buffer is reused by the next one
   for (int option = 0; option < 3; ++option) {
-    std::vector<Item> ins;
+    ins.clear();
     if (option == 1) {
       // Recharge on the way: free when there is time before the start.
       if (c0.charge >= u.uav->battery.capacity - kEps && !c0.emergency) continue;
@@ -284,7 +287,7 @@ Engine::Approach Engine::best_approach(const UavSched& u, int task, int slot, do
     const double dist = c.dist - c0.dist;
     if (charge > best.charge_start + 1e-9 ||
         (std::abs(charge - best.charge_start) <= 1e-9 && dist < best.distance - 1e-9)) {
-      best.items = std::move(ins);
+      std::swap(best.items, ins);
       best.charge_start = charge;
       best.distance = dist;
     }

@@ -433,8 +433,9 @@ class Engine {
   std::vector<Unplaced> unplaced_;
   int failures_ = 0;
   bool stopped_for_time_ = false;
-  std::string time_limit_detail_;        // out_of_time()'s detail, formatted once
-  std::vector<Item> insertion_scratch_;  // eval_single_at's variant, reused across positions
+  std::string time_limit_detail_;              // out_of_time()'s detail, formatted once
+  std::vector<Item> insertion_scratch_;        // eval_single_at's variant, reused across positions
+  mutable std::vector<Item> arrival_scratch_;  // earliest_arrival's prefix (no state: scratch)
   /// Per position of the schedule eval_single is costing: the completion weight of the items
   /// a delay there surely reaches, for any insertion variant and for one without a recharge
   /// (delay_weights). A delay times it bounds the cost of the later work from below.
