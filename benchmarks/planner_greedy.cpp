@@ -120,6 +120,7 @@ void BM_GreedyLarge(benchmark::State& state) {
 BENCHMARK(BM_GreedyLarge)
     ->ArgNames({"uavs", "tasks", "limit_s", "clock"})
     ->Args({200, 5000, 0, 0})
+    ->Args({500, 20000, 0, 0})
     ->Args({500, 20000, 2, 0})
     ->Args({500, 20000, 2, 1})
     ->Args({500, 20000, 10, 1})
