@@ -244,8 +244,27 @@ class Engine {
   /// The least-cost insertion of the whole remaining work as one piece (soft crews: one slot).
   Proposal propose_single(int task);
   void eval_single(int task, int uav, Candidate& best, bool allow_middle);
-  /// Fills delay_weight_any_, delay_weight_plain_ and energy_margin_ for `u` from `first` on.
+  /// An airborne wait: it hovers wherever the UAV is when it starts.
+  static bool hovers_in_place(const Item& it) {
+    return it.kind == model::StepKind::wait && it.station < 0;
+  }
+  /// Fills the delay weights, tolerances and energy margins for `u` from `first` on.
   void delay_weights(const UavSched& u, std::size_t first);
+  /// Distances of an insertion at a position: in (to the task), out (task to the next item),
+  /// old (the direct flight it replaces).
+  struct Legs {
+    double in = 0.0;
+    double out = 0.0;
+    double old = 0.0;
+  };
+  /// The delay and energy bounds at position `p` (cursor `c`) on top of the cost bound `lb`:
+  /// false when no variant can fit or beat `bar`; `plain_loses` when the plain one cannot.
+  bool delay_bounds(const UavSched& u, const Cursor& c, std::size_t p, double work, double lb,
+                    const Legs& legs, double bar, bool& plain_loses) const;
+  /// After building a variant (ending at cursor `w`): whether its exact extra energy and delay
+  /// still fit the margins and tolerances of position `p`.
+  bool variant_fits(const UavSched& u, const Cursor& c, const Cursor& w, std::size_t p, int option,
+                    const Legs& legs) const;
   /// Evaluates the insertion variants at position `p` of `u`'s schedule into `best`; false when
   /// the position's lower bound already loses (later positions only cost more).
   bool eval_single_at(int task, int ui, std::size_t p, double type_cost, Candidate& best);

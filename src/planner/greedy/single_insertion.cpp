@@ -115,31 +115,8 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
                      weights_.makespan * std::max(0.0, lb_end2 - makespan_) +
                      weights_.travel_distance * detour;
   if (lb2 >= best.cost) return true;
-  // Item p started as soon as the flight from c allowed (else its weights are 0), so every
-  // variant delays it by at least the direct detour's flight time plus the work (a station or
-  // depot on the way only lengthens it). A margin keeps rounding from pruning a winner.
-  double lb_any = lb2;
-  double lb_plain = lb2;
-  bool plain_fits = true;
-  if (p < n) {
-    const double delay = std::max(0.0, detour) / u.uav->speed + work;
-    // Every variant delays item p's earliest start at least this much: past what the schedule
-    // absorbs before an anchored execute, none fits (the plain one, without a recharge, is
-    // held by the recharges too).
-    const double slack = 1e-9 * std::max(1.0, c.time + delay);
-    if (delay > delay_tolerance_any_[p] + slack) return true;
-    plain_fits = delay <= delay_tolerance_plain_[p] + slack;
-    // The plain variant spends at least the work and the detour's flight more before item p.
-    const double spent = battery_.work_energy(*u.uav, work) + home_energy(u, d_in) +
-                         home_energy(u, d_out) - home_energy(u, d_old);
-    plain_fits =
-        plain_fits && spent <= energy_margin_[p] + 1e-9 * std::max(1.0, u.uav->battery.capacity);
-    lb_any += delay * delay_weight_any_[p];
-    lb_plain += delay * delay_weight_plain_[p];
-  }
-  const double margin = 1e-9 * std::max(1.0, std::abs(best.cost));
-  if (lb_any - margin >= best.cost) return true;
-  const bool plain_loses = !plain_fits || lb_plain - margin >= best.cost;
+  bool plain_loses = false;
+  if (!delay_bounds(u, c, p, work, lb2, {d_in, d_out, d_old}, best.cost, plain_loses)) return true;
   Item ex;
   ex.kind = StepKind::execute;
   ex.task = t;
@@ -161,17 +138,7 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
     bool ok = true;
     for (auto& x : ins) ok = ok && advance(u, w, x);
     if (!ok) continue;
-    // Energy: item p and the ones energy_margin_ covers start with less charge by exactly the
-    // insertion's cost; more than their margin (plus rounding) cannot fit.
-    if (p < n && (c.charge - home_energy(u, d_old)) - (w.charge - home_energy(u, d_out)) >
-                     energy_margin_[p] + 1e-9 * std::max(1.0, u.uav->battery.capacity))
-      continue;
-    // Time: the delay of item p's earliest start against what the schedule can absorb before
-    // an anchored execute (a crew block) would be missed.
-    if (p < n && (w.time + d_out / u.uav->speed) - (c.time + d_old / u.uav->speed) >
-                     (option == 0 ? delay_tolerance_plain_[p] : delay_tolerance_any_[p]) +
-                         1e-9 * std::max(1.0, std::abs(w.time)))
-      continue;
+    if (p < n && !variant_fits(u, c, w, p, option, {d_in, d_out, d_old})) continue;
     const double own = type_cost + j3 + completion_cost(info, ins.back().end);
     double end = 0.0;
     const double cost =
@@ -187,6 +154,53 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
     }
   }
   return true;
+}
+
+bool Engine::delay_bounds(const UavSched& u, const Cursor& c, std::size_t p, double work, double lb,
+                          const Legs& legs, double bar, bool& plain_loses) const {
+  // Item p started as soon as the flight from c allowed (else its weights are 0), so every
+  // variant delays it by at least the direct detour's flight time plus the work (a station or
+  // depot on the way only lengthens it). Margins keep rounding from pruning a winner.
+  double lb_any = lb;
+  double lb_plain = lb;
+  bool plain_fits = true;
+  // An airborne wait there hovers where the UAV will be, so it moves with the insertion: the
+  // flights after it change and none of these bounds hold.
+  if (p < u.items.size() && !hovers_in_place(u.items[p])) {
+    const double detour = legs.in + legs.out - legs.old;
+    const double delay = std::max(0.0, detour) / u.uav->speed + work;
+    // Past what the schedule absorbs before an anchored execute, no variant fits (the plain
+    // one, without a recharge, is held by the recharges too).
+    const double slack = 1e-9 * std::max(1.0, c.time + delay);
+    if (delay > delay_tolerance_any_[p] + slack) return false;
+    plain_fits = delay <= delay_tolerance_plain_[p] + slack;
+    // The plain variant spends at least the work and the detour's flight more before item p.
+    const double spent = battery_.work_energy(*u.uav, work) + home_energy(u, legs.in) +
+                         home_energy(u, legs.out) - home_energy(u, legs.old);
+    plain_fits =
+        plain_fits && spent <= energy_margin_[p] + 1e-9 * std::max(1.0, u.uav->battery.capacity);
+    lb_any += delay * delay_weight_any_[p];
+    lb_plain += delay * delay_weight_plain_[p];
+  }
+  const double margin = 1e-9 * std::max(1.0, std::abs(bar));
+  if (lb_any - margin >= bar) return false;
+  plain_loses = !plain_fits || lb_plain - margin >= bar;
+  return true;
+}
+
+bool Engine::variant_fits(const UavSched& u, const Cursor& c, const Cursor& w, std::size_t p,
+                          int option, const Legs& legs) const {
+  if (hovers_in_place(u.items[p])) return true;  // see delay_bounds
+  // Energy: item p and the ones energy_margin_ covers start with less charge by exactly the
+  // insertion's cost; more than their margin (plus rounding) cannot fit.
+  const double spent =
+      (c.charge - home_energy(u, legs.old)) - (w.charge - home_energy(u, legs.out));
+  if (spent > energy_margin_[p] + 1e-9 * std::max(1.0, u.uav->battery.capacity)) return false;
+  // Time: the delay of item p's earliest start against what the schedule can absorb before
+  // an anchored execute (a crew block) would be missed.
+  const double delay = (w.time + legs.out / u.uav->speed) - (c.time + legs.old / u.uav->speed);
+  const double tolerance = option == 0 ? delay_tolerance_plain_[p] : delay_tolerance_any_[p];
+  return delay <= tolerance + 1e-9 * std::max(1.0, std::abs(w.time));
 }
 
 bool Engine::single_variant(const UavSched& u, const TaskInfo& info, const Cursor& c, int option,
@@ -241,7 +255,7 @@ double Engine::suffix_cost(const UavSched& u, std::size_t p, Cursor w, double co
     Item x = old;
     // Only an airborne wait right after the insertion changes place (it hovers where the UAV
     // now is); every other item keeps the place, station and home distance derived before.
-    const bool moved = i == p && x.kind == StepKind::wait && x.station < 0;
+    const bool moved = i == p && hovers_in_place(x);
     if (!(moved ? advance(u, w, x) : advance_located(u, w, x))) return kInf;
     if (x.kind == StepKind::execute && x.last_piece && !x.anchored) {
       const auto& other = tasks_[static_cast<std::size_t>(x.task)];
@@ -252,7 +266,8 @@ double Engine::suffix_cost(const UavSched& u, std::size_t p, Cursor w, double co
     // Past a recharge of the schedule both timings continue from a full battery.
     const double delay = x.end - old.end;
     recharged = recharged && x.kind != StepKind::recharge;
-    if (delay > 0.0) {
+    // (A moved wait also changes the next flight, so its delay bounds nothing after it.)
+    if (delay > 0.0 && !moved) {
       const double weight = (recharged ? delay_weight_any_ : delay_weight_plain_)[i + 1];
       if (cost + floor + delay * weight - 1e-9 * std::max(1.0, std::abs(bar)) >= bar) return kInf;
     }
