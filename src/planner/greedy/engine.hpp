@@ -55,6 +55,18 @@ struct Item {
   int tool_after = -1;
   bool landed_after = false;
   int near_station = -1;  // station nearest to `place`
+  double home = 0.0;      // distance from `place` to that station (0 for station items)
+  // A delay of the previous item's end reaches this item's end unchanged (it started as early
+  // as the flight allowed, no anchor, no slack of its own, not a recharge whose length depends
+  // on the charge); and what each second of delay here costs in weighted completion.
+  bool passes_delay = false;
+  double delay_weight = 0.0;
+  double margin = kInf;  // charge above what its own feasibility check needs (recharge: on
+                         // arrival; others: at its end, to reach a station above reserve)
+  // How much later than its earliest start this item starts or ends (a wait) — what it absorbs
+  // of a delay; for an anchored execute, how much later its earliest start may still be.
+  double slack = 0.0;
+  bool hovers = false;  // airborne time before or in it, whose energy a delay would change
 };
 
 /// Where a UAV is between items.
@@ -191,6 +203,9 @@ class Engine {
   /// Arithmetic of one item from a cursor (the timeline's rules, through the battery model);
   /// false when the item cannot be done from there (late, tool, charge).
   bool advance(const UavSched& u, Cursor& c, Item& it) const;
+  /// advance() for an item whose place, nearest station and `home` are already derived (the
+  /// same item re-timed later in its schedule): the time and battery arithmetic only.
+  bool advance_located(const UavSched& u, Cursor& c, Item& it) const;
   /// Place, nearest-station distance and nearest station of an item done from `c`.
   bool locate(const Cursor& c, Item& it, double& home) const;
   /// Start of an item reached `earliest`; false when it breaks an anchor or a tool rule.
@@ -229,6 +244,27 @@ class Engine {
   /// The least-cost insertion of the whole remaining work as one piece (soft crews: one slot).
   Proposal propose_single(int task);
   void eval_single(int task, int uav, Candidate& best, bool allow_middle);
+  /// An airborne wait: it hovers wherever the UAV is when it starts.
+  static bool hovers_in_place(const Item& it) {
+    return it.kind == model::StepKind::wait && it.station < 0;
+  }
+  /// Fills the delay weights, tolerances and energy margins for `u` from `first` on.
+  void delay_weights(const UavSched& u, std::size_t first);
+  /// Distances of an insertion at a position: in (to the task), out (task to the next item),
+  /// old (the direct flight it replaces).
+  struct Legs {
+    double in = 0.0;
+    double out = 0.0;
+    double old = 0.0;
+  };
+  /// The delay and energy bounds at position `p` (cursor `c`) on top of the cost bound `lb`:
+  /// false when no variant can fit or beat `bar`; `plain_loses` when the plain one cannot.
+  bool delay_bounds(const UavSched& u, const Cursor& c, std::size_t p, double work, double lb,
+                    const Legs& legs, double bar, bool& plain_loses) const;
+  /// After building a variant (ending at cursor `w`): whether its exact extra energy and delay
+  /// still fit the margins and tolerances of position `p`.
+  bool variant_fits(const UavSched& u, const Cursor& c, const Cursor& w, std::size_t p, int option,
+                    const Legs& legs) const;
   /// Evaluates the insertion variants at position `p` of `u`'s schedule into `best`; false when
   /// the position's lower bound already loses (later positions only cost more).
   bool eval_single_at(int task, int ui, std::size_t p, double type_cost, Candidate& best);
@@ -237,10 +273,11 @@ class Engine {
   bool single_variant(const UavSched& u, const TaskInfo& info, const Cursor& c, int option,
                       const Item& ex, std::vector<Item>& ins, bool& stop) const;
   /// Estimated cost of inserting `ins` (ending at cursor `w`) before item `p`; inf when a later
-  /// item no longer fits or the partial cost already reaches `bar`. `end` gets the new end of
-  /// the schedule.
+  /// item no longer fits or the partial cost (with the delay bound of delay_weights) already
+  /// reaches `bar`; `recharged`: the insertion holds a recharge. `end` gets the new end of the
+  /// schedule.
   double suffix_cost(const UavSched& u, std::size_t p, Cursor w, double cost, double floor,
-                     double bar, double& end) const;
+                     double bar, bool recharged, double& end) const;
 
   // ---- crew_block.cpp -----------------------------------------------------------------------
   struct Approach {
@@ -415,8 +452,22 @@ class Engine {
   std::vector<Unplaced> unplaced_;
   int failures_ = 0;
   bool stopped_for_time_ = false;
-  std::string time_limit_detail_;        // out_of_time()'s detail, formatted once
-  std::vector<Item> insertion_scratch_;  // eval_single_at's variant, reused across positions
+  std::string time_limit_detail_;              // out_of_time()'s detail, formatted once
+  std::vector<Item> insertion_scratch_;        // eval_single_at's variant, reused across positions
+  mutable std::vector<Item> arrival_scratch_;  // earliest_arrival's prefix (no state: scratch)
+  /// Per position of the schedule eval_single is costing: the completion weight of the items
+  /// a delay there surely reaches, for any insertion variant and for one without a recharge
+  /// (delay_weights). A delay times it bounds the cost of the later work from below.
+  std::vector<double> delay_weight_any_;
+  std::vector<double> delay_weight_plain_;
+  /// Per position: the least margin of the items whose charge drops by exactly what an
+  /// insertion there costs (up to and with the next recharge; delay_weights fills it too).
+  std::vector<double> energy_margin_;
+  /// Per position: the most its earliest start may be delayed before a later anchored execute
+  /// is missed, for an insertion without a recharge (plain) and for any (delay_weights).
+  std::vector<double> delay_tolerance_plain_;
+  std::vector<double> delay_tolerance_any_;
+  std::vector<char> clean_recharge_;  // per item: a recharge with no hovering since the last
 };
 
 /// Planning margin inside every limit (check/tolerance.hpp): tighter than the validator's slack

@@ -159,12 +159,17 @@ bool Engine::item_start(const Cursor& c, const Item& it, double earliest, double
 }
 
 bool Engine::advance(const UavSched& u, Cursor& c, Item& it) const {
+  if (!locate(c, it, it.home)) return false;
+  return advance_located(u, c, it);
+}
+
+bool Engine::advance_located(const UavSched& u, Cursor& c, Item& it) const {
   const model::Uav& v = *u.uav;
-  double home = 0.0;
-  if (!locate(c, it, home)) return false;
+  const double home = it.home;
   const double d = model::distance(c.pos, it.place);
   double start = 0.0;
-  if (!item_start(c, it, c.time + d / v.speed, start)) return false;
+  const double earliest = c.time + d / v.speed;
+  if (!item_start(c, it, earliest, start)) return false;
   // The derived timeline's own rule (landed UAVs leave just in time, airborne ones hover).
   const check::Leg leg = check::leg_over(v, d, c.time, c.charge, c.landed, start, battery_);
   const double charge_start = leg.charge_at_start;
@@ -197,15 +202,32 @@ bool Engine::advance(const UavSched& u, Cursor& c, Item& it) const {
     // own rule (floor 0, its tolerance), so the planner sends it exactly when the validator
     // says a station is reachable. Otherwise keep the planning margin above reserve.
     if (c.emergency ? !check::at_least(lowest, 0.0) : lowest < reserve + kEps) return false;
+    it.margin = c.emergency ? kInf : lowest - (reserve + kEps);
   } else {
     if (c.emergency) return false;  // a UAV below reserve must fly straight to a recharge
     // Invariant: after every item the UAV can still reach a station above reserve, so a
     // recharge can always be appended later.
-    if (charge_end < reserve + home_energy(u, home) + kEps) return false;
+    const double needed = reserve + home_energy(u, home) + kEps;
+    if (charge_end < needed) return false;
+    it.margin = charge_end - needed;
   }
   it.start = start;
   it.end = end;
   it.charge_end = charge_end;
+  const bool floating = it.kind != StepKind::execute || !it.anchored;
+  if (!floating) {
+    it.slack = it.anchor + kEps - earliest;
+  } else {
+    it.slack = (it.kind == StepKind::wait ? end : start) - earliest;
+  }
+  const bool on_ground = c.landed && d <= check::kTolerance;
+  it.hovers = (leg.hover > 0.0 && !on_ground) ||
+              (it.kind == StepKind::wait && it.station < 0 && end > start);
+  it.passes_delay = floating && start == earliest && (it.kind != StepKind::wait || end == start);
+  it.delay_weight =
+      it.kind == StepKind::execute && it.last_piece && !it.anchored
+          ? weights_.weighted_completion * tasks_[static_cast<std::size_t>(it.task)].task->priority
+          : 0.0;
   c.dist += d;
   it.dist_cum = c.dist;
   if (it.kind == StepKind::execute) c.max_exec_end = std::max(c.max_exec_end, end);

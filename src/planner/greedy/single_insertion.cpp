@@ -2,6 +2,7 @@
 // least-cost position of any capable UAV's schedule; the later items of that schedule are
 // re-timed from there in O(suffix) with an early abort once the partial cost loses.
 #include <algorithm>
+#include <cmath>
 
 #include "engine.hpp"
 #include "linecrew/check/objective.hpp"
@@ -35,8 +36,56 @@ void Engine::eval_single(int t, int ui, Candidate& best, bool allow_middle) {
   const std::size_t n = u.items.size();
   std::size_t first = 0;
   while (first < n && u.items[first].pinned) ++first;
+  if (allow_middle) delay_weights(u, first);
   for (std::size_t p = allow_middle ? first : n; p <= n; ++p) {
     if (!eval_single_at(t, ui, p, type_cost, best)) break;
+  }
+}
+
+void Engine::delay_weights(const UavSched& u, std::size_t first) {
+  // Backwards over the schedule: the completion weight a delay at each position surely
+  // carries. Up to the first item that may absorb the delay (a wait, an anchor, an early
+  // arrival) it reaches every item unchanged or larger; a recharge passes it on only when the
+  // insertion itself holds no recharge (the charge arriving there is then lower, so the
+  // recharge is no shorter).
+  const std::size_t n = u.items.size();
+  delay_weight_any_.assign(n + 1, 0.0);
+  delay_weight_plain_.assign(n + 1, 0.0);
+  energy_margin_.assign(n + 1, kInf);
+  delay_tolerance_plain_.assign(n + 1, kInf);
+  delay_tolerance_any_.assign(n + 1, kInf);
+  // A recharge lengthens a delay or keeps it when the charge arriving there is lower: true
+  // for an insertion without a recharge, unless some item since the last recharge hovers (a
+  // delay shortens its hover and so leaves more charge).
+  clean_recharge_.assign(n, 0);
+  bool clean = true;
+  for (std::size_t j = 0; j < n; ++j) {
+    const Item& x = u.items[j];
+    if (x.kind == StepKind::recharge) {
+      clean_recharge_[j] = clean;
+      clean = true;
+    }
+    clean = clean && !x.hovers;
+  }
+  for (std::size_t j = n; j-- > first;) {
+    const Item& x = u.items[j];
+    double& plain = delay_tolerance_plain_[j];
+    double& any = delay_tolerance_any_[j];
+    if (x.kind == StepKind::execute && x.anchored) {
+      plain = any = x.slack;
+    } else {
+      const bool passes = x.kind != StepKind::recharge || clean_recharge_[j];
+      plain = passes ? x.slack + delay_tolerance_plain_[j + 1] : kInf;
+      any = x.kind != StepKind::recharge ? x.slack + delay_tolerance_any_[j + 1] : kInf;
+    }
+    if (!x.passes_delay) continue;
+    // Such an item spends the same energy however late it starts, so an insertion before it
+    // lowers its charge by exactly what the insertion costs, up to the next recharge.
+    energy_margin_[j] =
+        x.kind == StepKind::recharge ? x.margin : std::min(x.margin, energy_margin_[j + 1]);
+    delay_weight_plain_[j] = x.delay_weight + delay_weight_plain_[j + 1];
+    if (x.kind != StepKind::recharge)
+      delay_weight_any_[j] = x.delay_weight + delay_weight_any_[j + 1];
   }
 }
 
@@ -58,14 +107,16 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
                         : 0.0;
   // Tighter bound with the direct detour (a recharge on the way only lengthens it).
   const double d_in = model::distance(c.pos, place);
-  const double detour = d_in + (p < n ? model::distance(place, u.items[p].place) -
-                                            model::distance(c.pos, u.items[p].place)
-                                      : 0.0);
+  const double d_out = p < n ? model::distance(place, u.items[p].place) : 0.0;
+  const double d_old = p < n ? model::distance(c.pos, u.items[p].place) : 0.0;
+  const double detour = d_in + d_out - d_old;
   const double lb_end2 = std::max(c.time + d_in / u.uav->speed, task.arrival_time) + work;
   const double lb2 = type_cost + j3 + completion_cost(info, lb_end2) +
                      weights_.makespan * std::max(0.0, lb_end2 - makespan_) +
                      weights_.travel_distance * detour;
   if (lb2 >= best.cost) return true;
+  bool plain_loses = false;
+  if (!delay_bounds(u, c, p, work, lb2, {d_in, d_out, d_old}, best.cost, plain_loses)) return true;
   Item ex;
   ex.kind = StepKind::execute;
   ex.task = t;
@@ -73,10 +124,10 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
   ex.length = work;
   ex.last_piece = true;
   // Variants (bits): 1 = recharge first; 2 = (tool tasks) recharge after fetching the tool.
-  // The plain variant wins when feasible; otherwise the cheapest of the others.
+  // The plain variant is taken when it beats the best so far; otherwise the cheapest of all.
   const int options = info.tool >= 0 && c.tool != info.tool ? 4 : 2;
   std::vector<Item>& ins = insertion_scratch_;
-  for (int option = 0; option < options; ++option) {
+  for (int option = plain_loses ? 1 : 0; option < options; ++option) {
     ++nodes;
     bool stop = false;
     if (!single_variant(u, info, c, option, ex, ins, stop)) {
@@ -87,10 +138,11 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
     bool ok = true;
     for (auto& x : ins) ok = ok && advance(u, w, x);
     if (!ok) continue;
+    if (p < n && !variant_fits(u, c, w, p, option, {d_in, d_out, d_old})) continue;
     const double own = type_cost + j3 + completion_cost(info, ins.back().end);
     double end = 0.0;
     const double cost =
-        suffix_cost(u, p, w, own, weights_.travel_distance * detour, best.cost, end);
+        suffix_cost(u, p, w, own, weights_.travel_distance * detour, best.cost, option != 0, end);
     if (!(cost < kInf)) continue;
     if (cost < best.cost - 1e-12) {
       best.cost = cost;
@@ -98,10 +150,57 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
       best.pos = p;
       best.items = ins;
       best.busy = end - (n ? u.items.back().end : u.initial.time);
+      if (option == 0) break;
     }
-    if (option == 0) break;
   }
   return true;
+}
+
+bool Engine::delay_bounds(const UavSched& u, const Cursor& c, std::size_t p, double work, double lb,
+                          const Legs& legs, double bar, bool& plain_loses) const {
+  // Item p started as soon as the flight from c allowed (else its weights are 0), so every
+  // variant delays it by at least the direct detour's flight time plus the work (a station or
+  // depot on the way only lengthens it). Margins keep rounding from pruning a winner.
+  double lb_any = lb;
+  double lb_plain = lb;
+  bool plain_fits = true;
+  // An airborne wait there hovers where the UAV will be, so it moves with the insertion: the
+  // flights after it change and none of these bounds hold.
+  if (p < u.items.size() && !hovers_in_place(u.items[p])) {
+    const double detour = legs.in + legs.out - legs.old;
+    const double delay = std::max(0.0, detour) / u.uav->speed + work;
+    // Past what the schedule absorbs before an anchored execute, no variant fits (the plain
+    // one, without a recharge, is held by the recharges too).
+    const double slack = 1e-9 * std::max(1.0, c.time + delay);
+    if (delay > delay_tolerance_any_[p] + slack) return false;
+    plain_fits = delay <= delay_tolerance_plain_[p] + slack;
+    // The plain variant spends at least the work and the detour's flight more before item p.
+    const double spent = battery_.work_energy(*u.uav, work) + home_energy(u, legs.in) +
+                         home_energy(u, legs.out) - home_energy(u, legs.old);
+    plain_fits =
+        plain_fits && spent <= energy_margin_[p] + 1e-9 * std::max(1.0, u.uav->battery.capacity);
+    lb_any += delay * delay_weight_any_[p];
+    lb_plain += delay * delay_weight_plain_[p];
+  }
+  const double margin = 1e-9 * std::max(1.0, std::abs(bar));
+  if (lb_any - margin >= bar) return false;
+  plain_loses = !plain_fits || lb_plain - margin >= bar;
+  return true;
+}
+
+bool Engine::variant_fits(const UavSched& u, const Cursor& c, const Cursor& w, std::size_t p,
+                          int option, const Legs& legs) const {
+  if (hovers_in_place(u.items[p])) return true;  // see delay_bounds
+  // Energy: item p and the ones energy_margin_ covers start with less charge by exactly the
+  // insertion's cost; more than their margin (plus rounding) cannot fit.
+  const double spent =
+      (c.charge - home_energy(u, legs.old)) - (w.charge - home_energy(u, legs.out));
+  if (spent > energy_margin_[p] + 1e-9 * std::max(1.0, u.uav->battery.capacity)) return false;
+  // Time: the delay of item p's earliest start against what the schedule can absorb before
+  // an anchored execute (a crew block) would be missed.
+  const double delay = (w.time + legs.out / u.uav->speed) - (c.time + legs.old / u.uav->speed);
+  const double tolerance = option == 0 ? delay_tolerance_plain_[p] : delay_tolerance_any_[p];
+  return delay <= tolerance + 1e-9 * std::max(1.0, std::abs(w.time));
 }
 
 bool Engine::single_variant(const UavSched& u, const TaskInfo& info, const Cursor& c, int option,
@@ -144,22 +243,50 @@ bool Engine::single_variant(const UavSched& u, const TaskInfo& info, const Curso
 }
 
 double Engine::suffix_cost(const UavSched& u, std::size_t p, Cursor w, double cost, double floor,
-                           double bar, double& end) const {
+                           double bar, bool recharged, double& end) const {
   const std::size_t n = u.items.size();
-  const double old_dist = n ? u.items.back().dist_cum : 0.0;
+  double travel = 0.0;  // metres added by the insertion
+  double final_exec_end = w.max_exec_end;
+  end = w.time;
+  bool synced = false;
   // Later work only gets later, so the partial cost is a lower bound: stop once it loses.
-  for (std::size_t i = p; i < n; ++i) {
-    Item x = u.items[i];
-    if (!advance(u, w, x)) return kInf;
+  for (std::size_t i = p; i < n && !synced; ++i) {
+    const Item& old = u.items[i];
+    Item x = old;
+    // Only an airborne wait right after the insertion changes place (it hovers where the UAV
+    // now is); every other item keeps the place, station and home distance derived before.
+    const bool moved = i == p && hovers_in_place(x);
+    if (!(moved ? advance(u, w, x) : advance_located(u, w, x))) return kInf;
     if (x.kind == StepKind::execute && x.last_piece && !x.anchored) {
       const auto& other = tasks_[static_cast<std::size_t>(x.task)];
-      cost += completion_cost(other, x.end) - completion_cost(other, u.items[i].end);
+      cost += completion_cost(other, x.end) - completion_cost(other, old.end);
       if (cost + floor >= bar) return kInf;
     }
+    // The delay reached here goes on to the next items (delay_weights): stop once it loses.
+    // Past a recharge of the schedule both timings continue from a full battery.
+    const double delay = x.end - old.end;
+    recharged = recharged && x.kind != StepKind::recharge;
+    // (A moved wait also changes the next flight, so its delay bounds nothing after it.)
+    if (delay > 0.0 && !moved) {
+      const double weight = (recharged ? delay_weight_any_ : delay_weight_plain_)[i + 1];
+      if (cost + floor + delay * weight - 1e-9 * std::max(1.0, std::abs(bar)) >= bar) return kInf;
+    }
+    end = w.time;
+    travel = w.dist - old.dist_cum;
+    final_exec_end = w.max_exec_end;
+    // Back in the very state the schedule had after this item (slack absorbed the insertion):
+    // every later item is timed as before, so the rest adds nothing. Exact, not a bound.
+    synced = x.end == old.end && x.charge_end == old.charge_end && x.tool_after == old.tool_after &&
+             x.landed_after == old.landed_after && x.place == old.place &&
+             w.max_exec_end >= old.max_exec_end;
+    if (synced) {
+      end = u.items.back().end;
+      final_exec_end = std::max(w.max_exec_end, u.items.back().max_exec_end);
+    }
   }
-  cost += weights_.travel_distance * (w.dist - old_dist) +
-          weights_.makespan * (std::max(makespan_, w.max_exec_end) - makespan_);
-  end = w.time;
+  if (p == n) travel = w.dist - (n ? u.items.back().dist_cum : 0.0);
+  cost += weights_.travel_distance * travel +
+          weights_.makespan * (std::max(makespan_, final_exec_end) - makespan_);
   return cost;
 }
 
