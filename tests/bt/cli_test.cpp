@@ -10,6 +10,18 @@
 #include <iterator>
 #include <string>
 
+// GCC says __SANITIZE_ADDRESS__, clang __has_feature(address_sanitizer).
+#if defined(__SANITIZE_ADDRESS__)
+#define LINECREW_TEST_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define LINECREW_TEST_UNDER_ASAN 1
+#endif
+#endif
+#ifndef LINECREW_TEST_UNDER_ASAN
+#define LINECREW_TEST_UNDER_ASAN 0
+#endif
+
 namespace {
 struct Result {
   int code = -1;
@@ -97,7 +109,7 @@ TEST(CliBtRun, TicksOutOfRangeAreRefused) {
 // records if they were kept) still print their first lines; `head` then closes the pipe.
 TEST(CliBtRun, RecordsAreStreamedNotBuffered) {
   if (std::string(LINECREW_CLI_PATH).empty()) GTEST_SKIP() << "CLI not built";
-#if defined(__SANITIZE_ADDRESS__)
+#if LINECREW_TEST_UNDER_ASAN
   GTEST_SKIP() << "an address-space limit breaks the AddressSanitizer runtime";
 #endif
   const std::string cmd = "sh -c 'ulimit -v 400000; " + std::string(LINECREW_CLI_PATH) + " " +
