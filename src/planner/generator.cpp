@@ -107,8 +107,11 @@ model::Action standard_action(const GeneratorOptions& options, util::Rng& rng,
     const int count = static_cast<int>(std::min<std::int64_t>(left, rng.integer(1, 4)));
     const model::Vec3 centre = random_point(rng, size, 10.0, 25.0);
     for (int k = 0; k < count; ++k) {
-      r.waypoints.push_back(centre + model::Vec3(std::round(rng.uniform(-30.0, 30.0)),
-                                                 std::round(rng.uniform(-30.0, 30.0)), 0.0));
+      // One draw per statement: the order in which a call's arguments are evaluated is
+      // unspecified (GCC and clang differ). y before x is the order of the published outputs.
+      const double dy = std::round(rng.uniform(-30.0, 30.0));
+      const double dx = std::round(rng.uniform(-30.0, 30.0));
+      r.waypoints.push_back(centre + model::Vec3(dx, dy, 0.0));
     }
     r.time_per_waypoint = std::round(rng.uniform(5.0, 20.0));
     action.request = r;

@@ -34,8 +34,11 @@ void add_crew_changes(const model::Scenario& scenario, const FaultOptions& optio
   for (int k = 0; k < options.worker_moves && !scenario.world.workers.empty(); ++k) {
     const auto& worker = scenario.world.workers[static_cast<std::size_t>(
         rng.integer(0, static_cast<std::int64_t>(scenario.world.workers.size()) - 1))];
-    const model::Vec3 to = worker.position + model::Vec3(std::round(rng.uniform(-40, 40)),
-                                                         std::round(rng.uniform(-40, 40)), 0.0);
+    // One draw per statement: a call's arguments are evaluated in an unspecified order (GCC
+    // and clang differ); y before x is the order of the published outputs.
+    const double dy = std::round(rng.uniform(-40, 40));
+    const double dx = std::round(rng.uniform(-40, 40));
+    const model::Vec3 to = worker.position + model::Vec3(dx, dy, 0.0);
     const double speed = std::round(rng.uniform(0.5, 1.5) * 10.0) / 10.0;
     timeline.events.push_back({when(), WorkerMove{worker.id, {to}, speed}});
   }
@@ -114,10 +117,12 @@ EventTimeline generate_faults(const model::Scenario& scenario, const FaultOption
             ? model::Vec3::Zero()
             : scenario.world.stations[pick() % scenario.world.stations.size()].position;
     const int points = static_cast<int>(rng.integer(1, 3));
-    for (int p = 0; p < points; ++p)
-      request.waypoints.push_back(base + model::Vec3(std::round(rng.uniform(-60, 60)),
-                                                     std::round(rng.uniform(-60, 60)),
-                                                     std::round(rng.uniform(5, 20))));
+    for (int p = 0; p < points; ++p) {
+      const double dz = std::round(rng.uniform(5, 20));  // z, y, x: see the walk above
+      const double dy = std::round(rng.uniform(-60, 60));
+      const double dx = std::round(rng.uniform(-60, 60));
+      request.waypoints.push_back(base + model::Vec3(dx, dy, dz));
+    }
     request.time_per_waypoint = 5.0;
     action.request = request;
     const double t = when();
