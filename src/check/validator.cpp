@@ -10,6 +10,7 @@
 #include <unordered_set>
 
 #include "linecrew/check/timeline.hpp"
+#include "linecrew/util/format.hpp"
 
 namespace linecrew::check {
 
@@ -68,10 +69,7 @@ struct Piece {
 };
 
 std::string num(double x) {
-  std::ostringstream out;
-  out.precision(6);
-  out << x;
-  return out.str();
+  return util::format_significant(x);
 }
 
 bool near(double a, double b) {

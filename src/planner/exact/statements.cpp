@@ -2,22 +2,14 @@
 // A status and a bound are statements about the model, not only about the searched space.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "linecrew/check/objective.hpp"
 #include "linecrew/check/validator.hpp"
+#include "linecrew/util/format.hpp"
 #include "search.hpp"
 
 namespace linecrew::planner::exact {
-namespace {
-std::string seconds(double s) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", s);
-  return buffer;
-}
-}  // namespace
-
 void Search::decide_forced(bool proven) {
   // Tasks left out before the search: first those no plan of the model can hold, then (after
   // the model's root bound is taken) those no plan of the searched space can hold.
@@ -67,10 +59,10 @@ void Search::fallback_plan() {
   // when the time limit stopped it, other (with the limit named) for a node or block limit.
   const auto stopped =
       stopped_for_time_ ? model::UnassignableReason::time_limit : model::UnassignableReason::other;
-  const std::string why = stopped_for_time_
-                              ? "exact: stopped by the time limit of " +
-                                    seconds(deadline_.limit()) + " s before placing it"
-                              : "exact: stopped by the node or block limit before placing it";
+  const std::string why =
+      stopped_for_time_ ? "exact: stopped by the time limit of " +
+                              util::format_significant(deadline_.limit()) + " s before placing it"
+                        : "exact: stopped by the node or block limit before placing it";
   for (const auto& info : tasks_) {
     plan.unassignable.push_back({info.task->id, info.forced_out ? info.reason : stopped,
                                  info.forced_out ? info.detail : why});

@@ -9,11 +9,11 @@
 // Anything else is `other`, with what was tried.
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "engine.hpp"
+#include "linecrew/util/format.hpp"
 
 namespace linecrew::planner::greedy {
 
@@ -21,11 +21,9 @@ using model::SplitPolicy;
 
 namespace {
 
+// Three significant digits are enough below 100 s or m; above, six keep whole seconds visible.
 std::string num(double x) {
-  std::ostringstream out;
-  out.precision(x < 100.0 ? 3 : 6);
-  out << x;
-  return out.str();
+  return util::format_significant(x, x < 100.0 ? 3 : 6);
 }
 
 /// What one capable UAV can do for a task at most, whatever the plan.
