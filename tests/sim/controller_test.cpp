@@ -41,6 +41,21 @@ class SimController : public ::testing::Test {
   void run(sim::SimulatedController& controller, int steps, double dt = 0.1) {
     for (int k = 0; k < steps; ++k) controller.advance(dt);
   }
+  /// A command done where the UAV is (an image, a monitor, a hold), lasting `duration`.
+  agent::Command here(CommandKind kind, double duration) const {
+    agent::Command command;
+    command.kind = kind;
+    command.target = world.uavs[0].position;
+    command.duration = duration;
+    return command;
+  }
+  /// The flight that follows in these tests: toward the station at the UAV's height, along -x.
+  static agent::Command toward_station() {
+    agent::Command go;
+    go.kind = CommandKind::go_to;
+    go.target = model::Vec3(0, 0, 20);
+    return go;
+  }
   model::Scenario scenario = one_uav(300.0);
   sim::WorldState world;
 };
@@ -89,19 +104,13 @@ TEST_F(SimController, LandLandsWhereItIsAndSucceedsWithoutCharging) {
 
 TEST_F(SimController, AnImageEndsAtItsExactTimeAndTheRestOfTheStepGoesToTheNextCommand) {
   sim::SimulatedController controller(world, 0);
-  agent::Command image;
-  image.kind = CommandKind::take_image;
-  image.target = world.uavs[0].position;
-  image.duration = 0.25;
+  const agent::Command image = here(CommandKind::take_image, 0.25);
   controller.start(image);
   run(controller, 3);  // 0.3 s: the image ends 0.05 s before the third step's end
   ASSERT_EQ(controller.poll().status, CommandStatus::succeeded);
   EXPECT_NEAR(world.uavs[0].charge, 300.0 - 2.0 * 0.25, 1e-12);  // work only, no hover yet
   // The next command, started at the next tick, runs those 0.05 s too: 0.15 s of travel.
-  agent::Command go;
-  go.kind = CommandKind::go_to;
-  go.target = model::Vec3(0, 0, 20);
-  controller.start(go);
+  controller.start(toward_station());
   run(controller, 1);
   EXPECT_NEAR(world.uavs[0].position.x(), 50.0 - 5.0 * 0.15, 1e-9);
   EXPECT_NEAR(world.uavs[0].charge, 300.0 - 0.5 - 1.0 * 0.15, 1e-12);
@@ -109,10 +118,7 @@ TEST_F(SimController, AnImageEndsAtItsExactTimeAndTheRestOfTheStepGoesToTheNextC
 
 TEST_F(SimController, WithoutANextCommandTheRestOfTheStepIsAHover) {
   sim::SimulatedController controller(world, 0);
-  agent::Command image;
-  image.kind = CommandKind::take_image;
-  image.target = world.uavs[0].position;
-  image.duration = 0.25;
+  const agent::Command image = here(CommandKind::take_image, 0.25);
   controller.start(image);
   run(controller, 4);  // the fourth step idles: its 0.1 s and the third's last 0.05 s hover
   EXPECT_NEAR(world.uavs[0].charge, 300.0 - 2.0 * 0.25 - 0.5 * 0.15, 1e-12);
@@ -128,11 +134,7 @@ TEST_F(SimController, AFlightEndsAtItsArrivalAndTheNextCommandGetsTheRest) {
   run(controller, 3);
   ASSERT_EQ(controller.poll().status, CommandStatus::succeeded);
   EXPECT_NEAR(world.uavs[0].charge, 300.0 - 0.26, 1e-12);
-  agent::Command image;
-  image.kind = CommandKind::take_image;
-  image.target = world.uavs[0].position;
-  image.duration = 0.14;  // 0.04 s carried + 0.1 s: done in one step
-  controller.start(image);
+  controller.start(here(CommandKind::take_image, 0.14));  // 0.04 s carried + 0.1 s: one step
   run(controller, 1);
   EXPECT_EQ(controller.poll().status, CommandStatus::succeeded);
 }
@@ -141,18 +143,12 @@ TEST_F(SimController, ATimedMonitorEndsAtItsExactTimeLikeAnImage) {
   // A monitor given its work length ends within the step (issue 16: ended on the next tick it
   // worked up to a tick longer than the plan gave energy for); the rest goes to the next command.
   sim::SimulatedController controller(world, 0);
-  agent::Command monitor;
-  monitor.kind = CommandKind::monitor;
-  monitor.target = world.uavs[0].position;
-  monitor.duration = 0.25;
+  const agent::Command monitor = here(CommandKind::monitor, 0.25);
   controller.start(monitor);
   run(controller, 3);
   ASSERT_EQ(controller.poll().status, CommandStatus::succeeded);
   EXPECT_NEAR(world.uavs[0].charge, 300.0 - 2.0 * 0.25, 1e-12);  // 0.25 s of work, no more
-  agent::Command go;
-  go.kind = CommandKind::go_to;
-  go.target = model::Vec3(0, 0, 20);
-  controller.start(go);
+  controller.start(toward_station());
   run(controller, 1);
   EXPECT_NEAR(world.uavs[0].position.x(), 50.0 - 5.0 * 0.15, 1e-9);
   // Without a duration it runs until cancelled, as before.
@@ -165,10 +161,7 @@ TEST_F(SimController, ATimedMonitorEndsAtItsExactTimeLikeAnImage) {
 
 TEST_F(SimController, ATimedHoldEndsItsDurationAfterItsStartCountingTheCarriedPart) {
   sim::SimulatedController controller(world, 0);
-  agent::Command image;
-  image.kind = CommandKind::take_image;
-  image.target = world.uavs[0].position;
-  image.duration = 0.25;
+  const agent::Command image = here(CommandKind::take_image, 0.25);
   controller.start(image);
   run(controller, 3);  // ends 0.05 s before the step's end
   ASSERT_EQ(controller.poll().status, CommandStatus::succeeded);
@@ -184,10 +177,7 @@ TEST_F(SimController, ATimedHoldEndsItsDurationAfterItsStartCountingTheCarriedPa
   ASSERT_EQ(controller.poll().status, CommandStatus::succeeded);
   EXPECT_NEAR(world.uavs[0].hover_wait, 0.17, 1e-12);
   EXPECT_NEAR(world.uavs[0].charge, 300.0 - 0.5 - 0.5 * 0.17, 1e-12);
-  agent::Command go;
-  go.kind = CommandKind::go_to;
-  go.target = model::Vec3(0, 0, 20);
-  controller.start(go);
+  controller.start(toward_station());
   run(controller, 1);
   EXPECT_NEAR(world.uavs[0].position.x(), 50.0 - 5.0 * 0.18, 1e-9);
 }
@@ -201,10 +191,7 @@ TEST_F(SimController, ACommandEndingAtOnceCarriesAtMostOneStep) {
     controller.start(stay);
     run(controller, 1);
   }
-  agent::Command go;
-  go.kind = CommandKind::go_to;
-  go.target = model::Vec3(0, 0, 20);
-  controller.start(go);
+  controller.start(toward_station());
   run(controller, 1);
   EXPECT_NEAR(world.uavs[0].position.x(), 50.0 - 5.0 * 0.2, 1e-9);  // its step + one carried
 }
