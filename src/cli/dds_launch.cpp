@@ -15,6 +15,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "commands.hpp"
 #include "common.hpp"
@@ -206,8 +208,15 @@ int Launcher::run() {
     transport.wait(std::chrono::milliseconds(10));
   }
   for (auto& a : agents_) a.process->close_input();  // agents stop when the launcher's pipe closes
-  for (auto& a : agents_) a.process->stop(std::chrono::seconds(5));
+  std::vector<std::pair<std::string, int>> failed_agents;
+  for (auto& a : agents_) {
+    const int agent_code = a.process->stop(std::chrono::seconds(5));
+    if (agent_code != 0) failed_agents.emplace_back(a.name, agent_code);
+  }
   relay();
+  // An agent that crashed or had to be killed is said, not hidden behind the planner's summary.
+  for (const auto& [name, agent_code] : failed_agents)
+    say("agent " + name + " exited with " + std::to_string(agent_code));
   std::ifstream summary(summary_path_);
   if (summary) std::cout << summary.rdbuf();
   return code;

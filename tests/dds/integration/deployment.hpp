@@ -192,6 +192,15 @@ class Deployment : public ::testing::Test {
   }
 
   void TearDown() override {
+    pump();
+    // A node built with the sanitizers reports there (a launch relays its children's lines); a
+    // report fails the test even when the mission came out right.
+    for (const auto& n : nodes_)
+      for (const auto& line : n->lines)
+        if (line.find("ERROR: AddressSanitizer") != std::string::npos ||
+            line.find("ERROR: LeakSanitizer") != std::string::npos ||
+            line.find("runtime error:") != std::string::npos)
+          ADD_FAILURE() << n->name << " reported a sanitizer error: " << line;
     if (HasFailure()) {
       for (const auto& n : nodes_) {
         std::cerr << "---- last lines of " << n->name << "\n";
