@@ -183,21 +183,33 @@ void MissionContext::begin_work() {
 void MissionContext::reset_work() {
   work_started_.reset();
   work_base_ = 0.0;
+  run_from_.reset();
   last_failure.clear();
 }
 
 void MissionContext::rebase_work(double old_offset, double new_offset) {
+  const double began = run_from_.value_or(old_offset);
+  const double reached = old_offset + progress();
   // Progress is reported relative to the step's offset; keep the absolute point of the work.
   if (work_started_ || work_base_ != 0.0) work_base_ += old_offset - new_offset;
   // The new offset may also count work other UAVs did (a relay member's late report): the plan
   // then asks for `length` more seconds from now, so progress restarts at zero, never below.
   const double running = work_started_ ? std::max(0.0, now - *work_started_) : 0.0;
   work_base_ = std::max(work_base_, -running);
+  // The run goes on when the new offset lies within the work it did; else it begins anew there.
+  run_from_ = continued_run(began, reached, new_offset);
+}
+
+double MissionContext::run_from() const {
+  const QueuedStep* step = current();
+  const double offset = step ? step->step.offset : 0.0;
+  return std::min(run_from_.value_or(offset), offset);
 }
 
 TaskOutcome MissionContext::outcome_for(std::size_t i, OutcomeKind kind, double work_done,
                                         const std::string& reason) const {
-  return outcome_of(queue, i, config.uav_id, now, kind, work_done, reason);
+  const std::optional<double> from = i == index ? std::optional<double>(run_from()) : std::nullopt;
+  return outcome_of(queue, i, config.uav_id, now, kind, work_done, reason, from);
 }
 
 void MissionContext::complete_step() {

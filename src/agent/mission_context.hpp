@@ -151,7 +151,11 @@ class MissionContext {
   void stop_work() {
     work_started_.reset();
     work_base_ = 0.0;
+    run_from_.reset();
   }
+  /// Work offset at which the current step's uninterrupted run began (TaskOutcome::run_from):
+  /// below its offset when a new queue re-based the running step, else its offset.
+  double run_from() const;
   /// Seconds a pick / drop takes now: config.tool_handling_time, at least the planned length
   /// of a current pick_tool / drop_tool step.
   double tool_handling_duration() const;
@@ -185,6 +189,8 @@ class MissionContext {
   mutable bool sensors_fresh_ = false;
   std::optional<double> work_started_;
   double work_base_ = 0.0;
+  /// Set while the current step continues a run begun under an earlier queue: where it began.
+  std::optional<double> run_from_;
 
  private:
   /// publish() writes the same keys every tick: keep their entries instead of looking them up.

@@ -57,7 +57,8 @@ std::string_view to_string(OutcomeKind kind) {
 }
 
 TaskOutcome outcome_of(const TaskQueue& queue, std::size_t index, std::string uav, double now,
-                       OutcomeKind kind, double work_done, std::string reason) {
+                       OutcomeKind kind, double work_done, std::string reason,
+                       std::optional<double> run_from) {
   const QueuedStep& q = queue.steps[index];
   TaskOutcome out;
   out.uav = std::move(uav);
@@ -69,9 +70,16 @@ TaskOutcome outcome_of(const TaskQueue& queue, std::size_t index, std::string ua
   out.slot = q.step.slot;
   out.offset = q.step.offset;
   out.work_done = work_done;
+  if (run_from && *run_from < q.step.offset) out.run_from = run_from;
   out.outcome = kind;
   out.reason = std::move(reason);
   return out;
+}
+
+std::optional<double> continued_run(double began, double reached, double new_offset) {
+  constexpr double kTolerance = 1e-6;
+  if (new_offset < began - kTolerance || new_offset > reached + kTolerance) return std::nullopt;
+  return began;
 }
 
 }  // namespace linecrew::agent

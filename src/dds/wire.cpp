@@ -233,6 +233,7 @@ void to_wire(const agent::TaskOutcome& in, wire::TaskOutcome& out) {
   out.slot = in.slot;
   out.offset = in.offset;
   out.work_done = in.work_done;
+  out.run_from = in.run_from.value_or(in.offset);
   out.outcome = static_cast<std::uint8_t>(in.outcome);
   out.reason = dup(in.reason);
 }
@@ -249,6 +250,8 @@ agent::TaskOutcome from_wire(const wire::TaskOutcome& in) {
   o.slot = in.slot;
   o.offset = in.offset;
   o.work_done = in.work_done;
+  // Not below the offset (or not a number): the run began at the offset.
+  if (in.run_from < in.offset) o.run_from = in.run_from;
   o.outcome =
       checked(in.outcome, agent::OutcomeKind::halted, "TaskOutcome.outcome", "an outcome kind");
   o.reason = text(in.reason);

@@ -47,10 +47,6 @@ std::optional<std::size_t> MissionControl::Impl::find(std::string_view id) const
   return it->second;
 }
 
-bool MissionControl::Impl::planned_here(std::uint64_t plan_version) const {
-  return !replans.empty() && plan_version >= replans.front().version;
-}
-
 bool MissionControl::Impl::counts(std::size_t task, std::size_t slot) const {
   const TaskStatus& t = tasks[task];
   if (t.task.hard_crew) return true;
@@ -197,26 +193,20 @@ OutcomeUse MissionControl::Impl::credit(const agent::TaskOutcome& outcome, doubl
     trigger(Trigger::task_failed);
     return OutcomeUse::counted;
   }
-  // The interval this outcome completed; a step the plans re-based (work continued across
-  // queues) began where this UAV's continuous run began.
+  // The interval this outcome completed: from where the agent's uninterrupted run began (a
+  // step a plan re-based continues work done under an earlier queue; a restarted planner
+  // never saw that queue). The run this mission control remembers from beacons is the same
+  // run as it saw it; the outcome is credited from the earlier of the two.
   double from = outcome.offset;
-  bool continued = false;
+  if (outcome.run_from && *outcome.run_from < from) from = std::max(0.0, *outcome.run_from);
   if (const auto u = uav_ids.find(outcome.uav); u != uav_ids.end()) {
     auto& continuing = uavs[u->second].continuing;
     if (continuing && continuing->task == outcome.task && continuing->slot == outcome.slot &&
         outcome.offset >= continuing->from - kTol && outcome.offset <= continuing->to + kTol) {
-      from = continuing->from;
+      from = std::min(from, continuing->from);
       continuing.reset();
-      continued = true;
     }
   }
-  // A plan made before this mission control started (a restarted planner hears the agents'
-  // outcomes replayed) re-based steps whose earlier run only that planner remembered. A slot of
-  // a split-none task is one piece per plan, tiling the work from the progress the plan was made
-  // from: a step of it at a later offset says the work before was counted done then.
-  if (!continued && from > kTol && t.task.split == model::SplitPolicy::none &&
-      !planned_here(outcome.plan_version))
-    from = 0.0;
   credit_work(*index, slot, from, outcome.offset + outcome.work_done);
   if (outcome.outcome == agent::OutcomeKind::success &&
       task_done(*index) >= t.task.duration - 1e-6) {

@@ -111,8 +111,6 @@ struct MissionControl::Impl {
   /// Does slot `slot` of a task count for its completion? Every slot of a hard crew; of a
   /// soft crew the slots with credited work or a step in the plan in force.
   bool counts(std::size_t task, std::size_t slot) const;
-  /// Was plan `plan_version` made by this mission control (not by a planner before a restart)?
-  bool planned_here(std::uint64_t plan_version) const;
   void trigger(Trigger t) { pending.push_back(t); }
   void say(MissionRecord record) { records.push_back(std::move(record)); }
 

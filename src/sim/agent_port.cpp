@@ -91,10 +91,12 @@ void PlanFollower::receive(const agent::TaskQueue& queue) {
     // Work in progress continues: keep the running command, re-base the work counter.
     const auto& old_step = queue_.steps[index_].step;
     const double reached = old_step.offset + work_base_ + (now_ - perform_start_);
-    work_base_ = reached - queue.steps.front().step.offset - (now_ - perform_start_);
+    const double new_offset = queue.steps.front().step.offset;
+    work_base_ = reached - new_offset - (now_ - perform_start_);
     // A new offset that also counts other UAVs' work (a relay member's late report) asks for
     // `length` more seconds from now: progress restarts at zero rather than going negative.
     work_base_ = std::max(work_base_, -(now_ - perform_start_));
+    run_from_ = agent::continued_run(run_from_, reached, new_offset).value_or(new_offset);
     queue_ = queue;
     index_ = 0;
   } else {
@@ -183,8 +185,10 @@ void PlanFollower::end_step(double now, agent::OutcomeKind kind, std::string rea
     work_done = kind == agent::OutcomeKind::success ? queued.step.length
                                                     : std::clamp(done, 0.0, queued.step.length);
   }
-  outcomes_.push_back(
-      agent::outcome_of(queue_, index_, config_.uav, now, kind, work_done, std::move(reason)));
+  const bool performed = phase_ == Phase::perform;
+  outcomes_.push_back(agent::outcome_of(queue_, index_, config_.uav, now, kind, work_done,
+                                        std::move(reason),
+                                        performed ? std::optional(run_from_) : std::nullopt));
   ++index_;
   phase_ = Phase::begin;
   holding_ = false;
@@ -223,6 +227,7 @@ void PlanFollower::start_perform(double now) {
   issue(command);
   perform_start_ = now;
   work_base_ = 0.0;
+  run_from_ = queued.step.offset;
   phase_ = Phase::perform;
   holding_ = false;
 }

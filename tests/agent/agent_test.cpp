@@ -464,6 +464,52 @@ TEST_F(AgentTest, NewQueueKeepingTheSameWorkContinuesIt) {
   EXPECT_EQ(r.outcomes[0].plan_version, 2U);
 }
 
+TEST_F(AgentTest, AStepReBasedOntoItsProgressReportsWhereItsRunBegan) {
+  AgentBehaviorManager agent(config(), ctrl);
+  model::Task t = task("M1", TaskKind::monitor, Vec3(0, 100, 0));
+  t.worker = "W1";
+  t.duration = 100;
+  agent.receive(make_queue(1, {execute(t, 0, 100, Vec3(0, 0, 0))}));
+  Runner r(agent);
+  r.run_until(10);
+  // A plan made from the reported progress re-bases the running step: the rest, from offset 10.
+  QueuedStep rest = execute(t, 10, 100, Vec3(0, 0, 0));
+  rest.step.offset = 10;
+  agent.receive(make_queue(2, {rest}));
+  r.run_until(30);
+  QueuedStep again = execute(t, 30, 100, Vec3(0, 0, 0));  // and once more, from offset 30
+  again.step.offset = 30;
+  agent.receive(make_queue(3, {again}));
+  r.run_until(101);
+  ASSERT_EQ(r.outcomes.size(), 1U);
+  EXPECT_EQ(r.outcomes[0].outcome, OutcomeKind::success);
+  EXPECT_EQ(r.outcomes[0].plan_version, 3U);
+  EXPECT_DOUBLE_EQ(r.outcomes[0].offset, 30.0);
+  ASSERT_TRUE(r.outcomes[0].run_from.has_value());
+  EXPECT_DOUBLE_EQ(*r.outcomes[0].run_from, 0.0);  // the run began under plan 1
+  EXPECT_NEAR(r.outcomes[0].offset + r.outcomes[0].work_done, 100.0, 1e-6);
+}
+
+TEST_F(AgentTest, AStepNotContinuedReportsNoEarlierRunStart) {
+  AgentBehaviorManager agent(config(), ctrl);
+  model::Task t = task("M1", TaskKind::monitor, Vec3(0, 100, 0));
+  t.worker = "W1";
+  t.duration = 100;
+  QueuedStep later = execute(t, 0, 50, Vec3(0, 0, 0));
+  later.step.offset = 50;  // a later piece, begun afresh
+  agent.receive(make_queue(1, {later}));
+  Runner r(agent);
+  r.run_until(10);
+  QueuedStep other = execute(t, 10, 60, Vec3(0, 0, 0));
+  other.task->worker = "W2";  // other work: the running step is halted
+  agent.receive(make_queue(2, {other}));
+  r.run_until(11);
+  ASSERT_EQ(r.outcomes.size(), 1U);
+  EXPECT_EQ(r.outcomes[0].outcome, OutcomeKind::halted);
+  EXPECT_DOUBLE_EQ(r.outcomes[0].offset, 50.0);
+  EXPECT_FALSE(r.outcomes[0].run_from.has_value());
+}
+
 TEST_F(AgentTest, RelayCreditFromAnotherUavDoesNotStretchTheRunningFragment) {
   // With the work deciding (as in the simulator), a new plan whose offset also counts another
   // UAV's late-reported work asks for `length` more seconds from now: no more.
@@ -486,6 +532,10 @@ TEST_F(AgentTest, RelayCreditFromAnotherUavDoesNotStretchTheRunningFragment) {
   ASSERT_EQ(r.outcomes.size(), 1U);
   EXPECT_EQ(r.outcomes[0].outcome, OutcomeKind::success);
   EXPECT_NEAR(r.outcomes[0].time, 30.0, 1.0 + 1e-9);
+  // The new offset is beyond the work this UAV did: its run begins anew there (the other
+  // member's part is that member's to report).
+  EXPECT_DOUBLE_EQ(r.outcomes[0].offset, 50.0);
+  EXPECT_FALSE(r.outcomes[0].run_from.has_value());
 }
 
 TEST_F(AgentTest, OtherWaypointOfTheSameTaskIsNoticed) {

@@ -130,20 +130,36 @@ mission::MissionConfig restart_config() {
   return config;
 }
 
+/// One task `W` of the given split policy (5 s of inspection, crew 1) for the two UAVs.
+model::Scenario one_task_scenario(model::SplitPolicy split) {
+  model::Scenario scenario = two_uav_scenario();
+  scenario.actions.clear();
+  model::Task task;
+  task.id = task.action_id = "W";
+  task.capability = "inspect";
+  task.position = model::Vec3(20, 0, 10);
+  task.duration = 5;
+  task.split = split;
+  scenario.tasks.push_back(task);
+  return scenario;
+}
+
 // The earlier planner re-based a running step (the agent continued it and reported only the
-// rest, from the new offset); it dies and a new one hears that outcome replayed. It never saw
-// where the run began, yet the task is finished: done, and never planned again.
-TEST(MissionWorkIntervals, AReplayedOutcomeOfAStepReBasedBeforeARestartClosesItsTask) {
-  Script before(two_uav_scenario());
+// rest, from the new offset, with where its run began); it dies and a new one hears that
+// outcome replayed. It never saw the earlier queue, yet the task is finished: done, and never
+// planned again.
+void replayed_re_based_outcome_closes_its_task(const model::Scenario& scenario) {
+  Script before(scenario);
   ReBased r;
   re_base_running_work(before, r);
-  if (HasFatalFailure()) return;
-  const auto finished = before.outcome(r.uav, r.step, 13, agent::OutcomeKind::success);
+  if (::testing::Test::HasFatalFailure()) return;
+  agent::TaskOutcome finished = before.outcome(r.uav, r.step, 13, agent::OutcomeKind::success);
+  finished.run_from = 0.0;  // as the agent reports a run continued from offset 0
   before.hear(finished, 13);
   ASSERT_EQ(before.control.find_task(r.task)->state, mission::TaskState::done);
   const std::string& task = r.task;
 
-  Script after(two_uav_scenario(), restart_config());
+  Script after(scenario, restart_config());
   after.request(mission::NewAction{extra_action()}, 20);  // crew requests are replayed too
   restart_among_agents(after, before.control.plan().version, {finished}, 20);
   ASSERT_TRUE(after.control.has_plan());
@@ -154,6 +170,36 @@ TEST(MissionWorkIntervals, AReplayedOutcomeOfAStepReBasedBeforeARestartClosesIts
   EXPECT_FALSE(after.planned_after(0, task));
   for (const auto& t : after.control.problem(20).tasks) EXPECT_NE(t.id, task);
   EXPECT_TRUE(after.planned_after(0, "J/wp0"));
+}
+
+TEST(MissionWorkIntervals, AReplayedOutcomeOfAStepReBasedBeforeARestartClosesItsTask) {
+  replayed_re_based_outcome_closes_its_task(two_uav_scenario());
+}
+
+TEST(MissionWorkIntervals, AReplayedOutcomeOfAReBasedRelayStepClosesItsTaskAfterARestart) {
+  replayed_re_based_outcome_closes_its_task(one_task_scenario(model::SplitPolicy::relay));
+}
+
+TEST(MissionWorkIntervals, AReplayedOutcomeOfAReBasedFragmentPieceClosesItsTaskAfterARestart) {
+  replayed_re_based_outcome_closes_its_task(one_task_scenario(model::SplitPolicy::fragment));
+}
+
+// Without where its run began, a replayed re-based piece counts from its offset only: the gap
+// before it is planned again (safe: some work redone), the task is not closed on a guess.
+TEST(MissionWorkIntervals, AReplayedReBasedPieceWithoutItsRunStartLeavesTheGapOpen) {
+  const model::Scenario scenario = one_task_scenario(model::SplitPolicy::relay);
+  Script before(scenario);
+  ReBased r;
+  re_base_running_work(before, r);
+  if (HasFatalFailure()) return;
+  const auto finished = before.outcome(r.uav, r.step, 13, agent::OutcomeKind::success);
+  ASSERT_FALSE(finished.run_from.has_value());
+  Script after(scenario, restart_config());
+  restart_among_agents(after, before.control.plan().version, {finished}, 20);
+  ASSERT_TRUE(after.control.has_plan());
+  EXPECT_EQ(after.control.find_task("W")->state, mission::TaskState::open);
+  EXPECT_DOUBLE_EQ(after.control.find_task("W")->slot_done[0], 0.0);
+  EXPECT_TRUE(after.planned_after(0, "W"));
 }
 
 // Pieces of a fragment task may run at once: a replayed later piece alone is no progress even

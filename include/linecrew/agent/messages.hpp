@@ -78,15 +78,30 @@ struct TaskOutcome {
   int slot = 0;
   double offset = 0.0;     ///< work offset at which the step began
   double work_done = 0.0;  ///< seconds of work this step completed
+  /// Work offset at which the agent's uninterrupted run of this work began, when it is below
+  /// `offset`: the step continued work the agent was doing under an earlier queue (a plan made
+  /// from its reported progress re-based the running step onto that progress). The work done
+  /// is then [run_from, offset + work_done], so a planner that never saw the earlier queue (a
+  /// restarted one) credits the whole run. Empty: the run began at `offset`.
+  std::optional<double> run_from;
   OutcomeKind outcome = OutcomeKind::success;
   std::string reason;  ///< failure / halt reason
   bool operator==(const TaskOutcome&) const = default;
 };
 
 /// The outcome of step `index` of `queue` for `uav` at `now`: the step's identity (version,
-/// index, kind, task, slot, offset) copied from the queue, the rest as given. Every executor
+/// index, kind, task, slot, offset) copied from the queue, the rest as given; `run_from` is
+/// kept only when below the step's offset (else the step continues nothing). Every executor
 /// reports through it.
 TaskOutcome outcome_of(const TaskQueue& queue, std::size_t index, std::string uav, double now,
-                       OutcomeKind kind, double work_done, std::string reason);
+                       OutcomeKind kind, double work_done, std::string reason,
+                       std::optional<double> run_from = std::nullopt);
+
+/// Where a run of work goes on from when a new queue re-bases the running step onto
+/// `new_offset`: the run began at offset `began` and has reached offset `reached`. When the new
+/// offset lies within that work (1e-6 tolerance) the run continues and keeps `began`; else
+/// (the plan counts work this UAV did not do, or asks for work again) nullopt: the run begins
+/// anew at the new offset. Every executor re-bases through it.
+std::optional<double> continued_run(double began, double reached, double new_offset);
 
 }  // namespace linecrew::agent

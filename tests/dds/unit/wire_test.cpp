@@ -86,8 +86,10 @@ TEST(Wire, BeaconsAndOutcomesRoundTrip) {
   EXPECT_EQ(round_trip(b), b);
   const agent::PlannerBeacon pb{99.5, 12};
   EXPECT_EQ(round_trip(pb), pb);
-  const agent::TaskOutcome o = agent::outcome_of(sample_queue(), 0, "UAV-2", 460.5,
-                                                 agent::OutcomeKind::halted, 59.5, "new plan");
+  agent::TaskOutcome o = agent::outcome_of(sample_queue(), 0, "UAV-2", 460.5,
+                                           agent::OutcomeKind::halted, 59.5, "new plan");
+  o.offset = 30.0;
+  o.run_from = 12.25;  // a continued run
   EXPECT_EQ(round_trip(o), o);
   EXPECT_EQ(round_trip(o).step_kind, model::StepKind::execute);
 }
