@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "linecrew/agent/mission_tree.hpp"
+#include "linecrew/agent/timed_work.hpp"
 #include "linecrew/agent/vec3_port.hpp"
 #include "linecrew/bt/actions/stateful_action_node.hpp"
 #include "linecrew/bt/factory.hpp"
@@ -220,7 +221,8 @@ class MonitorWorker final : public ControllerAction {
       return Status::Success;
     }
     // A new queue that asks for more or less work than the command was given re-times it.
-    if (length && ctx_.command_owner() == this && std::abs(work_end() - issued_end_) > 1e-6)
+    if (length && ctx_.command_owner() == this &&
+        timed_work(ctx_.now, *length, ctx_.progress()).moved_from(issued_end_))
       issue();
     check_margin(until);
     const Status status = follow();
@@ -230,12 +232,6 @@ class MonitorWorker final : public ControllerAction {
   }
 
  private:
-  /// When, at the present pace, the fragment's work is done (+inf without a length).
-  double work_end() const {
-    const auto length = in<double>("length");
-    return length ? ctx_.now + (*length - ctx_.progress())
-                  : std::numeric_limits<double>::infinity();
-  }
   /// Starts the monitor command; with a length it lasts the work left, so the controller ends
   /// it within the step instead of on the next tick (which would work up to a tick longer than
   /// the plan gives energy for).
@@ -244,8 +240,13 @@ class MonitorWorker final : public ControllerAction {
     c.kind = CommandKind::monitor;
     c.worker = in<std::string>("worker").value_or("");
     c.target = in<Vec3>("target").value_or(ctx_.sensors().position);
-    issued_end_ = work_end();
-    if (std::isfinite(issued_end_)) c.duration = std::max(0.0, issued_end_ - ctx_.now);
+    // Without a length the time decides: an open-ended command (the tree ends it).
+    issued_end_ = std::numeric_limits<double>::infinity();
+    if (const auto length = in<double>("length")) {
+      const TimedWork work = timed_work(ctx_.now, *length, ctx_.progress());
+      issued_end_ = work.end;
+      c.duration = std::max(0.0, work.end - ctx_.now);
+    }
     return begin(c);
   }
   double issued_end_ = 0.0;

@@ -7,6 +7,7 @@
 #include <span>
 #include <string>
 
+#include "linecrew/agent/timed_work.hpp"
 #include "linecrew/check/timeline.hpp"
 
 namespace linecrew::sim {
@@ -353,13 +354,13 @@ bool PlanFollower::perform(double now) {
   if (step.kind == StepKind::execute && issued_ == CommandKind::monitor) {
     // The timed monitor ends itself at its exact time; a new queue that asks for another
     // amount of work re-times it.
-    const double left = step.length - (work_base_ + (now - perform_start_));
-    done = done || left <= kEps;
-    if (!done && state.status == CommandStatus::running &&
-        std::abs(now + left - monitor_end_) > 1e-6) {
+    const agent::TimedWork work =
+        agent::timed_work(now, step.length, work_base_ + (now - perform_start_));
+    done = done || work.left <= kEps;
+    if (!done && state.status == CommandStatus::running && work.moved_from(monitor_end_)) {
       agent::Command command = perform_command(queued);
-      command.duration = left;
-      monitor_end_ = now + left;
+      command.duration = work.left;  // > kEps here
+      monitor_end_ = work.end;
       issue(command);
     }
   } else if (step.kind == StepKind::wait) {
