@@ -464,22 +464,31 @@ TEST_F(AgentTest, NewQueueKeepingTheSameWorkContinuesIt) {
   EXPECT_EQ(r.outcomes[0].plan_version, 2U);
 }
 
-TEST_F(AgentTest, AStepReBasedOntoItsProgressReportsWhereItsRunBegan) {
-  AgentBehaviorManager agent(config(), ctrl);
+/// Monitor task M1 of worker W1, `duration` s of work.
+model::Task monitor_task(double duration) {
   model::Task t = task("M1", TaskKind::monitor, Vec3(0, 100, 0));
   t.worker = "W1";
-  t.duration = 100;
-  agent.receive(make_queue(1, {execute(t, 0, 100, Vec3(0, 0, 0))}));
+  t.duration = duration;
+  return t;
+}
+
+/// An execute step of `t` at the origin from `start` to `end`, its work from `offset`.
+QueuedStep piece(const model::Task& t, double start, double end, double offset) {
+  QueuedStep q = execute(t, start, end, Vec3(0, 0, 0));
+  q.step.offset = offset;
+  return q;
+}
+
+TEST_F(AgentTest, AStepReBasedOntoItsProgressReportsWhereItsRunBegan) {
+  AgentBehaviorManager agent(config(), ctrl);
+  const model::Task t = monitor_task(100);
+  agent.receive(make_queue(1, {piece(t, 0, 100, 0)}));
   Runner r(agent);
   r.run_until(10);
   // A plan made from the reported progress re-bases the running step: the rest, from offset 10.
-  QueuedStep rest = execute(t, 10, 100, Vec3(0, 0, 0));
-  rest.step.offset = 10;
-  agent.receive(make_queue(2, {rest}));
+  agent.receive(make_queue(2, {piece(t, 10, 100, 10)}));
   r.run_until(30);
-  QueuedStep again = execute(t, 30, 100, Vec3(0, 0, 0));  // and once more, from offset 30
-  again.step.offset = 30;
-  agent.receive(make_queue(3, {again}));
+  agent.receive(make_queue(3, {piece(t, 30, 100, 30)}));  // and once more, from offset 30
   r.run_until(101);
   ASSERT_EQ(r.outcomes.size(), 1U);
   EXPECT_EQ(r.outcomes[0].outcome, OutcomeKind::success);
@@ -492,15 +501,11 @@ TEST_F(AgentTest, AStepReBasedOntoItsProgressReportsWhereItsRunBegan) {
 
 TEST_F(AgentTest, AStepNotContinuedReportsNoEarlierRunStart) {
   AgentBehaviorManager agent(config(), ctrl);
-  model::Task t = task("M1", TaskKind::monitor, Vec3(0, 100, 0));
-  t.worker = "W1";
-  t.duration = 100;
-  QueuedStep later = execute(t, 0, 50, Vec3(0, 0, 0));
-  later.step.offset = 50;  // a later piece, begun afresh
-  agent.receive(make_queue(1, {later}));
+  const model::Task t = monitor_task(100);
+  agent.receive(make_queue(1, {piece(t, 0, 50, 50)}));  // a later piece, begun afresh
   Runner r(agent);
   r.run_until(10);
-  QueuedStep other = execute(t, 10, 60, Vec3(0, 0, 0));
+  QueuedStep other = piece(t, 10, 60, 50);
   other.task->worker = "W2";  // other work: the running step is halted
   agent.receive(make_queue(2, {other}));
   r.run_until(11);
@@ -516,15 +521,12 @@ TEST_F(AgentTest, RelayCreditFromAnotherUavDoesNotStretchTheRunningFragment) {
   AgentConfig c = config();
   c.late_monitor_full_length = true;
   AgentBehaviorManager agent(c, ctrl);
-  model::Task t = task("M1", TaskKind::monitor, Vec3(0, 100, 0));
-  t.worker = "W1";
-  t.duration = 200;
-  agent.receive(make_queue(1, {execute(t, 0, 100, Vec3(0, 0, 0))}));
+  const model::Task t = monitor_task(200);
+  agent.receive(make_queue(1, {piece(t, 0, 100, 0)}));
   Runner r(agent);
   r.run_until(10);
-  QueuedStep moved = execute(t, 10, 30, Vec3(0, 0, 0));
-  moved.step.offset = 50;  // 10 s of its own and 40 s another relay member reported late
-  agent.receive(make_queue(2, {moved}));
+  // Offset 50: 10 s of its own and 40 s another relay member reported late.
+  agent.receive(make_queue(2, {piece(t, 10, 30, 50)}));
   r.run_until(35);
   // Continued (one outcome, success), re-timed to `length` (20 s) more seconds from now.
   ASSERT_EQ(ctrl.count(K::monitor), 2);
