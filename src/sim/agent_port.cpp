@@ -7,6 +7,7 @@
 #include <span>
 #include <string>
 
+#include "linecrew/agent/timed_work.hpp"
 #include "linecrew/check/timeline.hpp"
 
 namespace linecrew::sim {
@@ -91,10 +92,12 @@ void PlanFollower::receive(const agent::TaskQueue& queue) {
     // Work in progress continues: keep the running command, re-base the work counter.
     const auto& old_step = queue_.steps[index_].step;
     const double reached = old_step.offset + work_base_ + (now_ - perform_start_);
-    work_base_ = reached - queue.steps.front().step.offset - (now_ - perform_start_);
+    const double new_offset = queue.steps.front().step.offset;
+    work_base_ = reached - new_offset - (now_ - perform_start_);
     // A new offset that also counts other UAVs' work (a relay member's late report) asks for
     // `length` more seconds from now: progress restarts at zero rather than going negative.
     work_base_ = std::max(work_base_, -(now_ - perform_start_));
+    run_from_ = agent::continued_run(run_from_, reached, new_offset).value_or(new_offset);
     queue_ = queue;
     index_ = 0;
   } else {
@@ -183,8 +186,10 @@ void PlanFollower::end_step(double now, agent::OutcomeKind kind, std::string rea
     work_done = kind == agent::OutcomeKind::success ? queued.step.length
                                                     : std::clamp(done, 0.0, queued.step.length);
   }
-  outcomes_.push_back(
-      agent::outcome_of(queue_, index_, config_.uav, now, kind, work_done, std::move(reason)));
+  const bool performed = phase_ == Phase::perform;
+  outcomes_.push_back(agent::outcome_of(queue_, index_, config_.uav, now, kind, work_done,
+                                        std::move(reason),
+                                        performed ? std::optional(run_from_) : std::nullopt));
   ++index_;
   phase_ = Phase::begin;
   holding_ = false;
@@ -223,6 +228,7 @@ void PlanFollower::start_perform(double now) {
   issue(command);
   perform_start_ = now;
   work_base_ = 0.0;
+  run_from_ = queued.step.offset;
   phase_ = Phase::perform;
   holding_ = false;
 }
@@ -348,13 +354,13 @@ bool PlanFollower::perform(double now) {
   if (step.kind == StepKind::execute && issued_ == CommandKind::monitor) {
     // The timed monitor ends itself at its exact time; a new queue that asks for another
     // amount of work re-times it.
-    const double left = step.length - (work_base_ + (now - perform_start_));
-    done = done || left <= kEps;
-    if (!done && state.status == CommandStatus::running &&
-        std::abs(now + left - monitor_end_) > 1e-6) {
+    const agent::TimedWork work =
+        agent::timed_work(now, step.length, work_base_ + (now - perform_start_));
+    done = done || work.left <= kEps;
+    if (!done && state.status == CommandStatus::running && work.moved_from(monitor_end_)) {
       agent::Command command = perform_command(queued);
-      command.duration = left;
-      monitor_end_ = now + left;
+      command.duration = work.left;  // > kEps here
+      monitor_end_ = work.end;
       issue(command);
     }
   } else if (step.kind == StepKind::wait) {
