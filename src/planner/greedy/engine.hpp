@@ -131,6 +131,10 @@ class Engine {
   std::uint64_t moves = 0;
   std::set<std::string> banned;  // tasks forced unassignable (validator safety net)
   Deadline deadline;             // the whole run's time limit; default: none
+  /// Single-insertion pruning (cost and delay bounds, charge margins, early suffix aborts, the
+  /// stop once re-timing is back in the old state). A test hook: false costs every position and
+  /// variant in full, which must give the same plan byte for byte, only slower.
+  bool prune_insertions = true;
 
  private:
   struct TaskInfo {
@@ -468,6 +472,15 @@ class Engine {
   std::vector<double> delay_tolerance_plain_;
   std::vector<double> delay_tolerance_any_;
   std::vector<char> clean_recharge_;  // per item: a recharge with no hovering since the last
+  /// Per position: whether an item from there on may end earlier than before an insertion
+  /// there (a recharge made shorter by a higher arrival charge: after an insertion holding a
+  /// recharge, or after less hovering), for any insertion and for one without a recharge.
+  /// Where it may, the rest of the schedule can lower the cost and no partial cost bounds it.
+  std::vector<char> may_gain_any_;
+  std::vector<char> may_gain_plain_;
+  /// Per position: an airborne wait there or later (it moves with an insertion right before
+  /// it, which changes the next flight: the item after it may start earlier).
+  std::vector<char> wait_ahead_;
 };
 
 /// Planning margin inside every limit (check/tolerance.hpp): tighter than the validator's slack

@@ -54,6 +54,9 @@ void Engine::delay_weights(const UavSched& u, std::size_t first) {
   energy_margin_.assign(n + 1, kInf);
   delay_tolerance_plain_.assign(n + 1, kInf);
   delay_tolerance_any_.assign(n + 1, kInf);
+  may_gain_any_.assign(n + 1, 0);
+  may_gain_plain_.assign(n + 1, 0);
+  wait_ahead_.assign(n + 1, 0);
   // A recharge lengthens a delay or keeps it when the charge arriving there is lower: true
   // for an insertion without a recharge, unless some item since the last recharge hovers (a
   // delay shortens its hover and so leaves more charge).
@@ -69,6 +72,10 @@ void Engine::delay_weights(const UavSched& u, std::size_t first) {
   }
   for (std::size_t j = n; j-- > first;) {
     const Item& x = u.items[j];
+    const bool recharge = x.kind == StepKind::recharge;
+    may_gain_any_[j] = may_gain_any_[j + 1] || recharge;
+    may_gain_plain_[j] = may_gain_plain_[j + 1] || (recharge && !clean_recharge_[j]);
+    wait_ahead_[j] = wait_ahead_[j + 1] || hovers_in_place(x);
     double& plain = delay_tolerance_plain_[j];
     double& any = delay_tolerance_any_[j];
     if (x.kind == StepKind::execute && x.anchored) {
@@ -97,11 +104,15 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
   const std::size_t n = u.items.size();
   const model::Vec3& place = task.slot_position(0);
   const Cursor c = cursor_before(u, p);
-  // Lower bound without travel; monotone in p because item end times never decrease.
+  // Lower bound without travel; monotone in p because item end times never decrease. It
+  // bounds the cost only where the rest of the schedule cannot end earlier (may_gain_any_, an
+  // airborne wait right after the insertion); later positions too only where none lies ahead.
+  const bool bounded = p == n || (!may_gain_any_[p] && !hovers_in_place(u.items[p]));
   const double lb_end = std::max(c.time, task.arrival_time) + work;
   const double lb = type_cost + completion_cost(info, lb_end) +
                     weights_.makespan * std::max(0.0, lb_end - makespan_);
-  if (lb >= best.cost) return false;
+  if (lb >= best.cost && prune_insertions && bounded)
+    return p < n && wait_ahead_[p];  // (p == n: the last position anyway)
   const double j3 = (p == 0 && n > 0 && u.current_priority > 0.0)
                         ? weights_.interruption * u.current_priority
                         : 0.0;
@@ -114,9 +125,11 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
   const double lb2 = type_cost + j3 + completion_cost(info, lb_end2) +
                      weights_.makespan * std::max(0.0, lb_end2 - makespan_) +
                      weights_.travel_distance * detour;
-  if (lb2 >= best.cost) return true;
+  if (lb2 >= best.cost && prune_insertions && bounded) return true;
   bool plain_loses = false;
-  if (!delay_bounds(u, c, p, work, lb2, {d_in, d_out, d_old}, best.cost, plain_loses)) return true;
+  if (prune_insertions &&
+      !delay_bounds(u, c, p, work, lb2, {d_in, d_out, d_old}, best.cost, plain_loses))
+    return true;
   Item ex;
   ex.kind = StepKind::execute;
   ex.task = t;
@@ -138,7 +151,8 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
     bool ok = true;
     for (auto& x : ins) ok = ok && advance(u, w, x);
     if (!ok) continue;
-    if (p < n && !variant_fits(u, c, w, p, option, {d_in, d_out, d_old})) continue;
+    if (prune_insertions && p < n && !variant_fits(u, c, w, p, option, {d_in, d_out, d_old}))
+      continue;
     const double own = type_cost + j3 + completion_cost(info, ins.back().end);
     double end = 0.0;
     const double cost =
@@ -182,9 +196,13 @@ bool Engine::delay_bounds(const UavSched& u, const Cursor& c, std::size_t p, dou
     lb_any += delay * delay_weight_any_[p];
     lb_plain += delay * delay_weight_plain_[p];
   }
+  // The cost bounds hold only where the rest of the schedule cannot end earlier.
+  const bool moved = p < u.items.size() && hovers_in_place(u.items[p]);
+  const bool any_bounded = p == u.items.size() || (!moved && !may_gain_any_[p]);
+  const bool plain_bounded = p == u.items.size() || (!moved && !may_gain_plain_[p]);
   const double margin = 1e-9 * std::max(1.0, std::abs(bar));
-  if (lb_any - margin >= bar) return false;
-  plain_loses = !plain_fits || lb_plain - margin >= bar;
+  if (any_bounded && lb_any - margin >= bar) return false;
+  plain_loses = !plain_fits || (plain_bounded && lb_plain - margin >= bar);
   return true;
 }
 
@@ -249,7 +267,10 @@ double Engine::suffix_cost(const UavSched& u, std::size_t p, Cursor w, double co
   double final_exec_end = w.max_exec_end;
   end = w.time;
   bool synced = false;
-  // Later work only gets later, so the partial cost is a lower bound: stop once it loses.
+  // Where later work only gets later (no recharge ahead that may get shorter, no moved wait),
+  // the partial cost is a lower bound: stop once it loses.
+  const bool moved_wait = p < n && hovers_in_place(u.items[p]);
+  bool earlier = false;
   for (std::size_t i = p; i < n && !synced; ++i) {
     const Item& old = u.items[i];
     Item x = old;
@@ -257,17 +278,20 @@ double Engine::suffix_cost(const UavSched& u, std::size_t p, Cursor w, double co
     // now is); every other item keeps the place, station and home distance derived before.
     const bool moved = i == p && hovers_in_place(x);
     if (!(moved ? advance(u, w, x) : advance_located(u, w, x))) return kInf;
+    recharged = recharged && x.kind != StepKind::recharge;
+    earlier = earlier || x.end < old.end;  // the items after it may all end earlier too
+    const bool bounded = prune_insertions && !moved_wait && !earlier &&
+                         !(recharged ? may_gain_any_ : may_gain_plain_)[i + 1];
     if (x.kind == StepKind::execute && x.last_piece && !x.anchored) {
       const auto& other = tasks_[static_cast<std::size_t>(x.task)];
       cost += completion_cost(other, x.end) - completion_cost(other, old.end);
-      if (cost + floor >= bar) return kInf;
+      if (bounded && cost + floor >= bar) return kInf;
     }
     // The delay reached here goes on to the next items (delay_weights): stop once it loses.
     // Past a recharge of the schedule both timings continue from a full battery.
     const double delay = x.end - old.end;
-    recharged = recharged && x.kind != StepKind::recharge;
     // (A moved wait also changes the next flight, so its delay bounds nothing after it.)
-    if (delay > 0.0 && !moved) {
+    if (bounded && delay > 0.0 && !moved) {
       const double weight = (recharged ? delay_weight_any_ : delay_weight_plain_)[i + 1];
       if (cost + floor + delay * weight - 1e-9 * std::max(1.0, std::abs(bar)) >= bar) return kInf;
     }
@@ -276,9 +300,9 @@ double Engine::suffix_cost(const UavSched& u, std::size_t p, Cursor w, double co
     final_exec_end = w.max_exec_end;
     // Back in the very state the schedule had after this item (slack absorbed the insertion):
     // every later item is timed as before, so the rest adds nothing. Exact, not a bound.
-    synced = x.end == old.end && x.charge_end == old.charge_end && x.tool_after == old.tool_after &&
-             x.landed_after == old.landed_after && x.place == old.place &&
-             w.max_exec_end >= old.max_exec_end;
+    synced = prune_insertions && x.end == old.end && x.charge_end == old.charge_end &&
+             x.tool_after == old.tool_after && x.landed_after == old.landed_after &&
+             x.place == old.place && w.max_exec_end >= old.max_exec_end;
     if (synced) {
       end = u.items.back().end;
       final_exec_end = std::max(w.max_exec_end, u.items.back().max_exec_end);

@@ -1,0 +1,101 @@
+// The single-insertion bounds (cost bounds, absorbable delay before a crew step, delay cost,
+// charge margins, early suffix aborts, the stop once re-timing is back in the old state) only
+// skip what cannot win: construction and improvement with them give the plan they give when
+// every position and variant is costed in full, byte for byte.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "../../src/planner/greedy/engine.hpp"
+#include "linecrew/io/json.hpp"
+#include "linecrew/planner/generator.hpp"
+
+namespace linecrew::planner {
+namespace {
+
+/// Construction then improvement on the engine (no time limit), serialised.
+std::string plan_bytes(const model::Problem& problem, const PlannerOptions& options, bool prune) {
+  greedy::Engine engine(problem, options);
+  engine.prune_insertions = prune;
+  engine.seed_state();
+  engine.plan_queue();
+  engine.improve();
+  return io::to_json(engine.build_plan()).dump();
+}
+
+std::size_t first_difference(const std::string& a, const std::string& b) {
+  std::size_t i = 0;
+  while (i < a.size() && i < b.size() && a[i] == b[i]) ++i;
+  return i;
+}
+
+/// A short window of `s` around byte `at`, for failure messages.
+std::string excerpt(const std::string& s, std::size_t at) {
+  const std::size_t from = at > 120 ? at - 120 : 0;
+  return s.substr(from, 200);
+}
+
+struct Instance {
+  ScenarioFamily family;
+  int uavs;
+  int tasks;
+  std::uint64_t seed;
+  bool makespan_only;
+};
+
+std::string describe(const Instance& in) {
+  return std::string(in.family == ScenarioFamily::standard ? "standard " : "long ") +
+         std::to_string(in.uavs) + "x" + std::to_string(in.tasks) + " seed " +
+         std::to_string(in.seed) + (in.makespan_only ? " makespan" : " default");
+}
+
+/// Compares pruned and unpruned plans on every family × objective × size × seed; returns how
+/// many instances were compared.
+int compare(const std::vector<std::pair<int, int>>& sizes, std::uint64_t seeds) {
+  int compared = 0;
+  for (const auto family : {ScenarioFamily::standard, ScenarioFamily::long_work}) {
+    for (const auto& [uavs, tasks] : sizes) {
+      for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
+        GeneratorOptions g;
+        g.family = family;
+        g.uavs = uavs;
+        g.tasks = tasks;
+        g.seed = seed;
+        // Every other seed: tasks arriving over time (waits, later insertions at the front).
+        if (seed % 2 == 0) g.arrival_spread = 600.0;
+        const auto problem = model::make_problem(generate_scenario(g));
+        for (const bool makespan_only : {false, true}) {
+          PlannerOptions options;
+          if (makespan_only) options.weights = model::ObjectiveWeights::makespan_only();
+          const Instance in{family, uavs, tasks, seed, makespan_only};
+          const std::string pruned = plan_bytes(problem, options, true);
+          const std::string full = plan_bytes(problem, options, false);
+          EXPECT_TRUE(pruned == full)
+              << describe(in) << ": plans differ from byte " << first_difference(pruned, full)
+              << ": " << excerpt(pruned, first_difference(pruned, full)) << " vs "
+              << excerpt(full, first_difference(pruned, full));
+          ++compared;
+        }
+      }
+    }
+  }
+  return compared;
+}
+
+TEST(GreedyInsertionPruning, SamePlanAsCostingEveryPosition) {
+  EXPECT_EQ(compare({{3, 6}, {5, 20}, {10, 50}, {20, 120}}, 6), 96);
+}
+
+// The full run: `LINECREW_FULL_PROPERTY_TESTS=1 ctest -R GreedyInsertionPruningFull`.
+TEST(GreedyInsertionPruningFull, SamePlanOnMoreInstances) {
+  const char* full = std::getenv("LINECREW_FULL_PROPERTY_TESTS");
+  if (!full || std::string(full) != "1") GTEST_SKIP() << "set LINECREW_FULL_PROPERTY_TESTS=1";
+  EXPECT_EQ(compare({{2, 4}, {3, 6}, {6, 24}, {10, 50}, {30, 200}}, 30), 600);
+}
+
+}  // namespace
+}  // namespace linecrew::planner
