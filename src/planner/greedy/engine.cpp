@@ -76,6 +76,8 @@ void Engine::index_tasks() {
       info.home_station.push_back(station);
     }
     if (info.open && check::work_finished(info.done, task.duration)) info.open = false;
+    info.slope = task.priority *
+                 (weights_.weighted_completion + (task.deadline ? weights_.deadline_excess : 0.0));
     tasks_.push_back(std::move(info));
   }
 }

@@ -15,6 +15,8 @@
 //   improvement.cpp       relocate local search
 //   unassignable.cpp      the reason and detail of a task left out
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <set>
@@ -49,6 +51,7 @@ struct Item {
   model::Vec3 place = model::Vec3::Zero();
   double start = 0.0;
   double end = 0.0;
+  double charge_start = 0.0;  // on starting it (after the flight there)
   double charge_end = 0.0;
   double dist_cum = 0.0;      // metres flown up to the end of this item
   double max_exec_end = 0.0;  // latest execute end up to this item
@@ -146,6 +149,7 @@ class Engine {
     bool covered = false;
     std::vector<double> home_dist;  // per slot: distance to the nearest station
     std::vector<int> home_station;  // per slot: that station
+    double slope = 0.0;  // steepest completion cost per second (with a soft deadline passed)
   };
   struct Unplaced {
     int task;
@@ -269,6 +273,23 @@ class Engine {
   /// still fit the margins and tolerances of position `p`.
   bool variant_fits(const UavSched& u, const Cursor& c, const Cursor& w, std::size_t p, int option,
                     const Legs& legs) const;
+  /// The steepest completion cost per second of item `x` (0: not a completed task's end).
+  double completion_slope(const Item& x) const {
+    if (x.kind != model::StepKind::execute || !x.last_piece || x.anchored) return 0.0;
+    return tasks_[static_cast<std::size_t>(x.task)].slope;
+  }
+  /// How much the cost of `u`'s items from `p` on may drop with an insertion at `p` (any
+  /// variant, or one without a recharge; `d_in`: the flight into the insertion, `charge`: the
+  /// charge before it).
+  double rest_gain(const UavSched& u, std::size_t p, bool any, double d_in, double charge) const;
+  /// How much the cost of the items after the first recharge from `j` on may drop when that
+  /// recharge is clean and the UAV arrives there with up to `delta` more charge than before.
+  double first_recharge_gain(const UavSched& u, std::size_t j, double delta) const;
+  /// Whether the lower bound `bound`, less what the rest may gain, reaches `bar`.
+  static bool loses(double bound, double gain, double bar) {
+    if (gain == 0.0) return bound >= bar;
+    return bound - gain - 1e-9 * std::max(1.0, std::abs(bar)) >= bar;
+  }
   /// Evaluates the insertion variants at position `p` of `u`'s schedule into `best`; false when
   /// the position's lower bound already loses (later positions only cost more).
   bool eval_single_at(int task, int ui, std::size_t p, double type_cost, Candidate& best);
@@ -472,14 +493,21 @@ class Engine {
   std::vector<double> delay_tolerance_plain_;
   std::vector<double> delay_tolerance_any_;
   std::vector<char> clean_recharge_;  // per item: a recharge with no hovering since the last
-  /// Per position: whether an item from there on may end earlier than before an insertion
-  /// there (a recharge made shorter by a higher arrival charge: after an insertion holding a
-  /// recharge, or after less hovering), for any insertion and for one without a recharge.
-  /// Where it may, the rest of the schedule can lower the cost and no partial cost bounds it.
-  std::vector<char> may_gain_any_;
-  std::vector<char> may_gain_plain_;
+  /// Per position: how much the cost of the items from there on may drop with an insertion
+  /// there (any / without a recharge). Only a recharge can end earlier than before (a higher
+  /// arrival charge: after an insertion holding a recharge, or after less hovering), by at most
+  /// its length, and every later item by at most the sum of such shortenings; so the drop is at
+  /// most Σ over those recharges of length × the steepest completion slope of the items after
+  /// it (`slope_sum_`). The partial-cost bounds subtract it.
+  /// An insertion holding a recharge (or a moved wait) may also shorten the first recharge
+  /// ahead: by what the higher arrival charge saves (first_recharge_gain), at most its length
+  /// (gain_any_max_: the most of that length bound from a position on, for the break).
+  std::vector<double> gain_any_max_;
+  std::vector<double> gain_plain_;
+  std::vector<std::size_t> next_recharge_;  // per position: the first recharge from there (or n)
+  std::vector<double> slope_sum_;  // per position: Σ completion slopes of the items from there
   /// Per position: an airborne wait there or later (it moves with an insertion right before
-  /// it, which changes the next flight: the item after it may start earlier).
+  /// it, which changes the next flight: a later position may gain more, so no break there).
   std::vector<char> wait_ahead_;
 };
 

@@ -213,6 +213,7 @@ bool Engine::advance_located(const UavSched& u, Cursor& c, Item& it) const {
   }
   it.start = start;
   it.end = end;
+  it.charge_start = charge_start;
   it.charge_end = charge_end;
   const bool floating = it.kind != StepKind::execute || !it.anchored;
   if (!floating) {

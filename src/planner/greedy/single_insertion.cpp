@@ -54,8 +54,10 @@ void Engine::delay_weights(const UavSched& u, std::size_t first) {
   energy_margin_.assign(n + 1, kInf);
   delay_tolerance_plain_.assign(n + 1, kInf);
   delay_tolerance_any_.assign(n + 1, kInf);
-  may_gain_any_.assign(n + 1, 0);
-  may_gain_plain_.assign(n + 1, 0);
+  gain_any_max_.assign(n + 1, 0.0);
+  next_recharge_.assign(n + 1, n);
+  gain_plain_.assign(n + 1, 0.0);
+  slope_sum_.assign(n + 1, 0.0);
   wait_ahead_.assign(n + 1, 0);
   // A recharge lengthens a delay or keeps it when the charge arriving there is lower: true
   // for an insertion without a recharge, unless some item since the last recharge hovers (a
@@ -70,11 +72,19 @@ void Engine::delay_weights(const UavSched& u, std::size_t first) {
     }
     clean = clean && !x.hovers;
   }
+  double first_clean_drop = 0.0;
   for (std::size_t j = n; j-- > first;) {
     const Item& x = u.items[j];
     const bool recharge = x.kind == StepKind::recharge;
-    may_gain_any_[j] = may_gain_any_[j + 1] || recharge;
-    may_gain_plain_[j] = may_gain_plain_[j + 1] || (recharge && !clean_recharge_[j]);
+    slope_sum_[j] = slope_sum_[j + 1] + completion_slope(x);
+    // A recharge shortened (and every later item sooner) by at most its own length. Without a
+    // recharge in the insertion only unclean ones can shorten; with one, also the first ahead
+    // (past it, both timings continue from a full battery).
+    const double drop = recharge ? (x.end - x.start) * slope_sum_[j + 1] : 0.0;
+    gain_plain_[j] = gain_plain_[j + 1] + (clean_recharge_[j] ? 0.0 : drop);
+    if (recharge) first_clean_drop = clean_recharge_[j] ? drop : 0.0;
+    next_recharge_[j] = recharge ? j : next_recharge_[j + 1];
+    gain_any_max_[j] = std::max(gain_plain_[j] + first_clean_drop, gain_any_max_[j + 1]);
     wait_ahead_[j] = wait_ahead_[j + 1] || hovers_in_place(x);
     double& plain = delay_tolerance_plain_[j];
     double& any = delay_tolerance_any_[j];
@@ -96,6 +106,32 @@ void Engine::delay_weights(const UavSched& u, std::size_t first) {
   }
 }
 
+double Engine::rest_gain(const UavSched& u, std::size_t p, bool any, double d_in,
+                         double charge) const {
+  if (p >= u.items.size()) return 0.0;
+  // The first recharge ahead may be reached with more charge: after a recharge in the
+  // insertion, up to a full battery, and with a first flight shorter by up to d_in (flight
+  // energy taken as subadditive in distance).
+  const double more = (any ? u.uav->battery.capacity - charge : 0.0) + home_energy(u, d_in);
+  // A moved wait ends no earlier than before, but the flight after it may be shorter by up to
+  // the flight into the insertion (triangle inequality).
+  if (hovers_in_place(u.items[p]))
+    return d_in / u.uav->speed * slope_sum_[p + 1] + gain_plain_[p + 1] +
+           first_recharge_gain(u, p + 1, more);
+  return gain_plain_[p] + (any ? first_recharge_gain(u, p, more) : 0.0);
+}
+
+double Engine::first_recharge_gain(const UavSched& u, std::size_t j, double delta) const {
+  const std::size_t k = next_recharge_[j];
+  if (k >= u.items.size() || !clean_recharge_[k] || !(delta > 0.0)) return 0.0;
+  // (Unclean ones are in gain_plain_ already, at their full length.)
+  const Item& r = u.items[k];
+  const double full = u.uav->battery.capacity;
+  const double shorter = battery_.recharge_duration(*u.uav, r.charge_start) -
+                         battery_.recharge_duration(*u.uav, std::min(full, r.charge_start + delta));
+  return std::clamp(shorter, 0.0, r.end - r.start) * slope_sum_[k + 1];
+}
+
 bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Candidate& best) {
   const UavSched& u = uavs_[static_cast<std::size_t>(ui)];
   const TaskInfo& info = tasks_[static_cast<std::size_t>(t)];
@@ -104,28 +140,40 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
   const std::size_t n = u.items.size();
   const model::Vec3& place = task.slot_position(0);
   const Cursor c = cursor_before(u, p);
-  // Lower bound without travel; monotone in p because item end times never decrease. It
-  // bounds the cost only where the rest of the schedule cannot end earlier (may_gain_any_, an
-  // airborne wait right after the insertion); later positions too only where none lies ahead.
-  const bool bounded = p == n || (!may_gain_any_[p] && !hovers_in_place(u.items[p]));
+  // Lower bound without travel, less what the rest of the schedule may gain (rest_gain). The
+  // bound grows with p (item end times never decrease) and the gain from a later position is
+  // at most gain_any_max_ (unless a moved wait lies ahead), so a loss there may end the scan.
+  const double d_in = model::distance(c.pos, place);
+  // (Worked out only when a bound reaches the bar: it can only weaken a bound.)
+  double gain = -1.0;
+  const auto gain_any = [&] {
+    if (gain < 0.0) gain = rest_gain(u, p, true, d_in, c.charge);
+    return gain;
+  };
   const double lb_end = std::max(c.time, task.arrival_time) + work;
   const double lb = type_cost + completion_cost(info, lb_end) +
                     weights_.makespan * std::max(0.0, lb_end - makespan_);
-  if (lb >= best.cost && prune_insertions && bounded)
-    return p < n && wait_ahead_[p];  // (p == n: the last position anyway)
+  if (prune_insertions && lb >= best.cost && loses(lb, gain_any(), best.cost)) {
+    // Every later position loses too unless one gains more (or holds a moved wait).
+    return p < n && (wait_ahead_[p] || !loses(lb, gain_any_max_[p], best.cost));
+  }
   const double j3 = (p == 0 && n > 0 && u.current_priority > 0.0)
                         ? weights_.interruption * u.current_priority
                         : 0.0;
   // Tighter bound with the direct detour (a recharge on the way only lengthens it).
-  const double d_in = model::distance(c.pos, place);
   const double d_out = p < n ? model::distance(place, u.items[p].place) : 0.0;
   const double d_old = p < n ? model::distance(c.pos, u.items[p].place) : 0.0;
-  const double detour = d_in + d_out - d_old;
+  double detour = d_in + d_out - d_old;
+  if (p < n && hovers_in_place(u.items[p])) {
+    // A moved wait hovers at the task, so the flight it replaces is the one after it.
+    const model::Vec3* next = p + 1 < n ? &u.items[p + 1].place : nullptr;
+    detour = next ? d_in + model::distance(place, *next) - model::distance(c.pos, *next) : d_in;
+  }
   const double lb_end2 = std::max(c.time + d_in / u.uav->speed, task.arrival_time) + work;
   const double lb2 = type_cost + j3 + completion_cost(info, lb_end2) +
                      weights_.makespan * std::max(0.0, lb_end2 - makespan_) +
                      weights_.travel_distance * detour;
-  if (lb2 >= best.cost && prune_insertions && bounded) return true;
+  if (prune_insertions && lb2 >= best.cost && loses(lb2, gain_any(), best.cost)) return true;
   bool plain_loses = false;
   if (prune_insertions &&
       !delay_bounds(u, c, p, work, lb2, {d_in, d_out, d_old}, best.cost, plain_loses))
@@ -196,13 +244,15 @@ bool Engine::delay_bounds(const UavSched& u, const Cursor& c, std::size_t p, dou
     lb_any += delay * delay_weight_any_[p];
     lb_plain += delay * delay_weight_plain_[p];
   }
-  // The cost bounds hold only where the rest of the schedule cannot end earlier.
-  const bool moved = p < u.items.size() && hovers_in_place(u.items[p]);
-  const bool any_bounded = p == u.items.size() || (!moved && !may_gain_any_[p]);
-  const bool plain_bounded = p == u.items.size() || (!moved && !may_gain_plain_[p]);
+  // What the rest of the schedule may gain lowers both bounds (delay_weights).
   const double margin = 1e-9 * std::max(1.0, std::abs(bar));
-  if (any_bounded && lb_any - margin >= bar) return false;
-  plain_loses = !plain_fits || (plain_bounded && lb_plain - margin >= bar);
+  // (Worked out only when a bound reaches the bar: a gain can only weaken it.)
+  if (lb_any - margin >= bar &&
+      loses(lb_any - margin, rest_gain(u, p, true, legs.in, c.charge), bar))
+    return false;
+  plain_loses =
+      !plain_fits || (lb_plain - margin >= bar &&
+                      loses(lb_plain - margin, rest_gain(u, p, false, legs.in, c.charge), bar));
   return true;
 }
 
@@ -267,10 +317,27 @@ double Engine::suffix_cost(const UavSched& u, std::size_t p, Cursor w, double co
   double final_exec_end = w.max_exec_end;
   end = w.time;
   bool synced = false;
-  // Where later work only gets later (no recharge ahead that may get shorter, no moved wait),
-  // the partial cost is a lower bound: stop once it loses.
-  const bool moved_wait = p < n && hovers_in_place(u.items[p]);
-  bool earlier = false;
+  // The partial cost less what later items may gain is a lower bound: stop once it loses.
+  // A moved wait (see rest_gain): the flight after it may be shorter by up to this, and the
+  // charge higher up to the next recharge.
+  const double flight_gain =
+      p < n && hovers_in_place(u.items[p]) ? model::distance(w.pos, u.items[p].place) : 0.0;
+  recharged = recharged || flight_gain > 0.0;
+  // While no recharge of the schedule is passed, the first one ahead is the same one (worked
+  // out once, when first needed). It may see more charge than before (rest_gain): what the
+  // insertion leaves above the charge before it, and a first flight shorter by up to the
+  // distance between the two.
+  const Cursor w0 = w;
+  double first_gain = -1.0;
+  const auto first_recharge = [&] {
+    if (first_gain < 0.0) {
+      const Cursor before = cursor_before(u, p);
+      const double more =
+          (w0.charge - before.charge) + home_energy(u, model::distance(before.pos, w0.pos));
+      first_gain = p < n ? first_recharge_gain(u, p, more) : 0.0;
+    }
+    return first_gain;
+  };
   for (std::size_t i = p; i < n && !synced; ++i) {
     const Item& old = u.items[i];
     Item x = old;
@@ -279,21 +346,26 @@ double Engine::suffix_cost(const UavSched& u, std::size_t p, Cursor w, double co
     const bool moved = i == p && hovers_in_place(x);
     if (!(moved ? advance(u, w, x) : advance_located(u, w, x))) return kInf;
     recharged = recharged && x.kind != StepKind::recharge;
-    earlier = earlier || x.end < old.end;  // the items after it may all end earlier too
-    const bool bounded = prune_insertions && !moved_wait && !earlier &&
-                         !(recharged ? may_gain_any_ : may_gain_plain_)[i + 1];
+    // What the later items may still gain: as early as this one now ends (earlier than before,
+    // if so; after a moved wait, sooner by its shorter flight) and shortened recharges ahead.
+    const double shift =
+        std::max(0.0, old.end - x.end) + (moved ? flight_gain / u.uav->speed : 0.0);
+    const auto gain = [&] {
+      return shift * slope_sum_[i + 1] + gain_plain_[i + 1] + (recharged ? first_recharge() : 0.0);
+    };
     if (x.kind == StepKind::execute && x.last_piece && !x.anchored) {
       const auto& other = tasks_[static_cast<std::size_t>(x.task)];
       cost += completion_cost(other, x.end) - completion_cost(other, old.end);
-      if (bounded && cost + floor >= bar) return kInf;
+      if (prune_insertions && cost + floor >= bar && loses(cost + floor, gain(), bar)) return kInf;
     }
     // The delay reached here goes on to the next items (delay_weights): stop once it loses.
     // Past a recharge of the schedule both timings continue from a full battery.
     const double delay = x.end - old.end;
     // (A moved wait also changes the next flight, so its delay bounds nothing after it.)
-    if (bounded && delay > 0.0 && !moved) {
+    if (prune_insertions && delay > 0.0 && !moved) {
       const double weight = (recharged ? delay_weight_any_ : delay_weight_plain_)[i + 1];
-      if (cost + floor + delay * weight - 1e-9 * std::max(1.0, std::abs(bar)) >= bar) return kInf;
+      const double bound = cost + floor + delay * weight - 1e-9 * std::max(1.0, std::abs(bar));
+      if (bound >= bar && loses(bound, gain(), bar)) return kInf;
     }
     end = w.time;
     travel = w.dist - old.dist_cum;
