@@ -281,10 +281,14 @@ class Engine {
   /// How much the cost of `u`'s items from `p` on may drop with an insertion at `p` (any
   /// variant, or one without a recharge; `d_in`: the flight into the insertion, `charge`: the
   /// charge before it).
-  double rest_gain(const UavSched& u, std::size_t p, bool any, double d_in, double charge) const;
+  /// `late`: how much later the first recharge ahead surely starts.
+  double rest_gain(const UavSched& u, std::size_t p, bool any, double d_in, double charge,
+                   double late) const;
   /// How much the cost of the items after the first recharge from `j` on may drop when that
   /// recharge is clean and the UAV arrives there with up to `delta` more charge than before.
-  double first_recharge_gain(const UavSched& u, std::size_t j, double delta) const;
+  double first_recharge_gain(const UavSched& u, std::size_t j, double delta, double late) const;
+  /// How much sooner (seconds) that recharge may end, at most its length.
+  double first_recharge_shortening(const UavSched& u, std::size_t j, double delta) const;
   /// Whether the lower bound `bound`, less what the rest may gain, reaches `bar`.
   static bool loses(double bound, double gain, double bar) {
     if (gain == 0.0) return bound >= bar;
@@ -505,6 +509,9 @@ class Engine {
   std::vector<double> gain_any_max_;
   std::vector<double> gain_plain_;
   std::vector<std::size_t> next_recharge_;  // per position: the first recharge from there (or n)
+  /// Per position: every step from there up to and with the next recharge passes a delay on
+  /// (so that recharge starts at least as much later).
+  std::vector<char> reaches_recharge_;
   std::vector<double> slope_sum_;  // per position: Σ completion slopes of the items from there
   /// Per position: an airborne wait there or later (it moves with an insertion right before
   /// it, which changes the next flight: a later position may gain more, so no break there).

@@ -56,6 +56,7 @@ void Engine::delay_weights(const UavSched& u, std::size_t first) {
   delay_tolerance_any_.assign(n + 1, kInf);
   gain_any_max_.assign(n + 1, 0.0);
   next_recharge_.assign(n + 1, n);
+  reaches_recharge_.assign(n + 1, 0);
   gain_plain_.assign(n + 1, 0.0);
   slope_sum_.assign(n + 1, 0.0);
   wait_ahead_.assign(n + 1, 0);
@@ -84,6 +85,7 @@ void Engine::delay_weights(const UavSched& u, std::size_t first) {
     gain_plain_[j] = gain_plain_[j + 1] + (clean_recharge_[j] ? 0.0 : drop);
     if (recharge) first_clean_drop = clean_recharge_[j] ? drop : 0.0;
     next_recharge_[j] = recharge ? j : next_recharge_[j + 1];
+    reaches_recharge_[j] = x.passes_delay && (recharge || reaches_recharge_[j + 1]);
     gain_any_max_[j] = std::max(gain_plain_[j] + first_clean_drop, gain_any_max_[j + 1]);
     wait_ahead_[j] = wait_ahead_[j + 1] || hovers_in_place(x);
     double& plain = delay_tolerance_plain_[j];
@@ -106,8 +108,8 @@ void Engine::delay_weights(const UavSched& u, std::size_t first) {
   }
 }
 
-double Engine::rest_gain(const UavSched& u, std::size_t p, bool any, double d_in,
-                         double charge) const {
+double Engine::rest_gain(const UavSched& u, std::size_t p, bool any, double d_in, double charge,
+                         double late) const {
   if (p >= u.items.size()) return 0.0;
   // The first recharge ahead may be reached with more charge: after a recharge in the
   // insertion, up to a full battery, and with a first flight shorter by up to d_in (flight
@@ -117,11 +119,17 @@ double Engine::rest_gain(const UavSched& u, std::size_t p, bool any, double d_in
   // the flight into the insertion (triangle inequality).
   if (hovers_in_place(u.items[p]))
     return d_in / u.uav->speed * slope_sum_[p + 1] + gain_plain_[p + 1] +
-           first_recharge_gain(u, p + 1, more);
-  return gain_plain_[p] + (any ? first_recharge_gain(u, p, more) : 0.0);
+           first_recharge_gain(u, p + 1, more, 0.0);
+  return gain_plain_[p] + (any ? first_recharge_gain(u, p, more, late) : 0.0);
 }
 
-double Engine::first_recharge_gain(const UavSched& u, std::size_t j, double delta) const {
+double Engine::first_recharge_gain(const UavSched& u, std::size_t j, double delta,
+                                   double late) const {
+  const double sooner = first_recharge_shortening(u, j, delta) - late;
+  return sooner > 0.0 ? sooner * slope_sum_[next_recharge_[j] + 1] : 0.0;
+}
+
+double Engine::first_recharge_shortening(const UavSched& u, std::size_t j, double delta) const {
   const std::size_t k = next_recharge_[j];
   if (k >= u.items.size() || !clean_recharge_[k] || !(delta > 0.0)) return 0.0;
   // (Unclean ones are in gain_plain_ already, at their full length.)
@@ -129,7 +137,7 @@ double Engine::first_recharge_gain(const UavSched& u, std::size_t j, double delt
   const double full = u.uav->battery.capacity;
   const double shorter = battery_.recharge_duration(*u.uav, r.charge_start) -
                          battery_.recharge_duration(*u.uav, std::min(full, r.charge_start + delta));
-  return std::clamp(shorter, 0.0, r.end - r.start) * slope_sum_[k + 1];
+  return std::clamp(shorter, 0.0, r.end - r.start);
 }
 
 bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Candidate& best) {
@@ -147,7 +155,7 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
   // (Worked out only when a bound reaches the bar: it can only weaken a bound.)
   double gain = -1.0;
   const auto gain_any = [&] {
-    if (gain < 0.0) gain = rest_gain(u, p, true, d_in, c.charge);
+    if (gain < 0.0) gain = rest_gain(u, p, true, d_in, c.charge, 0.0);
     return gain;
   };
   const double lb_end = std::max(c.time, task.arrival_time) + work;
@@ -225,6 +233,7 @@ bool Engine::delay_bounds(const UavSched& u, const Cursor& c, std::size_t p, dou
   // depot on the way only lengthens it). Margins keep rounding from pruning a winner.
   double lb_any = lb;
   double lb_plain = lb;
+  double late = 0.0;
   bool plain_fits = true;
   // An airborne wait there hovers where the UAV will be, so it moves with the insertion: the
   // flights after it change and none of these bounds hold.
@@ -243,16 +252,19 @@ bool Engine::delay_bounds(const UavSched& u, const Cursor& c, std::size_t p, dou
         plain_fits && spent <= energy_margin_[p] + 1e-9 * std::max(1.0, u.uav->battery.capacity);
     lb_any += delay * delay_weight_any_[p];
     lb_plain += delay * delay_weight_plain_[p];
+    // The same delay reaches the first recharge ahead when every step up to it passes it on:
+    // the recharge's shortening then first makes up for it.
+    late = reaches_recharge_[p] ? delay : 0.0;
   }
   // What the rest of the schedule may gain lowers both bounds (delay_weights).
   const double margin = 1e-9 * std::max(1.0, std::abs(bar));
   // (Worked out only when a bound reaches the bar: a gain can only weaken it.)
   if (lb_any - margin >= bar &&
-      loses(lb_any - margin, rest_gain(u, p, true, legs.in, c.charge), bar))
+      loses(lb_any - margin, rest_gain(u, p, true, legs.in, c.charge, late), bar))
     return false;
-  plain_loses =
-      !plain_fits || (lb_plain - margin >= bar &&
-                      loses(lb_plain - margin, rest_gain(u, p, false, legs.in, c.charge), bar));
+  plain_loses = !plain_fits ||
+                (lb_plain - margin >= bar &&
+                 loses(lb_plain - margin, rest_gain(u, p, false, legs.in, c.charge, 0.0), bar));
   return true;
 }
 
@@ -334,7 +346,7 @@ double Engine::suffix_cost(const UavSched& u, std::size_t p, Cursor w, double co
       const Cursor before = cursor_before(u, p);
       const double more =
           (w0.charge - before.charge) + home_energy(u, model::distance(before.pos, w0.pos));
-      first_gain = p < n ? first_recharge_gain(u, p, more) : 0.0;
+      first_gain = p < n ? first_recharge_shortening(u, p, more) : 0.0;
     }
     return first_gain;
   };
@@ -350,8 +362,14 @@ double Engine::suffix_cost(const UavSched& u, std::size_t p, Cursor w, double co
     // if so; after a moved wait, sooner by its shorter flight) and shortened recharges ahead.
     const double shift =
         std::max(0.0, old.end - x.end) + (moved ? flight_gain / u.uav->speed : 0.0);
+    // The delay reached here (delay_weights) first makes up for the first recharge's shortening
+    // when every step up to it passes it on.
+    const double delay = x.end - old.end;
+    const double late = delay > 0.0 && !moved && reaches_recharge_[i + 1] ? delay : 0.0;
     const auto gain = [&] {
-      return shift * slope_sum_[i + 1] + gain_plain_[i + 1] + (recharged ? first_recharge() : 0.0);
+      const double sooner = recharged ? first_recharge() - late : 0.0;
+      return shift * slope_sum_[i + 1] + gain_plain_[i + 1] +
+             (sooner > 0.0 ? sooner * slope_sum_[next_recharge_[p] + 1] : 0.0);
     };
     if (x.kind == StepKind::execute && x.last_piece && !x.anchored) {
       const auto& other = tasks_[static_cast<std::size_t>(x.task)];
@@ -360,7 +378,6 @@ double Engine::suffix_cost(const UavSched& u, std::size_t p, Cursor w, double co
     }
     // The delay reached here goes on to the next items (delay_weights): stop once it loses.
     // Past a recharge of the schedule both timings continue from a full battery.
-    const double delay = x.end - old.end;
     // (A moved wait also changes the next flight, so its delay bounds nothing after it.)
     if (prune_insertions && delay > 0.0 && !moved) {
       const double weight = (recharged ? delay_weight_any_ : delay_weight_plain_)[i + 1];
