@@ -231,10 +231,11 @@ bool Engine::delay_bounds(const UavSched& u, const Cursor& c, std::size_t p, dou
   // Item p started as soon as the flight from c allowed (else its weights are 0), so every
   // variant delays it by at least the direct detour's flight time plus the work (a station or
   // depot on the way only lengthens it). Margins keep rounding from pruning a winner.
-  double lb_any = lb;
+  double lb_recharged = lb;
   double lb_plain = lb;
   double late = 0.0;
   bool plain_fits = true;
+  bool recharged_fits = true;
   // An airborne wait there hovers where the UAV will be, so it moves with the insertion: the
   // flights after it change and none of these bounds hold.
   if (p < u.items.size() && !hovers_in_place(u.items[p])) {
@@ -250,22 +251,29 @@ bool Engine::delay_bounds(const UavSched& u, const Cursor& c, std::size_t p, dou
                          home_energy(u, legs.out) - home_energy(u, legs.old);
     plain_fits =
         plain_fits && spent <= energy_margin_[p] + 1e-9 * std::max(1.0, u.uav->battery.capacity);
-    lb_any += delay * delay_weight_any_[p];
     lb_plain += delay * delay_weight_plain_[p];
+    // A variant holding a recharge also spends that recharge's time: it starts with at most
+    // the charge at c, so it takes at least as long as one from c's charge (a recharge is never
+    // shorter from a lower charge).
+    const double delay_recharged = delay + battery_.recharge_duration(*u.uav, c.charge);
+    recharged_fits =
+        delay_recharged <= delay_tolerance_any_[p] + 1e-9 * std::max(1.0, c.time + delay_recharged);
+    lb_recharged += delay_recharged * delay_weight_any_[p];
     // The same delay reaches the first recharge ahead when every step up to it passes it on:
     // the recharge's shortening then first makes up for it.
-    late = reaches_recharge_[p] ? delay : 0.0;
+    late = reaches_recharge_[p] ? delay_recharged : 0.0;
   }
   // What the rest of the schedule may gain lowers both bounds (delay_weights).
   const double margin = 1e-9 * std::max(1.0, std::abs(bar));
   // (Worked out only when a bound reaches the bar: a gain can only weaken it.)
-  if (lb_any - margin >= bar &&
-      loses(lb_any - margin, rest_gain(u, p, true, legs.in, c.charge, late), bar))
-    return false;
   plain_loses = !plain_fits ||
                 (lb_plain - margin >= bar &&
                  loses(lb_plain - margin, rest_gain(u, p, false, legs.in, c.charge, 0.0), bar));
-  return true;
+  if (!plain_loses) return true;
+  // Every variant loses when the plain one does and so do those holding a recharge.
+  return recharged_fits &&
+         !(lb_recharged - margin >= bar &&
+           loses(lb_recharged - margin, rest_gain(u, p, true, legs.in, c.charge, late), bar));
 }
 
 bool Engine::variant_fits(const UavSched& u, const Cursor& c, const Cursor& w, std::size_t p,
