@@ -7,6 +7,7 @@
 #include "linecrew/agent/mission_tree.hpp"
 #include "linecrew/bt/factory.hpp"
 #include "linecrew/bt/tree.hpp"
+#include "linecrew/check/tolerance.hpp"
 #include "mission_context.hpp"
 
 namespace linecrew::agent {
@@ -61,7 +62,8 @@ void AgentBehaviorManager::Impl::apply(const TaskQueue& next) {
   // Work the new plan starts only later is not continued either: until then the plan gives the
   // UAV a hover, not work, and the energy for nothing more.
   const bool later = cur != nullptr && cur->step.kind == model::StepKind::execute &&
-                     !next.steps.empty() && next.steps.front().step.start > ctx.now + 1e-6;
+                     !next.steps.empty() &&
+                     next.steps.front().step.start > ctx.now + check::kTolerance;
   const bool keep = cur != nullptr && !ctx.emergency && !next.steps.empty() && !later &&
                     detail::same_work(*cur, next.steps.front(), config.arrival_tolerance);
   if (keep) {

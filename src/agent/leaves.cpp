@@ -13,6 +13,7 @@
 #include "linecrew/agent/vec3_port.hpp"
 #include "linecrew/bt/actions/stateful_action_node.hpp"
 #include "linecrew/bt/factory.hpp"
+#include "linecrew/check/tolerance.hpp"
 #include "mission_context.hpp"
 
 namespace linecrew::agent::detail {
@@ -215,7 +216,8 @@ class MonitorWorker final : public ControllerAction {
     // fragment's work decides (a late start still monitors the whole fragment), else the time.
     const auto length = in<double>("length");
     const auto until = in<double>("until");
-    const bool over = length ? ctx_.progress() >= *length - 1e-6 : (until && ctx_.now >= *until);
+    const bool over =
+        length ? check::at_least(ctx_.progress(), *length) : (until && ctx_.now >= *until);
     if (over) {
       ctx_.cancel(this);
       return Status::Success;

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "linecrew/check/tolerance.hpp"
+
 namespace linecrew::agent::detail {
 
 namespace {
@@ -51,7 +53,7 @@ bool MissionContext::detour_fits(const model::Vec3& target, double hover_seconds
   }
   if (on_time && !idle()) {
     const MarginWalk now_walk = landing->walk(state, remaining());
-    if (after.lateness > now_walk.lateness + 1e-6) {
+    if (after.lateness > now_walk.lateness + check::kTolerance) {
       why = "the detour would start the next step " +
             std::to_string(after.lateness - now_walk.lateness) + " s late";
       return false;
@@ -203,7 +205,7 @@ void MissionContext::rebase_work(double old_offset, double new_offset) {
 double MissionContext::run_from() const {
   const QueuedStep* step = current();
   const double offset = step ? step->step.offset : 0.0;
-  return std::min(run_from_.value_or(offset), offset);
+  return run_from_.value_or(offset);  // outcome_of keeps it only when below the offset
 }
 
 TaskOutcome MissionContext::outcome_for(std::size_t i, OutcomeKind kind, double work_done,

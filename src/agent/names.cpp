@@ -1,6 +1,7 @@
 // Names of the agent's enumerations (for beacons, logs and traces), and outcome_of.
 #include "linecrew/agent/controller.hpp"
 #include "linecrew/agent/messages.hpp"
+#include "linecrew/check/tolerance.hpp"
 
 #include <utility>
 
@@ -77,8 +78,10 @@ TaskOutcome outcome_of(const TaskQueue& queue, std::size_t index, std::string ua
 }
 
 std::optional<double> continued_run(double began, double reached, double new_offset) {
-  constexpr double kTolerance = 1e-6;
-  if (new_offset < began - kTolerance || new_offset > reached + kTolerance) return std::nullopt;
+  // The window of mission control's own memory of a continuing run: one tolerance.
+  if (new_offset < began - check::kTolerance || new_offset > reached + check::kTolerance) {
+    return std::nullopt;
+  }
   return began;
 }
 

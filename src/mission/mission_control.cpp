@@ -1,6 +1,7 @@
 // Mission control: messages in (beacons, outcomes, crew requests), time passing (watchdog,
 // held work, replans), records out.
 #include "linecrew/mission/mission_control.hpp"
+#include "linecrew/check/tolerance.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -209,7 +210,7 @@ OutcomeUse MissionControl::Impl::credit(const agent::TaskOutcome& outcome, doubl
   }
   credit_work(*index, slot, from, outcome.offset + outcome.work_done);
   if (outcome.outcome == agent::OutcomeKind::success &&
-      task_done(*index) >= t.task.duration - 1e-6) {
+      check::work_finished(task_done(*index), t.task.duration)) {
     close_task(*index, TaskState::done, {}, now, outcome.time);
     if (config.replan_on_task_finished) trigger(Trigger::task_finished);
   }

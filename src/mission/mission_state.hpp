@@ -13,12 +13,13 @@
 #include <utility>
 #include <vector>
 
+#include "linecrew/check/tolerance.hpp"
 #include "linecrew/mission/mission_control.hpp"
 #include "linecrew/mission/watchdog.hpp"
 
 namespace linecrew::mission {
 
-inline constexpr double kTol = 1e-6;
+inline constexpr double kTol = check::kTolerance;
 inline constexpr double kNever = -std::numeric_limits<double>::infinity();
 
 /// What mission control keeps about a requested task beyond its public TaskStatus.

@@ -1,5 +1,6 @@
 // The plan follower: a minimal agent that runs its queue exactly as plans are meant to run.
 #include "linecrew/sim/agent_port.hpp"
+#include "linecrew/check/tolerance.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,7 +16,7 @@ namespace {
 using agent::CommandKind;
 using agent::CommandStatus;
 using model::StepKind;
-constexpr double kEps = 1e-6;
+constexpr double kEps = check::kTolerance;
 }  // namespace
 
 PlanFollower::PlanFollower(FollowerConfig config, agent::Controller& controller, double speed)

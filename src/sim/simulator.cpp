@@ -2,6 +2,7 @@
 // mission control and the agents over links that drop out, events and faults, traces. Every
 // planning decision is mission control's (src/mission).
 #include "linecrew/sim/simulator.hpp"
+#include "linecrew/check/tolerance.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -18,7 +19,7 @@
 
 namespace linecrew::sim {
 namespace {
-constexpr double kTol = 1e-6;
+constexpr double kTol = check::kTolerance;
 constexpr double kNever = -std::numeric_limits<double>::infinity();
 
 std::uint64_t steps_of(double period, double dt) {

@@ -1,5 +1,6 @@
 // Simulator trace → execution Gantt chart and flown paths.
 #include "linecrew/viz/trace_chart.hpp"
+#include "linecrew/check/tolerance.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -22,7 +23,7 @@ namespace {
 
 using nlohmann::json;
 
-constexpr double kTol = 1e-6;
+constexpr double kTol = check::kTolerance;
 
 // Trace numbers are derived (clock, positions, charge): the plan bound of io::limits applies,
 // so time axes and pictures only ever see representable values.

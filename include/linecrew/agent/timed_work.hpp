@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "linecrew/check/tolerance.hpp"
+
 namespace linecrew::agent {
 
 /// Timed work seen from `now`: `length` seconds asked for, `done` of them done.
@@ -15,8 +17,11 @@ struct TimedWork {
   double end = 0.0;   ///< when, at the present pace, the work is done: now + left
 
   /// Whether a command issued to end at `issued_end` must be issued again: its end moved by
-  /// more than 1e-6 s (a new queue changed the work; the tick grid alone never moves it).
-  bool moved_from(double issued_end) const { return std::abs(end - issued_end) > 1e-6; }
+  /// more than check::kTolerance (a new queue changed the work; the tick grid alone never moves
+  /// it).
+  bool moved_from(double issued_end) const {
+    return std::abs(end - issued_end) > check::kTolerance;
+  }
 };
 
 /// The timed work of `length` seconds with `done` done, seen from `now`.

@@ -6,6 +6,8 @@
 #include <utility>
 #include <vector>
 
+#include "linecrew/check/tolerance.hpp"
+
 namespace linecrew::mission {
 
 /// Disjoint, sorted intervals [from, to] of work offsets (s) completed on one slot. Intervals
@@ -13,7 +15,7 @@ namespace linecrew::mission {
 class WorkIntervals {
  public:
   /// Gap (s) below which two pieces of work count as contiguous.
-  static constexpr double kJoin = 1e-6;
+  static constexpr double kJoin = check::kTolerance;
 
   /// Adds [from, to] (ignored when empty or reversed), merging what it touches.
   void add(double from, double to);
