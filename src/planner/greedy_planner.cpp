@@ -1,11 +1,13 @@
 // GreedyPlanner: construction, optional improvement, and the final check through the shared
 // validator and objective (never re-derived here). Small problems get a few extra passes with
-// other deterministic queue orders; the best valid plan is kept (docs/planner.md).
+// other deterministic queue orders, then passes that each take one task away from one UAV the
+// best plan gave it to; the best valid plan is kept (docs/planner.md).
 #include "linecrew/planner/greedy_planner.hpp"
 
 #include <algorithm>
 #include <cstdint>
 #include <set>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -23,7 +25,13 @@ namespace {
 constexpr std::size_t kMultiPassMaxTasks = 24;
 /// Seeded perturbations of the queue order tried after the structured orders.
 constexpr int kPerturbations = 8;
+/// Up to this many open tasks every queue order is tried instead (4! = 24 passes at most).
+constexpr std::size_t kAllOrdersMaxTasks = 4;
 constexpr std::uint64_t kPassSeed = 0x6c696e6563726577ULL;  // "linecrew"
+/// Passes that each forbid one (task, UAV) pair of the best plan, at most this many.
+constexpr std::size_t kExclusionPasses = 12;
+
+using TaskUav = std::pair<std::string, std::string>;
 
 /// One construction (+ improvement) run, checked by the shared validator and objective.
 struct Pass {
@@ -39,9 +47,11 @@ struct Pass {
 Pass run_pass(const model::Problem& problem, const PlannerOptions& options,
               const Deadline& deadline, const model::ObjectiveWeights& weights,
               const battery::BatteryModel& battery, const std::set<std::string>& banned,
-              const std::vector<int>* order, PlannerStats& stats) {
+              const std::vector<int>* order, const std::set<TaskUav>& excluded,
+              PlannerStats& stats) {
   greedy::Engine engine(problem, options);
   engine.banned = banned;
+  engine.excluded = excluded;
   engine.deadline = deadline;
   if (order) engine.set_queue(*order);
   engine.seed_state();
@@ -102,6 +112,14 @@ std::vector<std::vector<int>> alternative_orders(const Pass& base) {
     }
   }
   add(std::vector<int>(base.queue.rbegin(), base.queue.rend()));
+  if (base.queue.size() <= kAllOrdersMaxTasks) {
+    std::vector<int> order = base.queue;
+    std::sort(order.begin(), order.end());
+    do {
+      add(order);
+    } while (std::next_permutation(order.begin(), order.end()));
+    return orders;
+  }
   util::Rng rng(kPassSeed);
   const auto n = static_cast<std::int64_t>(base.queue.size());
   for (int k = 0; k < kPerturbations && n > 1; ++k) {
@@ -125,6 +143,64 @@ std::vector<std::vector<int>> alternative_orders(const Pass& base) {
   return orders;
 }
 
+/// The (task, UAV) pairs of `plan` to take away, one per pass: the UAVs that finish last first
+/// (they set the makespan and carry the most delay), each UAV's tasks in route order.
+std::vector<TaskUav> exclusions(const model::Plan& plan) {
+  std::vector<const model::UavPlan*> routes;
+  for (const auto& route : plan.uavs)
+    if (!route.steps.empty()) routes.push_back(&route);
+  std::stable_sort(routes.begin(), routes.end(), [](const auto* a, const auto* b) {
+    return a->steps.back().end > b->steps.back().end;
+  });
+  std::vector<TaskUav> pairs;
+  std::set<TaskUav> seen;
+  for (const auto* route : routes) {
+    for (const auto& step : route->steps) {
+      if (step.kind != model::StepKind::execute) continue;
+      if (seen.insert({step.task, route->uav}).second) pairs.emplace_back(step.task, route->uav);
+    }
+  }
+  if (pairs.size() > kExclusionPasses) pairs.resize(kExclusionPasses);
+  return pairs;
+}
+
+/// Whether `other` replaces `best`: valid, complete, and a lower objective (ties keep `best`).
+bool better(const Pass& other, const Pass& best) {
+  // A pass the deadline cut short never replaces a complete one.
+  if (!other.violations.empty() || other.stopped_for_time) return false;
+  return !best.violations.empty() || other.objective < best.objective;
+}
+
+/// Whether every task `plan` leaves out is also left out by `reference`.
+bool leaves_out_no_other(const model::Plan& plan, const model::Plan& reference) {
+  std::set<std::string> before;
+  for (const auto& u : reference.unassignable) before.insert(u.task);
+  return std::all_of(plan.unassignable.begin(), plan.unassignable.end(),
+                     [&](const model::Unassignable& u) { return before.count(u.task) > 0; });
+}
+
+/// The extra passes of a small problem: other queue orders, then one task taken away from one
+/// UAV at a time. Each runs the whole construction and improvement; the best pass is kept.
+void improve_small(const model::Problem& problem, const PlannerOptions& options,
+                   const Deadline& deadline, const model::ObjectiveWeights& weights,
+                   const battery::BatteryModel& battery, const std::set<std::string>& banned,
+                   Pass& pass, PlannerStats& stats) {
+  for (const auto& order : alternative_orders(pass)) {
+    if (deadline.passed()) return;
+    Pass other = run_pass(problem, options, deadline, weights, battery, banned, &order, {}, stats);
+    if (better(other, pass)) pass = std::move(other);
+  }
+  const std::vector<int> order = pass.queue;
+  for (const TaskUav& pair : exclusions(pass.plan)) {
+    if (deadline.passed()) return;
+    Pass other =
+        run_pass(problem, options, deadline, weights, battery, banned, &order, {pair}, stats);
+    // A task the exclusion made impossible would be reported with a reason that is not true
+    // of the problem: a pass counts only if it leaves out no task the best plan placed.
+    if (leaves_out_no_other(other.plan, pass.plan) && better(other, pass)) pass = std::move(other);
+  }
+}
+
 }  // namespace
 
 PlanResult GreedyPlanner::plan(const model::Problem& problem, const PlannerOptions& options) {
@@ -144,7 +220,8 @@ PlanResult GreedyPlanner::plan(const model::Problem& problem, const PlannerOptio
   // Safety net: should the validator ever reject a plan, the offending tasks are left out
   // (reported unassignable, reason other) and the plan is rebuilt. Bounded: a few rounds.
   for (int round = 0; round < 4; ++round) {
-    pass = run_pass(problem, options, deadline, weights, battery, banned, nullptr, result.stats);
+    pass =
+        run_pass(problem, options, deadline, weights, battery, banned, nullptr, {}, result.stats);
     if (pass.violations.empty()) break;
     const std::size_t before = banned.size();
     for (const auto& v : pass.violations) {
@@ -152,19 +229,11 @@ PlanResult GreedyPlanner::plan(const model::Problem& problem, const PlannerOptio
     }
     if (banned.size() == before) break;  // nothing left to remove: report as is
   }
-  // Small problems: a few more passes with other queue orders (left-out tasks first, crew and
-  // relay tasks first, reversed, seeded perturbations). The lowest objective among the plans
-  // the validator accepts wins; ties keep the earlier one (the plain pass first).
+  // Small problems: more passes with other queue orders (left-out tasks first, crew and relay
+  // tasks first, reversed, seeded perturbations), then with one task taken from one UAV. The
+  // lowest objective among the plans the validator accepts wins; ties keep the earlier one.
   if (pass.queue.size() > 1 && pass.queue.size() <= kMultiPassMaxTasks) {
-    for (const auto& order : alternative_orders(pass)) {
-      if (deadline.passed()) break;
-      Pass other =
-          run_pass(problem, options, deadline, weights, battery, banned, &order, result.stats);
-      // A pass the deadline cut short never replaces a complete one.
-      if (!other.violations.empty() || other.stopped_for_time) continue;
-      if (pass.violations.empty() && !(other.objective < pass.objective)) continue;
-      pass = std::move(other);
-    }
+    improve_small(problem, options, deadline, weights, battery, banned, pass, result.stats);
   }
   result.plan = std::move(pass.plan);
   result.stats.objective = pass.objective;

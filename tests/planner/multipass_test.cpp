@@ -9,6 +9,7 @@
 #include "linecrew/check/objective.hpp"
 #include "linecrew/check/validator.hpp"
 #include "linecrew/io/json.hpp"
+#include "linecrew/planner/exact_planner.hpp"
 #include "linecrew/planner/generator.hpp"
 #include "linecrew/planner/greedy_planner.hpp"
 
@@ -101,6 +102,29 @@ TEST(GreedyMultiPass, LargeProblemsTakeTheSinglePass) {
     const Single single = single_pass(problem, options);
     ASSERT_TRUE(single.valid);
     EXPECT_EQ(result.stats.objective, single.objective);
+  }
+}
+
+// Long family, 3 UAVs x 3 tasks, makespan only. Seed 5: the first construction gives a relay's
+// second half to the UAV a fragment task needed (45.7 % above the exact plan before the
+// exclusion passes); seed 18: a short task lands after a long task's pieces on its only capable
+// UAV (10.4 %; it takes the one queue order the perturbations missed). Both now match the exact
+// planner's optimum.
+TEST(GreedyMultiPass, OtherOrdersAndExclusionsReachTheExactPlan) {
+  for (const std::uint64_t seed : {5U, 18U}) {
+    GeneratorOptions g;
+    g.uavs = 3;
+    g.tasks = 3;
+    g.seed = seed;
+    g.family = ScenarioFamily::long_work;
+    const auto problem = model::make_problem(generate_scenario(g));
+    PlannerOptions options;
+    options.weights = model::ObjectiveWeights::makespan_only();
+    const auto greedy = GreedyPlanner().plan(problem, options);
+    const auto exact = ExactPlanner().plan(problem, options);
+    ASSERT_TRUE(check::validate(problem, greedy.plan, options.battery_model()).empty());
+    EXPECT_TRUE(greedy.plan.unassignable.empty()) << "seed " << seed;
+    EXPECT_LE(greedy.stats.objective, exact.stats.objective * (1 + 1e-9)) << "seed " << seed;
   }
 }
 

@@ -133,7 +133,10 @@ class Engine {
   std::uint64_t nodes = 0;
   std::uint64_t moves = 0;
   std::set<std::string> banned;  // tasks forced unassignable (validator safety net)
-  Deadline deadline;             // the whole run's time limit; default: none
+  /// (task id, UAV id) pairs this run treats as incapable: the small-problem passes that take
+  /// a task away from a UAV the first plan gave it to (GreedyPlanner; docs/planner.md).
+  std::set<std::pair<std::string, std::string>> excluded;
+  Deadline deadline;  // the whole run's time limit; default: none
   /// Single-insertion pruning (cost and delay bounds, charge margins, early suffix aborts, the
   /// stop once re-timing is back in the old state). A test hook: false costs every position and
   /// variant in full, which must give the same plan byte for byte, only slower.

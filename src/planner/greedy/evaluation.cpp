@@ -55,6 +55,7 @@ double Engine::home_energy(const UavSched& u, double dist) const {
 
 bool Engine::capable(const UavSched& u, const TaskInfo& t) const {
   if (!u.usable || !u.has_capability[static_cast<std::size_t>(t.capability)]) return false;
+  if (!excluded.empty() && excluded.count({t.task->id, u.uav->id}) > 0) return false;
   if (t.tool < 0) return true;
   return u.initial.tool == t.tool || tool_depot_[static_cast<std::size_t>(t.tool)] >= 0;
 }
