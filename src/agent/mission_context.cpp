@@ -242,28 +242,29 @@ void MissionContext::update_battery() {
 }
 
 void MissionContext::publish() {
-  // Every key is written every time so that no leaf ever reads a previous step's value.
+  // Every key is written every time so that no leaf ever reads a previous step's value (an
+  // unchanged key keeps its stored value, see put(); its sequence still counts the write).
   const Sensors& s = sensors();
   const QueuedStep* step = current();
   const model::Vec3 home = refuge ? refuge->second : config.home_position;
   const std::string& home_station = refuge ? refuge->first : config.home_station;
-  put(0, keys::home, home);
-  put(1, keys::home_station, home_station);
-  put(2, keys::place, step ? step->place : s.position);
-  put(3, keys::step_start, step ? step->step.start : now);
-  put(4, keys::step_end, step ? step->step.end : now);
-  put(5, keys::step_length, step ? step->step.length : 0.0);
+  put(home_, keys::home, home);
+  put(home_station_, keys::home_station, home_station);
+  put(place_, keys::place, step ? step->place : s.position);
+  put(step_start_, keys::step_start, step ? step->step.start : now);
+  put(step_end_, keys::step_end, step ? step->step.end : now);
+  put(step_length_, keys::step_length, step ? step->step.length : 0.0);
   const std::string& tool = current_tool();
-  put(6, keys::task_tool, tool);
-  put(7, keys::worker, step && step->task ? step->task->worker : kNoString);
-  put(8, keys::station, step ? step->step.station : kNoString);
+  put(task_tool_, keys::task_tool, tool);
+  put(worker_, keys::worker, step && step->task ? step->task->worker : kNoString);
+  put(station_, keys::station, step ? step->step.station : kNoString);
   // Unknown depot: act where the UAV is (the controller reports a failure if it cannot).
-  put(9, keys::tool_depot, depot_of(tool).value_or(s.position));
+  put(tool_depot_, keys::tool_depot, depot_of(tool).value_or(s.position));
   const bool recharge = step && step->step.kind == model::StepKind::recharge;
-  put(10, keys::charging_spot, recharge ? step->place : home);
-  put(11, keys::charging_station, recharge ? step->step.station : home_station);
-  put_once(12, keys::drop_tool, std::string());
-  put_once(13, keys::drop_depot, s.position);
+  put(charging_spot_, keys::charging_spot, recharge ? step->place : home);
+  put(charging_station_, keys::charging_station, recharge ? step->step.station : home_station);
+  put_once(drop_tool_, keys::drop_tool, std::string());
+  put_once(drop_depot_, keys::drop_depot, s.position);
 }
 
 void MissionContext::start(const bt::TreeNode* owner, const Command& command) {

@@ -3,12 +3,14 @@
 // mission only through it, so the bookkeeping (current step, outcomes, controller ownership)
 // lives in one place.
 
-#include <array>
+#include <bit>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <span>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -193,24 +195,63 @@ class MissionContext {
   std::optional<double> run_from_;
 
  private:
-  /// publish() writes the same keys every tick: keep their entries instead of looking them up.
+  /// One key publish() writes: its entry (kept instead of a lookup per tick), the value last
+  /// written and the entry's sequence right after that write. Kept here, next to the other
+  /// keys, so an unchanged key costs a compare on agent-local memory plus the entry's counter.
   template <class T>
-  void put(std::size_t slot, const char* key, T&& value) {
-    auto& entry = published_[slot];
-    if (!entry) entry = blackboard->get_or_create_entry(key);
-    bt::detail::write_any(entry->value, std::forward<T>(value));
-    ++entry->sequence;
+  struct Published {
+    std::shared_ptr<bt::Blackboard::Entry> entry;
+    std::uint64_t sequence = 0;  ///< entry->sequence after our last write
+    T value{};
+  };
+  /// Writes `value` to `key` as a write of the blackboard does (value, then sequence + 1), but
+  /// leaves the stored value alone when it is bit-identical to our last write and nobody
+  /// wrote the entry since (its sequence is still ours). The sequence is bumped either way,
+  /// so watchers (WasEntryUpdated, SkipUnlessUpdated) still see a write every publish.
+  template <class T>
+  void put(Published<T>& slot, const char* key, const std::type_identity_t<T>& value) {
+    const bool first = !slot.entry;
+    if (first) slot.entry = blackboard->get_or_create_entry(key);
+    bt::Blackboard::Entry& entry = *slot.entry;
+    if (first || entry.sequence != slot.sequence || !same_bits(slot.value, value)) {
+      bt::detail::write_any(entry.value, value);
+      slot.value = value;
+    }
+    slot.sequence = ++entry.sequence;
   }
   /// Writes `value` once, when the entry holds none (drop_tool, drop_depot: NeedToDropTool's).
   template <class T>
-  void put_once(std::size_t slot, const char* key, T&& value) {
-    auto& entry = published_[slot];
-    if (!entry) entry = blackboard->get_or_create_entry(key);
-    if (entry->value.has_value()) return;
-    bt::detail::write_any(entry->value, std::forward<T>(value));
-    ++entry->sequence;
+  void put_once(std::shared_ptr<bt::Blackboard::Entry>& slot, const char* key, T&& value) {
+    if (!slot) slot = blackboard->get_or_create_entry(key);
+    if (slot->value.has_value()) return;
+    bt::detail::write_any(slot->value, std::forward<T>(value));
+    ++slot->sequence;
   }
-  std::array<std::shared_ptr<bt::Blackboard::Entry>, 14> published_{};
+  /// Equality that tells -0.0 from 0.0 (and a NaN is never equal): the stored value must be
+  /// exactly what a write would have stored.
+  static bool same_bits(double a, double b) noexcept {
+    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+  }
+  static bool same_bits(const model::Vec3& a, const model::Vec3& b) noexcept {
+    return same_bits(a.x(), b.x()) && same_bits(a.y(), b.y()) && same_bits(a.z(), b.z());
+  }
+  static bool same_bits(const std::string& a, const std::string& b) noexcept { return a == b; }
+
+  // In publish()'s order, which is also the order the keys are created in.
+  Published<model::Vec3> home_;
+  Published<std::string> home_station_;
+  Published<model::Vec3> place_;
+  Published<double> step_start_;
+  Published<double> step_end_;
+  Published<double> step_length_;
+  Published<std::string> task_tool_;
+  Published<std::string> worker_;
+  Published<std::string> station_;
+  Published<model::Vec3> tool_depot_;
+  Published<model::Vec3> charging_spot_;
+  Published<std::string> charging_station_;
+  std::shared_ptr<bt::Blackboard::Entry> drop_tool_;
+  std::shared_ptr<bt::Blackboard::Entry> drop_depot_;
 };
 
 /// Registers every mission leaf type in `factory`, bound to `ctx`.

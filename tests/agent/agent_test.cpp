@@ -614,6 +614,47 @@ TEST_F(AgentTest, CustomTreeUsesTheSameLeaves) {
   EXPECT_EQ(r.outcomes.size(), 2U);
 }
 
+TEST_F(AgentTest, PublishedKeyALeafOverwroteIsWrittenAgainOnTheNextTick) {
+  // The agent's value is unchanged between the ticks; the script's write in between must not
+  // survive into the next tick ("no leaf ever reads a previous step's value").
+  AgentConfig c = config();
+  c.tree_xml = R"(<root BTCPP_format="4" main_tree_to_execute="Only">
+    <BehaviorTree ID="Only">
+      <Sequence>
+        <ScriptCondition code="step_length == 10 &amp;&amp; worker == 'W1'"/>
+        <Script code="step_length := 42; worker := 'intruder'"/>
+      </Sequence>
+    </BehaviorTree></root>)";
+  AgentBehaviorManager agent(c, ctrl);
+  model::Task t = task("M1", TaskKind::monitor, Vec3(10, 0, 0));
+  t.worker = "W1";
+  agent.receive(make_queue(1, {execute(t, 1000, 1010, Vec3(10, 0, 0))}));
+  const auto board = agent.tree().root_blackboard();
+  for (int tick = 0; tick < 3; ++tick) {
+    EXPECT_EQ(agent.tick(tick), bt::Status::Success) << "tick " << tick;
+    EXPECT_EQ(board->get<double>("step_length"), 42.0);  // the script did write
+    EXPECT_EQ(board->get<std::string>("worker"), "intruder");
+  }
+}
+
+TEST_F(AgentTest, EveryPublishCountsAsAWriteForEntryWatchers) {
+  // docs/agent.md: the keys are written before every tick, also when their value is unchanged.
+  AgentConfig c = config();
+  c.tree_xml = R"(<root BTCPP_format="4" main_tree_to_execute="Only">
+    <BehaviorTree ID="Only">
+      <Sequence>
+        <WasEntryUpdated entry="place"/>
+        <WasEntryUpdated entry="worker"/>
+        <WasEntryUpdated entry="step_start"/>
+      </Sequence>
+    </BehaviorTree></root>)";
+  AgentBehaviorManager agent(c, ctrl);
+  agent.receive(make_queue(1, {inspect("I1", Vec3(10, 0, 0), 1000)}));
+  for (int tick = 0; tick < 3; ++tick) {
+    EXPECT_EQ(agent.tick(tick), bt::Status::Success) << "tick " << tick;
+  }
+}
+
 TEST_F(AgentTest, BadCustomTreeIsALoadError) {
   AgentConfig c = config();
   c.tree_xml = R"(<root BTCPP_format="4"><BehaviorTree ID="X"><NoSuchLeaf/></BehaviorTree></root>)";
