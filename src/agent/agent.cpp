@@ -127,7 +127,8 @@ void AgentBehaviorManager::receive(const PlannerBeacon& /*beacon*/) {
 
 void AgentBehaviorManager::Impl::check_emergencies(bool fresh_queue) {
   if (ctx.emergency) return;
-  const Sensors s = ctx.sensors();
+  // A reference: nothing below refreshes the snapshot before its last use of `s`.
+  const Sensors& s = ctx.sensors();
   const QueuedStep* cur = ctx.current();
   const bool recharging = ctx.is_current(model::StepKind::recharge);
   // Landed, or already on the way to a planned recharge, the UAV is doing the right thing.

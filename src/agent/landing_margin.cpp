@@ -14,7 +14,10 @@ LandingMargin::LandingMargin(model::Uav uav, std::vector<StationPlace> stations,
     : uav_(std::move(uav)),
       stations_(std::move(stations)),
       tool_handling_time_(std::max(0.0, tool_handling_time)),
-      battery_(battery ? battery : &battery::default_battery_model()) {}
+      battery_(battery ? battery : &battery::default_battery_model()) {
+  positions_.reserve(stations_.size());
+  for (const StationPlace& station : stations_) positions_.push_back(station.second);
+}
 
 const StationPlace* LandingMargin::nearest_station(const model::Vec3& at) const {
   if (stations_.empty()) return nullptr;
@@ -25,9 +28,9 @@ const StationPlace* LandingMargin::nearest_station(const model::Vec3& at) const 
   // nearer only if its square is smaller, and then only if the rounded roots differ too (strict:
   // ties go to the first listed). So the roots are taken only for a candidate, same answer.
   std::size_t best = 0;
-  double best_squared = (at - stations_[0].second).squaredNorm();
-  for (std::size_t i = 1; i < stations_.size(); ++i) {
-    const double squared = (at - stations_[i].second).squaredNorm();
+  double best_squared = (at - positions_[0]).squaredNorm();
+  for (std::size_t i = 1; i < positions_.size(); ++i) {
+    const double squared = (at - positions_[i]).squaredNorm();
     if (squared < best_squared && std::sqrt(squared) < std::sqrt(best_squared)) {
       best = i;
       best_squared = squared;

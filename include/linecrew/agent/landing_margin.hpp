@@ -81,6 +81,9 @@ class LandingMargin {
  private:
   model::Uav uav_;
   std::vector<StationPlace> stations_;
+  /// stations_' positions, contiguous: the nearest-station scan (every tick of every agent)
+  /// reads 24 bytes per station instead of striding over the ids.
+  std::vector<model::Vec3> positions_;
   double tool_handling_time_ = 0.0;
   const battery::BatteryModel* battery_;
   /// The last nearest_station() question and answer (a cache: not for concurrent calls).
