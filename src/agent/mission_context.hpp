@@ -3,6 +3,7 @@
 // mission only through it, so the bookkeeping (current step, outcomes, controller ownership)
 // lives in one place.
 
+#include <any>
 #include <bit>
 #include <cstddef>
 #include <cstdint>
@@ -195,13 +196,19 @@ class MissionContext {
   std::optional<double> run_from_;
 
  private:
-  /// One key publish() writes: its entry (kept instead of a lookup per tick), the value last
-  /// written and the entry's sequence right after that write. Kept here, next to the other
-  /// keys, so an unchanged key costs a compare on agent-local memory plus the entry's counter.
-  template <class T>
-  struct Published {
-    std::shared_ptr<bt::Blackboard::Entry> entry;
+  /// One key publish() writes: its entry (kept instead of a lookup per tick; a plain pointer:
+  /// the root blackboard never drops an entry, and `blackboard` outlives these slots) and the
+  /// entry's sequence right after our last write. While that sequence is the entry's, the
+  /// entry holds exactly our last write.
+  struct PublishedEntry {
+    bt::Blackboard::Entry* entry = nullptr;
     std::uint64_t sequence = 0;  ///< entry->sequence after our last write
+  };
+  /// A key whose value std::any keeps on the heap (Vec3, string): our last write is kept here
+  /// too, next to the other keys, so an unchanged key costs a compare on agent-local memory
+  /// plus the entry's counter instead of a visit to the value's own allocation.
+  template <class T>
+  struct Published : PublishedEntry {
     T value{};
   };
   /// Writes `value` to `key` as a write of the blackboard does (value, then sequence + 1), but
@@ -210,19 +217,32 @@ class MissionContext {
   /// so watchers (WasEntryUpdated, SkipUnlessUpdated) still see a write every publish.
   template <class T>
   void put(Published<T>& slot, const char* key, const std::type_identity_t<T>& value) {
-    const bool first = !slot.entry;
-    if (first) slot.entry = blackboard->get_or_create_entry(key);
-    bt::Blackboard::Entry& entry = *slot.entry;
-    if (first || entry.sequence != slot.sequence || !same_bits(slot.value, value)) {
-      bt::detail::write_any(entry.value, value);
+    if (!claim(slot, key) || !same_bits(slot.value, value)) {
+      bt::detail::write_any(slot.entry->value, value);
       slot.value = value;
     }
-    slot.sequence = ++entry.sequence;
+    slot.sequence = ++slot.entry->sequence;
+  }
+  /// A double, which std::any stores inline: compared with what the entry holds, so no copy
+  /// and no sequence check are needed (whoever wrote it, an equal double is the same write).
+  void put(bt::Blackboard::Entry*& slot, const char* key, double value) {
+    if (slot == nullptr) slot = blackboard->get_or_create_entry(key).get();
+    const double* stored = std::any_cast<double>(&slot->value);
+    if (stored == nullptr || !same_bits(*stored, value)) bt::detail::write_any(slot->value, value);
+    ++slot->sequence;
+  }
+  /// Finds the entry on first use; true when it still holds our last write.
+  bool claim(PublishedEntry& slot, const char* key) {
+    if (slot.entry == nullptr) {
+      slot.entry = blackboard->get_or_create_entry(key).get();
+      return false;
+    }
+    return slot.entry->sequence == slot.sequence;
   }
   /// Writes `value` once, when the entry holds none (drop_tool, drop_depot: NeedToDropTool's).
   template <class T>
-  void put_once(std::shared_ptr<bt::Blackboard::Entry>& slot, const char* key, T&& value) {
-    if (!slot) slot = blackboard->get_or_create_entry(key);
+  void put_once(bt::Blackboard::Entry*& slot, const char* key, T&& value) {
+    if (slot == nullptr) slot = blackboard->get_or_create_entry(key).get();
     if (slot->value.has_value()) return;
     bt::detail::write_any(slot->value, std::forward<T>(value));
     ++slot->sequence;
@@ -241,17 +261,17 @@ class MissionContext {
   Published<model::Vec3> home_;
   Published<std::string> home_station_;
   Published<model::Vec3> place_;
-  Published<double> step_start_;
-  Published<double> step_end_;
-  Published<double> step_length_;
+  bt::Blackboard::Entry* step_start_ = nullptr;
+  bt::Blackboard::Entry* step_end_ = nullptr;
+  bt::Blackboard::Entry* step_length_ = nullptr;
   Published<std::string> task_tool_;
   Published<std::string> worker_;
   Published<std::string> station_;
   Published<model::Vec3> tool_depot_;
   Published<model::Vec3> charging_spot_;
   Published<std::string> charging_station_;
-  std::shared_ptr<bt::Blackboard::Entry> drop_tool_;
-  std::shared_ptr<bt::Blackboard::Entry> drop_depot_;
+  bt::Blackboard::Entry* drop_tool_ = nullptr;
+  bt::Blackboard::Entry* drop_depot_ = nullptr;
 };
 
 /// Registers every mission leaf type in `factory`, bound to `ctx`.
