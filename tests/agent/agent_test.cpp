@@ -614,18 +614,22 @@ TEST_F(AgentTest, CustomTreeUsesTheSameLeaves) {
   EXPECT_EQ(r.outcomes.size(), 2U);
 }
 
+/// The test configuration with a custom tree: one Sequence of `children` (XML).
+AgentConfig with_sequence_tree(const std::string& children) {
+  AgentConfig c = config();
+  c.tree_xml = R"(<root BTCPP_format="4" main_tree_to_execute="Only"><BehaviorTree ID="Only">
+    <Sequence>)" +
+               children + "</Sequence></BehaviorTree></root>";
+  return c;
+}
+
 TEST_F(AgentTest, PublishedKeyALeafOverwroteIsWrittenAgainOnTheNextTick) {
   // The agent's value is unchanged between the ticks; the script's write in between must not
   // survive into the next tick ("no leaf ever reads a previous step's value").
-  AgentConfig c = config();
-  c.tree_xml = R"(<root BTCPP_format="4" main_tree_to_execute="Only">
-    <BehaviorTree ID="Only">
-      <Sequence>
+  AgentBehaviorManager agent(with_sequence_tree(R"(
         <ScriptCondition code="step_length == 10 &amp;&amp; worker == 'W1'"/>
-        <Script code="step_length := 42; worker := 'intruder'"/>
-      </Sequence>
-    </BehaviorTree></root>)";
-  AgentBehaviorManager agent(c, ctrl);
+        <Script code="step_length := 42; worker := 'intruder'"/>)"),
+                             ctrl);
   model::Task t = task("M1", TaskKind::monitor, Vec3(10, 0, 0));
   t.worker = "W1";
   agent.receive(make_queue(1, {execute(t, 1000, 1010, Vec3(10, 0, 0))}));
@@ -639,16 +643,11 @@ TEST_F(AgentTest, PublishedKeyALeafOverwroteIsWrittenAgainOnTheNextTick) {
 
 TEST_F(AgentTest, EveryPublishCountsAsAWriteForEntryWatchers) {
   // docs/agent.md: the keys are written before every tick, also when their value is unchanged.
-  AgentConfig c = config();
-  c.tree_xml = R"(<root BTCPP_format="4" main_tree_to_execute="Only">
-    <BehaviorTree ID="Only">
-      <Sequence>
+  AgentBehaviorManager agent(with_sequence_tree(R"(
         <WasEntryUpdated entry="place"/>
         <WasEntryUpdated entry="worker"/>
-        <WasEntryUpdated entry="step_start"/>
-      </Sequence>
-    </BehaviorTree></root>)";
-  AgentBehaviorManager agent(c, ctrl);
+        <WasEntryUpdated entry="step_start"/>)"),
+                             ctrl);
   agent.receive(make_queue(1, {inspect("I1", Vec3(10, 0, 0), 1000)}));
   for (int tick = 0; tick < 3; ++tick) {
     EXPECT_EQ(agent.tick(tick), bt::Status::Success) << "tick " << tick;
