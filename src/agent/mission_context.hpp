@@ -3,12 +3,15 @@
 // mission only through it, so the bookkeeping (current step, outcomes, controller ownership)
 // lives in one place.
 
-#include <array>
+#include <any>
+#include <bit>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <span>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -193,24 +196,82 @@ class MissionContext {
   std::optional<double> run_from_;
 
  private:
-  /// publish() writes the same keys every tick: keep their entries instead of looking them up.
+  /// One key publish() writes: its entry (kept instead of a lookup per tick; a plain pointer:
+  /// the root blackboard never drops an entry, and `blackboard` outlives these slots) and the
+  /// entry's sequence right after our last write. While that sequence is the entry's, the
+  /// entry holds exactly our last write.
+  struct PublishedEntry {
+    bt::Blackboard::Entry* entry = nullptr;
+    std::uint64_t sequence = 0;  ///< entry->sequence after our last write
+  };
+  /// A key whose value std::any keeps on the heap (Vec3, string): our last write is kept here
+  /// too, next to the other keys, so an unchanged key costs a compare on agent-local memory
+  /// plus the entry's counter instead of a visit to the value's own allocation.
   template <class T>
-  void put(std::size_t slot, const char* key, T&& value) {
-    auto& entry = published_[slot];
-    if (!entry) entry = blackboard->get_or_create_entry(key);
-    bt::detail::write_any(entry->value, std::forward<T>(value));
-    ++entry->sequence;
+  struct Published : PublishedEntry {
+    T value{};
+  };
+  /// Writes `value` to `key` as a write of the blackboard does (value, then sequence + 1), but
+  /// leaves the stored value alone when it is bit-identical to our last write and nobody
+  /// wrote the entry since (its sequence is still ours). The sequence is bumped either way,
+  /// so watchers (WasEntryUpdated, SkipUnlessUpdated) still see a write every publish.
+  template <class T>
+  void put(Published<T>& slot, const char* key, const std::type_identity_t<T>& value) {
+    if (!claim(slot, key) || !same_bits(slot.value, value)) {
+      bt::detail::write_any(slot.entry->value, value);
+      slot.value = value;
+    }
+    slot.sequence = ++slot.entry->sequence;
+  }
+  /// A double, which std::any stores inline: compared with what the entry holds, so no copy
+  /// and no sequence check are needed (whoever wrote it, an equal double is the same write).
+  void put(bt::Blackboard::Entry*& slot, const char* key, double value) {
+    if (slot == nullptr) slot = blackboard->get_or_create_entry(key).get();
+    const double* stored = std::any_cast<double>(&slot->value);
+    if (stored == nullptr || !same_bits(*stored, value)) bt::detail::write_any(slot->value, value);
+    ++slot->sequence;
+  }
+  /// Finds the entry on first use; true when it still holds our last write.
+  bool claim(PublishedEntry& slot, const char* key) {
+    if (slot.entry == nullptr) {
+      slot.entry = blackboard->get_or_create_entry(key).get();
+      return false;
+    }
+    return slot.entry->sequence == slot.sequence;
   }
   /// Writes `value` once, when the entry holds none (drop_tool, drop_depot: NeedToDropTool's).
   template <class T>
-  void put_once(std::size_t slot, const char* key, T&& value) {
-    auto& entry = published_[slot];
-    if (!entry) entry = blackboard->get_or_create_entry(key);
-    if (entry->value.has_value()) return;
-    bt::detail::write_any(entry->value, std::forward<T>(value));
-    ++entry->sequence;
+  void put_once(bt::Blackboard::Entry*& slot, const char* key, T&& value) {
+    if (slot == nullptr) slot = blackboard->get_or_create_entry(key).get();
+    if (slot->value.has_value()) return;
+    bt::detail::write_any(slot->value, std::forward<T>(value));
+    ++slot->sequence;
   }
-  std::array<std::shared_ptr<bt::Blackboard::Entry>, 14> published_{};
+  /// Equality that tells -0.0 from 0.0 (and a NaN is never equal): the stored value must be
+  /// exactly what a write would have stored.
+  static bool same_bits(double a, double b) noexcept {
+    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+  }
+  static bool same_bits(const model::Vec3& a, const model::Vec3& b) noexcept {
+    return same_bits(a.x(), b.x()) && same_bits(a.y(), b.y()) && same_bits(a.z(), b.z());
+  }
+  static bool same_bits(const std::string& a, const std::string& b) noexcept { return a == b; }
+
+  // In publish()'s order, which is also the order the keys are created in.
+  Published<model::Vec3> home_;
+  Published<std::string> home_station_;
+  Published<model::Vec3> place_;
+  bt::Blackboard::Entry* step_start_ = nullptr;
+  bt::Blackboard::Entry* step_end_ = nullptr;
+  bt::Blackboard::Entry* step_length_ = nullptr;
+  Published<std::string> task_tool_;
+  Published<std::string> worker_;
+  Published<std::string> station_;
+  Published<model::Vec3> tool_depot_;
+  Published<model::Vec3> charging_spot_;
+  Published<std::string> charging_station_;
+  bt::Blackboard::Entry* drop_tool_ = nullptr;
+  bt::Blackboard::Entry* drop_depot_ = nullptr;
 };
 
 /// Registers every mission leaf type in `factory`, bound to `ctx`.
