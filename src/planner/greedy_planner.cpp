@@ -29,7 +29,7 @@ constexpr int kPerturbations = 8;
 constexpr std::size_t kAllOrdersMaxTasks = 4;
 constexpr std::uint64_t kPassSeed = 0x6c696e6563726577ULL;  // "linecrew"
 /// Passes that each forbid one (task, UAV) pair of the best plan, at most this many.
-constexpr std::size_t kExclusionPasses = 12;
+constexpr std::size_t kExclusionPasses = 24;
 
 using TaskUav = std::pair<std::string, std::string>;
 
@@ -190,14 +190,33 @@ void improve_small(const model::Problem& problem, const PlannerOptions& options,
     Pass other = run_pass(problem, options, deadline, weights, battery, banned, &order, {}, stats);
     if (better(other, pass)) pass = std::move(other);
   }
+  // A best-improvement descent over exclusion sets: each round tries every pair of the best
+  // plan on top of the exclusions kept so far and keeps the best pass, if any beat it. At most
+  // kExclusionPasses passes in all.
   const std::vector<int> order = pass.queue;
-  for (const TaskUav& pair : exclusions(pass.plan)) {
-    if (deadline.passed()) return;
-    Pass other =
-        run_pass(problem, options, deadline, weights, battery, banned, &order, {pair}, stats);
-    // A task the exclusion made impossible would be reported with a reason that is not true
-    // of the problem: a pass counts only if it leaves out no task the best plan placed.
-    if (leaves_out_no_other(other.plan, pass.plan) && better(other, pass)) pass = std::move(other);
+  std::set<TaskUav> kept;
+  std::size_t passes = 0;
+  for (bool improved = true; improved;) {
+    improved = false;
+    const Pass round_start = pass;
+    std::set<TaskUav> round_best;
+    for (const TaskUav& pair : exclusions(round_start.plan)) {
+      if (deadline.passed() || passes == kExclusionPasses) break;
+      if (kept.count(pair) > 0) continue;
+      std::set<TaskUav> excluded = kept;
+      excluded.insert(pair);
+      ++passes;
+      Pass other =
+          run_pass(problem, options, deadline, weights, battery, banned, &order, excluded, stats);
+      // A task the exclusions made impossible would be reported with a reason that is not true
+      // of the problem: a pass counts only if it leaves out no task the best plan placed.
+      if (leaves_out_no_other(other.plan, round_start.plan) && better(other, pass)) {
+        pass = std::move(other);
+        round_best = std::move(excluded);
+        improved = true;
+      }
+    }
+    if (improved) kept = std::move(round_best);
   }
 }
 
