@@ -218,7 +218,10 @@ Engine::Snapshot Engine::snapshot() const {
 }
 
 void Engine::rollback(const Snapshot& s) {
-  for (std::size_t i = 0; i < uavs_.size(); ++i) uavs_[i].items.resize(s.sizes[i]);
+  for (std::size_t i = 0; i < uavs_.size(); ++i) {
+    // (Untouched schedules keep their version, and with it their cached bounds.)
+    if (uavs_[i].items.size() != s.sizes[i]) uavs_[i].items.edit().resize(s.sizes[i]);
+  }
   makespan_ = s.makespan;
 }
 
@@ -269,7 +272,7 @@ void Engine::apply(const Proposal& p, int t) {
     for (const auto& [ui, items] : p.tails) {
       UavSched& u = uavs_[static_cast<std::size_t>(ui)];
       const std::size_t from = u.items.size();
-      u.items.insert(u.items.end(), items.begin(), items.end());
+      u.items.edit().insert(u.items.end(), items.begin(), items.end());
       resimulate(u, from);
       makespan_ = std::max(makespan_, u.items.back().max_exec_end);
     }
@@ -311,8 +314,8 @@ double Engine::interruption_cost(const Proposal& p, int t) const {
 
 void Engine::commit(const Candidate& c) {
   UavSched& u = uavs_[static_cast<std::size_t>(c.uav)];
-  u.items.insert(u.items.begin() + static_cast<std::ptrdiff_t>(c.pos), c.items.begin(),
-                 c.items.end());
+  std::vector<Item>& items = u.items.edit();
+  items.insert(items.begin() + static_cast<std::ptrdiff_t>(c.pos), c.items.begin(), c.items.end());
   resimulate(u, c.pos);
   if (c.pos == 0) u.current_priority = 0.0;  // the continuation is no longer first: J3 paid
   for (const auto& it : c.items) {

@@ -85,6 +85,72 @@ struct Cursor {
   int near_station = -1;  // station nearest to `pos`
 };
 
+/// A UAV's items, read-only except through edit(): every change goes through it, and it
+/// bumps version(), so what is derived from a schedule (InsertionBounds) is reused exactly as
+/// long as the schedule is unchanged.
+class Schedule {
+ public:
+  using const_iterator = std::vector<Item>::const_iterator;
+  const std::vector<Item>& view() const { return items_; }
+  operator const std::vector<Item>&() const { return items_; }  // NOLINT: read access
+  std::size_t size() const { return items_.size(); }
+  bool empty() const { return items_.empty(); }
+  const Item& operator[](std::size_t i) const { return items_[i]; }
+  const Item& front() const { return items_.front(); }
+  const Item& back() const { return items_.back(); }
+  const_iterator begin() const { return items_.begin(); }
+  const_iterator end() const { return items_.end(); }
+  /// The items to change: the one way to change them (the version moves on).
+  std::vector<Item>& edit() {
+    ++version_;
+    return items_;
+  }
+  std::uint64_t version() const { return version_; }
+
+ private:
+  std::vector<Item> items_;
+  std::uint64_t version_ = 0;
+};
+
+/// Per position of one UAV's schedule: what single insertions there are bounded with
+/// (Engine::delay_weights fills them; valid while the schedule's version is `version`).
+struct InsertionBounds {
+  std::uint64_t version = 0;
+  bool valid = false;
+  /// The completion weight of the items a delay there surely reaches, for any insertion
+  /// variant and for one without a recharge. A delay times it bounds the cost of the later
+  /// work from below.
+  std::vector<double> delay_weight_any;
+  std::vector<double> delay_weight_plain;
+  /// The least margin of the items whose charge drops by exactly what an insertion there
+  /// costs (up to and with the next recharge).
+  std::vector<double> energy_margin;
+  /// The most its earliest start may be delayed before a later anchored execute is missed,
+  /// for an insertion without a recharge (plain) and for any.
+  std::vector<double> delay_tolerance_plain;
+  std::vector<double> delay_tolerance_any;
+  std::vector<char> clean_recharge;  // per item: a recharge with no hovering since the last
+  /// How much the cost of the items from there on may drop with an insertion there (any /
+  /// without a recharge). Only a recharge can end earlier than before (a higher arrival
+  /// charge: after an insertion holding a recharge, or after less hovering), by at most its
+  /// length, and every later item by at most the sum of such shortenings; so the drop is at
+  /// most the sum over those recharges of length x the steepest completion slope of the items
+  /// after it (`slope_sum`). The partial-cost bounds subtract it.
+  /// An insertion holding a recharge (or a moved wait) may also shorten the first recharge
+  /// ahead: by what the higher arrival charge saves (first_recharge_gain), at most its length
+  /// (gain_any_max: the most of that length bound from a position on, for the break).
+  std::vector<double> gain_any_max;
+  std::vector<double> gain_plain;
+  std::vector<std::size_t> next_recharge;  // the first recharge from there (or n)
+  /// Every step from there up to and with the next recharge passes a delay on (so that
+  /// recharge starts at least as much later).
+  std::vector<char> reaches_recharge;
+  std::vector<double> slope_sum;  // sum of the completion slopes of the items from there
+  /// An airborne wait there or later (it moves with an insertion right before it, which
+  /// changes the next flight: a later position may gain more, so no break there).
+  std::vector<char> wait_ahead;
+};
+
 /// One UAV's schedule.
 struct UavSched {
   const model::Uav* uav = nullptr;
@@ -93,7 +159,8 @@ struct UavSched {
   Cursor initial;
   bool usable = true;
   double current_priority = 0.0;  // priority of a floating in-progress continuation (J3)
-  std::vector<Item> items;
+  Schedule items;
+  InsertionBounds bounds;  // single-insertion bounds of `items` (a cache: see Schedule)
 };
 
 /// The greedy engine: one planning run over one problem.
@@ -256,8 +323,9 @@ class Engine {
   static bool hovers_in_place(const Item& it) {
     return it.kind == model::StepKind::wait && it.station < 0;
   }
-  /// Fills the delay weights, tolerances and energy margins for `u` from `first` on.
-  void delay_weights(const UavSched& u, std::size_t first);
+  /// Fills the delay weights, tolerances and energy margins of `u.bounds` from `first` on
+  /// (unless they are still those of `u`'s schedule as it is).
+  void delay_weights(UavSched& u, std::size_t first);
   /// Distances of an insertion at a position: in (to the task), out (task to the next item),
   /// old (the direct flight it replaces).
   struct Legs {
@@ -484,38 +552,6 @@ class Engine {
   std::string time_limit_detail_;              // out_of_time()'s detail, formatted once
   std::vector<Item> insertion_scratch_;        // eval_single_at's variant, reused across positions
   mutable std::vector<Item> arrival_scratch_;  // earliest_arrival's prefix (no state: scratch)
-  /// Per position of the schedule eval_single is costing: the completion weight of the items
-  /// a delay there surely reaches, for any insertion variant and for one without a recharge
-  /// (delay_weights). A delay times it bounds the cost of the later work from below.
-  std::vector<double> delay_weight_any_;
-  std::vector<double> delay_weight_plain_;
-  /// Per position: the least margin of the items whose charge drops by exactly what an
-  /// insertion there costs (up to and with the next recharge; delay_weights fills it too).
-  std::vector<double> energy_margin_;
-  /// Per position: the most its earliest start may be delayed before a later anchored execute
-  /// is missed, for an insertion without a recharge (plain) and for any (delay_weights).
-  std::vector<double> delay_tolerance_plain_;
-  std::vector<double> delay_tolerance_any_;
-  std::vector<char> clean_recharge_;  // per item: a recharge with no hovering since the last
-  /// Per position: how much the cost of the items from there on may drop with an insertion
-  /// there (any / without a recharge). Only a recharge can end earlier than before (a higher
-  /// arrival charge: after an insertion holding a recharge, or after less hovering), by at most
-  /// its length, and every later item by at most the sum of such shortenings; so the drop is at
-  /// most Σ over those recharges of length × the steepest completion slope of the items after
-  /// it (`slope_sum_`). The partial-cost bounds subtract it.
-  /// An insertion holding a recharge (or a moved wait) may also shorten the first recharge
-  /// ahead: by what the higher arrival charge saves (first_recharge_gain), at most its length
-  /// (gain_any_max_: the most of that length bound from a position on, for the break).
-  std::vector<double> gain_any_max_;
-  std::vector<double> gain_plain_;
-  std::vector<std::size_t> next_recharge_;  // per position: the first recharge from there (or n)
-  /// Per position: every step from there up to and with the next recharge passes a delay on
-  /// (so that recharge starts at least as much later).
-  std::vector<char> reaches_recharge_;
-  std::vector<double> slope_sum_;  // per position: Σ completion slopes of the items from there
-  /// Per position: an airborne wait there or later (it moves with an insertion right before
-  /// it, which changes the next flight: a later position may gain more, so no break there).
-  std::vector<char> wait_ahead_;
 };
 
 /// Planning margin inside every limit (check/tolerance.hpp): tighter than the validator's slack

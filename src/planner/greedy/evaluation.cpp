@@ -271,8 +271,9 @@ Cursor Engine::cursor_before(const UavSched& u, std::size_t pos) const {
 
 bool Engine::resimulate(UavSched& u, std::size_t from) {
   Cursor c = cursor_before(u, from);
-  for (std::size_t i = from; i < u.items.size(); ++i) {
-    if (!advance(u, c, u.items[i])) return false;
+  std::vector<Item>& items = u.items.edit();
+  for (std::size_t i = from; i < items.size(); ++i) {
+    if (!advance(u, c, items[i])) return false;
   }
   return true;
 }

@@ -40,9 +40,9 @@ bool Engine::seed_emergency(UavSched& u) {
   rc.kind = StepKind::recharge;
   rc.station = station;
   rc.pinned = true;
-  u.items.push_back(rc);
+  u.items.edit().push_back(rc);
   if (!resimulate(u, 0)) {
-    u.items.clear();
+    u.items.edit().clear();
     u.usable = false;
   }
   return true;
@@ -63,12 +63,12 @@ void Engine::seed_continuation(UavSched& u) {
     ex.offset = info.done;
     ex.length = task.duration - info.done;
     ex.last_piece = true;
-    u.items.push_back(ex);
+    u.items.edit().push_back(ex);
     if (resimulate(u, 0)) {
       u.current_priority = task.priority;
       info.covered = true;
     } else {
-      u.items.clear();
+      u.items.edit().clear();
     }
     return;
   }
@@ -126,7 +126,7 @@ bool Engine::load(const model::Plan& previous, const std::set<std::string>& drop
       it.kind = step.kind;
       const Loaded loaded = load_step(step, task_index, drop, it);
       if (loaded == Loaded::broken) return false;
-      if (loaded == Loaded::kept) u.items.push_back(it);
+      if (loaded == Loaded::kept) u.items.edit().push_back(it);
     }
     if (!resimulate(u, 0)) return false;
   }

@@ -151,16 +151,16 @@ bool Engine::append_round(int t, const Crew& crew, double start, double length, 
     }
     if (app.items.empty()) return false;
     const std::size_t from = u.items.size();
-    u.items.insert(u.items.end(), app.items.begin(), app.items.end());
-    u.items.back().length = length;
+    u.items.edit().insert(u.items.end(), app.items.begin(), app.items.end());
+    u.items.edit().back().length = length;
     if (recharge_after) {
       Item rc;
       rc.kind = StepKind::recharge;
       rc.station = info.home_station[static_cast<std::size_t>(k)];
-      u.items.push_back(rc);
+      u.items.edit().push_back(rc);
     }
     if (!resimulate(u, from)) {
-      u.items.resize(from);
+      u.items.edit().resize(from);
       return false;
     }
   }

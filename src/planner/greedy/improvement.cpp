@@ -71,9 +71,9 @@ bool Engine::try_relocate(std::size_t ui, std::size_t i) {
   failed = {move_count_, makespan_, true};
   const std::vector<Item> backup = u.items;
   const double before = relocatable_cost(u) + weights_.makespan * makespan_;
-  u.items.erase(u.items.begin() + static_cast<std::ptrdiff_t>(i));
+  u.items.edit().erase(u.items.begin() + static_cast<std::ptrdiff_t>(i));
   if (!resimulate(u, i)) {
-    u.items = backup;
+    u.items.edit() = backup;
     return false;
   }
   const double saved_makespan = makespan_;
@@ -98,7 +98,7 @@ bool Engine::try_relocate(std::size_t ui, std::size_t i) {
     failed.valid = false;
     return true;
   }
-  u.items = backup;
+  u.items.edit() = backup;
   makespan_ = saved_makespan;
   return false;
 }

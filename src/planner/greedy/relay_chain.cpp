@@ -101,7 +101,7 @@ void Engine::send_to_recharge(BlockBuild& b, int leaving, int k) {
   rc.station = station;
   Cursor c = cursor_before(old, old.items.size());
   if (advance(old, c, rc)) {
-    old.items.push_back(rc);
+    old.items.edit().push_back(rc);
     b.extra_dist +=
         model::distance(task.slot_position(k), stations_[static_cast<std::size_t>(station)]);
   }
@@ -126,12 +126,12 @@ bool Engine::postpone_cut(BlockBuild& b, int k, int leaving) {
   if (!(until < kInf) || !(until > at)) return false;
   // The member's current piece is the last item of its schedule: work on until then.
   UavSched& u = uavs_[static_cast<std::size_t>(leaving)];
-  Item& piece = u.items.back();
+  const Item& piece = u.items.back();
   if (piece.kind != StepKind::execute || piece.task != b.task || piece.slot != k) return false;
   const double extra = until - at;
-  piece.length += extra;
+  u.items.edit().back().length += extra;
   if (!resimulate(u, u.items.size() - 1)) {
-    u.items.back().length -= extra;
+    u.items.edit().back().length -= extra;
     resimulate(u, u.items.size() - 1);
     return false;
   }

@@ -26,7 +26,7 @@ Engine::Proposal Engine::propose_single(int t) {
 }
 
 void Engine::eval_single(int t, int ui, Candidate& best, bool allow_middle) {
-  const UavSched& u = uavs_[static_cast<std::size_t>(ui)];
+  UavSched& u = uavs_[static_cast<std::size_t>(ui)];
   const TaskInfo& info = tasks_[static_cast<std::size_t>(t)];
   if (!capable(u, info)) return;
   const auto& task = *info.task;
@@ -42,33 +42,37 @@ void Engine::eval_single(int t, int ui, Candidate& best, bool allow_middle) {
   }
 }
 
-void Engine::delay_weights(const UavSched& u, std::size_t first) {
+void Engine::delay_weights(UavSched& u, std::size_t first) {
   // Backwards over the schedule: the completion weight a delay at each position surely
   // carries. Up to the first item that may absorb the delay (a wait, an anchor, an early
   // arrival) it reaches every item unchanged or larger; a recharge passes it on only when the
   // insertion itself holds no recharge (the charge arriving there is then lower, so the
   // recharge is no shorter).
+  // Derived from the items alone: kept while the schedule is unchanged (its version).
+  if (u.bounds.valid && u.bounds.version == u.items.version()) return;
+  u.bounds.version = u.items.version();
+  u.bounds.valid = true;
   const std::size_t n = u.items.size();
-  delay_weight_any_.assign(n + 1, 0.0);
-  delay_weight_plain_.assign(n + 1, 0.0);
-  energy_margin_.assign(n + 1, kInf);
-  delay_tolerance_plain_.assign(n + 1, kInf);
-  delay_tolerance_any_.assign(n + 1, kInf);
-  gain_any_max_.assign(n + 1, 0.0);
-  next_recharge_.assign(n + 1, n);
-  reaches_recharge_.assign(n + 1, 0);
-  gain_plain_.assign(n + 1, 0.0);
-  slope_sum_.assign(n + 1, 0.0);
-  wait_ahead_.assign(n + 1, 0);
+  u.bounds.delay_weight_any.assign(n + 1, 0.0);
+  u.bounds.delay_weight_plain.assign(n + 1, 0.0);
+  u.bounds.energy_margin.assign(n + 1, kInf);
+  u.bounds.delay_tolerance_plain.assign(n + 1, kInf);
+  u.bounds.delay_tolerance_any.assign(n + 1, kInf);
+  u.bounds.gain_any_max.assign(n + 1, 0.0);
+  u.bounds.next_recharge.assign(n + 1, n);
+  u.bounds.reaches_recharge.assign(n + 1, 0);
+  u.bounds.gain_plain.assign(n + 1, 0.0);
+  u.bounds.slope_sum.assign(n + 1, 0.0);
+  u.bounds.wait_ahead.assign(n + 1, 0);
   // A recharge lengthens a delay or keeps it when the charge arriving there is lower: true
   // for an insertion without a recharge, unless some item since the last recharge hovers (a
   // delay shortens its hover and so leaves more charge).
-  clean_recharge_.assign(n, 0);
+  u.bounds.clean_recharge.assign(n, 0);
   bool clean = true;
   for (std::size_t j = 0; j < n; ++j) {
     const Item& x = u.items[j];
     if (x.kind == StepKind::recharge) {
-      clean_recharge_[j] = clean;
+      u.bounds.clean_recharge[j] = clean;
       clean = true;
     }
     clean = clean && !x.hovers;
@@ -77,34 +81,35 @@ void Engine::delay_weights(const UavSched& u, std::size_t first) {
   for (std::size_t j = n; j-- > first;) {
     const Item& x = u.items[j];
     const bool recharge = x.kind == StepKind::recharge;
-    slope_sum_[j] = slope_sum_[j + 1] + completion_slope(x);
+    u.bounds.slope_sum[j] = u.bounds.slope_sum[j + 1] + completion_slope(x);
     // A recharge shortened (and every later item sooner) by at most its own length. Without a
     // recharge in the insertion only unclean ones can shorten; with one, also the first ahead
     // (past it, both timings continue from a full battery).
-    const double drop = recharge ? (x.end - x.start) * slope_sum_[j + 1] : 0.0;
-    gain_plain_[j] = gain_plain_[j + 1] + (clean_recharge_[j] ? 0.0 : drop);
-    if (recharge) first_clean_drop = clean_recharge_[j] ? drop : 0.0;
-    next_recharge_[j] = recharge ? j : next_recharge_[j + 1];
-    reaches_recharge_[j] = x.passes_delay && (recharge || reaches_recharge_[j + 1]);
-    gain_any_max_[j] = std::max(gain_plain_[j] + first_clean_drop, gain_any_max_[j + 1]);
-    wait_ahead_[j] = wait_ahead_[j + 1] || hovers_in_place(x);
-    double& plain = delay_tolerance_plain_[j];
-    double& any = delay_tolerance_any_[j];
+    const double drop = recharge ? (x.end - x.start) * u.bounds.slope_sum[j + 1] : 0.0;
+    u.bounds.gain_plain[j] = u.bounds.gain_plain[j + 1] + (u.bounds.clean_recharge[j] ? 0.0 : drop);
+    if (recharge) first_clean_drop = u.bounds.clean_recharge[j] ? drop : 0.0;
+    u.bounds.next_recharge[j] = recharge ? j : u.bounds.next_recharge[j + 1];
+    u.bounds.reaches_recharge[j] = x.passes_delay && (recharge || u.bounds.reaches_recharge[j + 1]);
+    u.bounds.gain_any_max[j] =
+        std::max(u.bounds.gain_plain[j] + first_clean_drop, u.bounds.gain_any_max[j + 1]);
+    u.bounds.wait_ahead[j] = u.bounds.wait_ahead[j + 1] || hovers_in_place(x);
+    double& plain = u.bounds.delay_tolerance_plain[j];
+    double& any = u.bounds.delay_tolerance_any[j];
     if (x.kind == StepKind::execute && x.anchored) {
       plain = any = x.slack;
     } else {
-      const bool passes = x.kind != StepKind::recharge || clean_recharge_[j];
-      plain = passes ? x.slack + delay_tolerance_plain_[j + 1] : kInf;
-      any = x.kind != StepKind::recharge ? x.slack + delay_tolerance_any_[j + 1] : kInf;
+      const bool passes = x.kind != StepKind::recharge || u.bounds.clean_recharge[j];
+      plain = passes ? x.slack + u.bounds.delay_tolerance_plain[j + 1] : kInf;
+      any = x.kind != StepKind::recharge ? x.slack + u.bounds.delay_tolerance_any[j + 1] : kInf;
     }
     if (!x.passes_delay) continue;
     // Such an item spends the same energy however late it starts, so an insertion before it
     // lowers its charge by exactly what the insertion costs, up to the next recharge.
-    energy_margin_[j] =
-        x.kind == StepKind::recharge ? x.margin : std::min(x.margin, energy_margin_[j + 1]);
-    delay_weight_plain_[j] = x.delay_weight + delay_weight_plain_[j + 1];
+    u.bounds.energy_margin[j] =
+        x.kind == StepKind::recharge ? x.margin : std::min(x.margin, u.bounds.energy_margin[j + 1]);
+    u.bounds.delay_weight_plain[j] = x.delay_weight + u.bounds.delay_weight_plain[j + 1];
     if (x.kind != StepKind::recharge)
-      delay_weight_any_[j] = x.delay_weight + delay_weight_any_[j + 1];
+      u.bounds.delay_weight_any[j] = x.delay_weight + u.bounds.delay_weight_any[j + 1];
   }
 }
 
@@ -118,21 +123,21 @@ double Engine::rest_gain(const UavSched& u, std::size_t p, bool any, double d_in
   // A moved wait ends no earlier than before, but the flight after it may be shorter by up to
   // the flight into the insertion (triangle inequality).
   if (hovers_in_place(u.items[p]))
-    return d_in / u.uav->speed * slope_sum_[p + 1] + gain_plain_[p + 1] +
+    return d_in / u.uav->speed * u.bounds.slope_sum[p + 1] + u.bounds.gain_plain[p + 1] +
            first_recharge_gain(u, p + 1, more, 0.0);
-  return gain_plain_[p] + (any ? first_recharge_gain(u, p, more, late) : 0.0);
+  return u.bounds.gain_plain[p] + (any ? first_recharge_gain(u, p, more, late) : 0.0);
 }
 
 double Engine::first_recharge_gain(const UavSched& u, std::size_t j, double delta,
                                    double late) const {
   const double sooner = first_recharge_shortening(u, j, delta) - late;
-  return sooner > 0.0 ? sooner * slope_sum_[next_recharge_[j] + 1] : 0.0;
+  return sooner > 0.0 ? sooner * u.bounds.slope_sum[u.bounds.next_recharge[j] + 1] : 0.0;
 }
 
 double Engine::first_recharge_shortening(const UavSched& u, std::size_t j, double delta) const {
-  const std::size_t k = next_recharge_[j];
-  if (k >= u.items.size() || !clean_recharge_[k] || !(delta > 0.0)) return 0.0;
-  // (Unclean ones are in gain_plain_ already, at their full length.)
+  const std::size_t k = u.bounds.next_recharge[j];
+  if (k >= u.items.size() || !u.bounds.clean_recharge[k] || !(delta > 0.0)) return 0.0;
+  // (Unclean ones are in gain_plain already, at their full length.)
   const Item& r = u.items[k];
   const double full = u.uav->battery.capacity;
   const double shorter = battery_.recharge_duration(*u.uav, r.charge_start) -
@@ -150,7 +155,7 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
   const Cursor c = cursor_before(u, p);
   // Lower bound without travel, less what the rest of the schedule may gain (rest_gain). The
   // bound grows with p (item end times never decrease) and the gain from a later position is
-  // at most gain_any_max_ (unless a moved wait lies ahead), so a loss there may end the scan.
+  // at most gain_any_max (unless a moved wait lies ahead), so a loss there may end the scan.
   const double d_in = model::distance(c.pos, place);
   // (Worked out only when a bound reaches the bar: it can only weaken a bound.)
   double gain = -1.0;
@@ -163,7 +168,7 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
                     weights_.makespan * std::max(0.0, lb_end - makespan_);
   if (prune_insertions && lb >= best.cost && loses(lb, gain_any(), best.cost)) {
     // Every later position loses too unless one gains more (or holds a moved wait).
-    return p < n && (wait_ahead_[p] || !loses(lb, gain_any_max_[p], best.cost));
+    return p < n && (u.bounds.wait_ahead[p] || !loses(lb, u.bounds.gain_any_max[p], best.cost));
   }
   const double j3 = (p == 0 && n > 0 && u.current_priority > 0.0)
                         ? weights_.interruption * u.current_priority
@@ -244,24 +249,24 @@ bool Engine::delay_bounds(const UavSched& u, const Cursor& c, std::size_t p, dou
     // Past what the schedule absorbs before an anchored execute, no variant fits (the plain
     // one, without a recharge, is held by the recharges too).
     const double slack = 1e-9 * std::max(1.0, c.time + delay);
-    if (delay > delay_tolerance_any_[p] + slack) return false;
-    plain_fits = delay <= delay_tolerance_plain_[p] + slack;
+    if (delay > u.bounds.delay_tolerance_any[p] + slack) return false;
+    plain_fits = delay <= u.bounds.delay_tolerance_plain[p] + slack;
     // The plain variant spends at least the work and the detour's flight more before item p.
     const double spent = battery_.work_energy(*u.uav, work) + home_energy(u, legs.in) +
                          home_energy(u, legs.out) - home_energy(u, legs.old);
-    plain_fits =
-        plain_fits && spent <= energy_margin_[p] + 1e-9 * std::max(1.0, u.uav->battery.capacity);
-    lb_plain += delay * delay_weight_plain_[p];
+    plain_fits = plain_fits &&
+                 spent <= u.bounds.energy_margin[p] + 1e-9 * std::max(1.0, u.uav->battery.capacity);
+    lb_plain += delay * u.bounds.delay_weight_plain[p];
     // A variant holding a recharge also spends that recharge's time: it starts with at most
     // the charge at c, so it takes at least as long as one from c's charge (a recharge is never
     // shorter from a lower charge).
     const double delay_recharged = delay + battery_.recharge_duration(*u.uav, c.charge);
-    recharged_fits =
-        delay_recharged <= delay_tolerance_any_[p] + 1e-9 * std::max(1.0, c.time + delay_recharged);
-    lb_recharged += delay_recharged * delay_weight_any_[p];
+    recharged_fits = delay_recharged <= u.bounds.delay_tolerance_any[p] +
+                                            1e-9 * std::max(1.0, c.time + delay_recharged);
+    lb_recharged += delay_recharged * u.bounds.delay_weight_any[p];
     // The same delay reaches the first recharge ahead when every step up to it passes it on:
     // the recharge's shortening then first makes up for it.
-    late = reaches_recharge_[p] ? delay_recharged : 0.0;
+    late = u.bounds.reaches_recharge[p] ? delay_recharged : 0.0;
   }
   // What the rest of the schedule may gain lowers both bounds (delay_weights).
   const double margin = 1e-9 * std::max(1.0, std::abs(bar));
@@ -279,15 +284,17 @@ bool Engine::delay_bounds(const UavSched& u, const Cursor& c, std::size_t p, dou
 bool Engine::variant_fits(const UavSched& u, const Cursor& c, const Cursor& w, std::size_t p,
                           int option, const Legs& legs) const {
   if (hovers_in_place(u.items[p])) return true;  // see delay_bounds
-  // Energy: item p and the ones energy_margin_ covers start with less charge by exactly the
+  // Energy: item p and the ones energy_margin covers start with less charge by exactly the
   // insertion's cost; more than their margin (plus rounding) cannot fit.
   const double spent =
       (c.charge - home_energy(u, legs.old)) - (w.charge - home_energy(u, legs.out));
-  if (spent > energy_margin_[p] + 1e-9 * std::max(1.0, u.uav->battery.capacity)) return false;
+  if (spent > u.bounds.energy_margin[p] + 1e-9 * std::max(1.0, u.uav->battery.capacity))
+    return false;
   // Time: the delay of item p's earliest start against what the schedule can absorb before
   // an anchored execute (a crew block) would be missed.
   const double delay = (w.time + legs.out / u.uav->speed) - (c.time + legs.old / u.uav->speed);
-  const double tolerance = option == 0 ? delay_tolerance_plain_[p] : delay_tolerance_any_[p];
+  const double tolerance =
+      option == 0 ? u.bounds.delay_tolerance_plain[p] : u.bounds.delay_tolerance_any[p];
   return delay <= tolerance + 1e-9 * std::max(1.0, std::abs(w.time));
 }
 
@@ -373,11 +380,11 @@ double Engine::suffix_cost(const UavSched& u, std::size_t p, Cursor w, double co
     // The delay reached here (delay_weights) first makes up for the first recharge's shortening
     // when every step up to it passes it on.
     const double delay = x.end - old.end;
-    const double late = delay > 0.0 && !moved && reaches_recharge_[i + 1] ? delay : 0.0;
+    const double late = delay > 0.0 && !moved && u.bounds.reaches_recharge[i + 1] ? delay : 0.0;
     const auto gain = [&] {
       const double sooner = recharged ? first_recharge() - late : 0.0;
-      return shift * slope_sum_[i + 1] + gain_plain_[i + 1] +
-             (sooner > 0.0 ? sooner * slope_sum_[next_recharge_[p] + 1] : 0.0);
+      return shift * u.bounds.slope_sum[i + 1] + u.bounds.gain_plain[i + 1] +
+             (sooner > 0.0 ? sooner * u.bounds.slope_sum[u.bounds.next_recharge[p] + 1] : 0.0);
     };
     if (x.kind == StepKind::execute && x.last_piece && !x.anchored) {
       const auto& other = tasks_[static_cast<std::size_t>(x.task)];
@@ -388,7 +395,8 @@ double Engine::suffix_cost(const UavSched& u, std::size_t p, Cursor w, double co
     // Past a recharge of the schedule both timings continue from a full battery.
     // (A moved wait also changes the next flight, so its delay bounds nothing after it.)
     if (prune_insertions && delay > 0.0 && !moved) {
-      const double weight = (recharged ? delay_weight_any_ : delay_weight_plain_)[i + 1];
+      const double weight =
+          (recharged ? u.bounds.delay_weight_any : u.bounds.delay_weight_plain)[i + 1];
       const double bound = cost + floor + delay * weight - 1e-9 * std::max(1.0, std::abs(bar));
       if (bound >= bar && loses(bound, gain(), bar)) return kInf;
     }
