@@ -236,37 +236,29 @@ bool Engine::delay_bounds(const UavSched& u, const Cursor& c, std::size_t p, dou
   // Item p started as soon as the flight from c allowed (else its weights are 0), so every
   // variant delays it by at least the direct detour's flight time plus the work (a station or
   // depot on the way only lengthens it). Margins keep rounding from pruning a winner.
-  double lb_recharged = lb;
-  double lb_plain = lb;
-  double late = 0.0;
-  bool plain_fits = true;
-  bool recharged_fits = true;
   // An airborne wait there hovers where the UAV will be, so it moves with the insertion: the
   // flights after it change and none of these bounds hold.
-  if (p < u.items.size() && !hovers_in_place(u.items[p])) {
+  const bool bounded = p < u.items.size() && !hovers_in_place(u.items[p]);
+  double delay = 0.0;
+  double lb_plain = lb;
+  bool plain_fits = true;
+  if (bounded) {
     const double detour = legs.in + legs.out - legs.old;
-    const double delay = std::max(0.0, detour) / u.uav->speed + work;
+    delay = std::max(0.0, detour) / u.uav->speed + work;
     // Past what the schedule absorbs before an anchored execute, no variant fits (the plain
     // one, without a recharge, is held by the recharges too).
     const double slack = 1e-9 * std::max(1.0, c.time + delay);
     if (delay > u.bounds.delay_tolerance_any[p] + slack) return false;
     plain_fits = delay <= u.bounds.delay_tolerance_plain[p] + slack;
     // The plain variant spends at least the work and the detour's flight more before item p.
-    const double spent = battery_.work_energy(*u.uav, work) + home_energy(u, legs.in) +
-                         home_energy(u, legs.out) - home_energy(u, legs.old);
-    plain_fits = plain_fits &&
-                 spent <= u.bounds.energy_margin[p] + 1e-9 * std::max(1.0, u.uav->battery.capacity);
+    // (Worked out only when the time fits.)
+    if (plain_fits) {
+      const double spent = battery_.work_energy(*u.uav, work) + home_energy(u, legs.in) +
+                           home_energy(u, legs.out) - home_energy(u, legs.old);
+      plain_fits =
+          spent <= u.bounds.energy_margin[p] + 1e-9 * std::max(1.0, u.uav->battery.capacity);
+    }
     lb_plain += delay * u.bounds.delay_weight_plain[p];
-    // A variant holding a recharge also spends that recharge's time: it starts with at most
-    // the charge at c, so it takes at least as long as one from c's charge (a recharge is never
-    // shorter from a lower charge).
-    const double delay_recharged = delay + battery_.recharge_duration(*u.uav, c.charge);
-    recharged_fits = delay_recharged <= u.bounds.delay_tolerance_any[p] +
-                                            1e-9 * std::max(1.0, c.time + delay_recharged);
-    lb_recharged += delay_recharged * u.bounds.delay_weight_any[p];
-    // The same delay reaches the first recharge ahead when every step up to it passes it on:
-    // the recharge's shortening then first makes up for it.
-    late = u.bounds.reaches_recharge[p] ? delay_recharged : 0.0;
   }
   // What the rest of the schedule may gain lowers both bounds (delay_weights).
   const double margin = 1e-9 * std::max(1.0, std::abs(bar));
@@ -276,8 +268,22 @@ bool Engine::delay_bounds(const UavSched& u, const Cursor& c, std::size_t p, dou
                  loses(lb_plain - margin, rest_gain(u, p, false, legs.in, c.charge, 0.0), bar));
   if (!plain_loses) return true;
   // Every variant loses when the plain one does and so do those holding a recharge.
-  return recharged_fits &&
-         !(lb_recharged - margin >= bar &&
+  double lb_recharged = lb;
+  double late = 0.0;
+  if (bounded) {
+    // A variant holding a recharge also spends that recharge's time: it starts with at most
+    // the charge at c, so it takes at least as long as one from c's charge (a recharge is never
+    // shorter from a lower charge).
+    const double delay_recharged = delay + battery_.recharge_duration(*u.uav, c.charge);
+    if (delay_recharged >
+        u.bounds.delay_tolerance_any[p] + 1e-9 * std::max(1.0, c.time + delay_recharged))
+      return false;
+    lb_recharged += delay_recharged * u.bounds.delay_weight_any[p];
+    // The same delay reaches the first recharge ahead when every step up to it passes it on:
+    // the recharge's shortening then first makes up for it.
+    late = u.bounds.reaches_recharge[p] ? delay_recharged : 0.0;
+  }
+  return !(lb_recharged - margin >= bar &&
            loses(lb_recharged - margin, rest_gain(u, p, true, legs.in, c.charge, late), bar));
 }
 
