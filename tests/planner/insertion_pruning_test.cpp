@@ -54,10 +54,13 @@ std::string describe(const Instance& in) {
 }
 
 /// Compares pruned and unpruned plans on every family × objective × size × seed; returns how
-/// many instances were compared.
-int compare(const std::vector<std::pair<int, int>>& sizes, std::uint64_t seeds) {
+/// many instances were compared. `arrivals`: every other seed has tasks arriving over time.
+int compare(const std::vector<std::pair<int, int>>& sizes, std::uint64_t seeds,
+            const std::vector<ScenarioFamily>& families = {ScenarioFamily::standard,
+                                                           ScenarioFamily::long_work},
+            bool arrivals = true) {
   int compared = 0;
-  for (const auto family : {ScenarioFamily::standard, ScenarioFamily::long_work}) {
+  for (const auto family : families) {
     for (const auto& [uavs, tasks] : sizes) {
       for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
         GeneratorOptions g;
@@ -66,7 +69,7 @@ int compare(const std::vector<std::pair<int, int>>& sizes, std::uint64_t seeds) 
         g.tasks = tasks;
         g.seed = seed;
         // Every other seed: tasks arriving over time (waits, later insertions at the front).
-        if (seed % 2 == 0) g.arrival_spread = 600.0;
+        if (arrivals && seed % 2 == 0) g.arrival_spread = 600.0;
         const auto problem = model::make_problem(generate_scenario(g));
         for (const bool makespan_only : {false, true}) {
           PlannerOptions options;
@@ -88,6 +91,13 @@ int compare(const std::vector<std::pair<int, int>>& sizes, std::uint64_t seeds) 
 
 TEST(GreedyInsertionPruning, SamePlanAsCostingEveryPosition) {
   EXPECT_EQ(compare({{3, 6}, {5, 20}, {10, 50}, {20, 120}}, 6), 96);
+}
+
+// The bounds are kept per UAV while its schedule is unchanged (Schedule::edit bumps its
+// version): a change that left them stale (e.g. a failed relocation restoring the items
+// without a new version) shows here as a plan that differs, or worse.
+TEST(GreedyInsertionPruning, SamePlanWithBoundsKeptAcrossChanges) {
+  EXPECT_EQ(compare({{3, 6}, {10, 50}, {30, 200}}, 8, {ScenarioFamily::standard}, false), 48);
 }
 
 // The full run: `LINECREW_FULL_PROPERTY_TESTS=1 ctest -R GreedyInsertionPruningFull`.
