@@ -26,10 +26,12 @@ constexpr std::size_t kMultiPassMaxTasks = 24;
 /// Seeded perturbations of the queue order tried after the structured orders.
 constexpr int kPerturbations = 8;
 /// Up to this many open tasks every queue order is tried instead (4! = 24 passes at most).
-constexpr std::size_t kAllOrdersMaxTasks = 4;
+constexpr std::size_t kAllOrdersMaxTasks = 3;
 constexpr std::uint64_t kPassSeed = 0x6c696e6563726577ULL;  // "linecrew"
-/// Passes that each forbid one (task, UAV) pair of the best plan, at most this many.
-constexpr std::size_t kExclusionPasses = 24;
+/// Passes that forbid (task, UAV) pairs of the best plan: at most this many, and only up to
+/// kExclusionMaxTasks open tasks (they roughly double the multi-pass work).
+constexpr std::size_t kExclusionPasses = 12;
+constexpr std::size_t kExclusionMaxTasks = 8;
 
 using TaskUav = std::pair<std::string, std::string>;
 
@@ -193,6 +195,7 @@ void improve_small(const model::Problem& problem, const PlannerOptions& options,
   // A best-improvement descent over exclusion sets: each round tries every pair of the best
   // plan on top of the exclusions kept so far and keeps the best pass, if any beat it. At most
   // kExclusionPasses passes in all.
+  if (pass.queue.size() > kExclusionMaxTasks) return;
   const std::vector<int> order = pass.queue;
   std::set<TaskUav> kept;
   std::size_t passes = 0;
