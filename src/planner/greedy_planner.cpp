@@ -25,11 +25,11 @@ namespace {
 constexpr std::size_t kMultiPassMaxTasks = 24;
 /// Seeded perturbations of the queue order tried after the structured orders.
 constexpr int kPerturbations = 8;
-/// Up to this many open tasks every queue order is tried instead (4! = 24 passes at most).
+/// Up to this many open tasks every queue order is tried instead (3! = 6 passes at most).
 constexpr std::size_t kAllOrdersMaxTasks = 3;
 constexpr std::uint64_t kPassSeed = 0x6c696e6563726577ULL;  // "linecrew"
 /// Passes that forbid (task, UAV) pairs of the best plan: at most this many, and only up to
-/// kExclusionMaxTasks open tasks (they roughly double the multi-pass work).
+/// kExclusionMaxTasks open tasks (each is a whole construction and improvement).
 constexpr std::size_t kExclusionPasses = 12;
 constexpr std::size_t kExclusionMaxTasks = 8;
 
@@ -212,7 +212,7 @@ void improve_small(const model::Problem& problem, const PlannerOptions& options,
       Pass other =
           run_pass(problem, options, deadline, weights, battery, banned, &order, excluded, stats);
       // A task the exclusions made impossible would be reported with a reason that is not true
-      // of the problem: a pass counts only if it leaves out no task the best plan placed.
+      // of the problem: a pass counts only if it leaves out no task the round's plan placed.
       if (leaves_out_no_other(other.plan, round_start.plan) && better(other, pass)) {
         pass = std::move(other);
         round_best = std::move(excluded);
