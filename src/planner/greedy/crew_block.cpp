@@ -4,7 +4,9 @@
 // Three member strategies are built tentatively and the cheapest is kept; relay cuts inside a
 // block are relay_chain.cpp's.
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <tuple>
 
 #include "engine.hpp"
@@ -179,11 +181,7 @@ bool Engine::place_piece(BlockBuild& b, int ui, int k, double at, double offset,
   const TaskInfo& info = tasks_[static_cast<std::size_t>(b.task)];
   const auto& task = *info.task;
   UavSched& u = uavs_[static_cast<std::size_t>(ui)];
-  Approach local;
-  if (!app) {
-    local = best_approach(u, b.task, k, at, offset);
-    app = &local;
-  }
+  if (!app) app = &best_approach(u, b.task, k, at, offset);
   if (app->items.empty()) return false;
   const double rem = task.duration - offset;
   const double cap = piece_capacity(u, info, k, app->charge_start);
@@ -240,8 +238,50 @@ double Engine::earliest_arrival(const UavSched& u, const TaskInfo& t, int slot, 
   return c.time + tt;
 }
 
-Engine::Approach Engine::best_approach(const UavSched& u, int task, int slot, double start,
-                                       double offset) const {
+Engine::ApproachKey Engine::approach_key(int uav, const Cursor& c, int task, int slot, double start,
+                                         double offset) {
+  const auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+  const auto pack = [](int a, int b) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+           static_cast<std::uint32_t>(b);
+  };
+  ApproachKey k;
+  k.words = {pack(uav, task),
+             pack(slot, c.tool),
+             pack(c.near_station, (c.landed ? 1 : 0) | (c.emergency ? 2 : 0)),
+             bits(c.pos.x()),
+             bits(c.pos.y()),
+             bits(c.pos.z()),
+             bits(c.time),
+             bits(c.charge),
+             bits(c.dist),
+             bits(c.max_exec_end),
+             bits(start),
+             bits(offset)};
+  return k;
+}
+
+std::size_t Engine::ApproachKeyHash::operator()(const ApproachKey& k) const {
+  std::uint64_t h = 0x9e3779b97f4a7c15ULL;
+  for (const std::uint64_t w : k.words) {
+    h ^= w + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+  }
+  return static_cast<std::size_t>(h);
+}
+
+const Engine::Approach& Engine::best_approach(const UavSched& u, int task, int slot, double start,
+                                              double offset) const {
+  const int ui = static_cast<int>(&u - uavs_.data());
+  const ApproachKey key = approach_key(ui, end_cursor(u), task, slot, start, offset);
+  if (!cache_approaches) approach_cache_.erase(key);
+  auto it = approach_cache_.find(key);
+  if (it == approach_cache_.end())
+    it = approach_cache_.emplace(key, compute_approach(u, task, slot, start, offset)).first;
+  return it->second;
+}
+
+Engine::Approach Engine::compute_approach(const UavSched& u, int task, int slot, double start,
+                                          double offset) const {
   const TaskInfo& info = tasks_[static_cast<std::size_t>(task)];
   const Cursor c0 = cursor_before(u, u.items.size());
   const model::Vec3& place = info.task->slot_position(slot);

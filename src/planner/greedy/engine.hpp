@@ -16,6 +16,7 @@
 //   unassignable.cpp      the reason and detail of a task left out
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -208,6 +209,9 @@ class Engine {
   /// stop once re-timing is back in the old state). A test hook: false costs every position and
   /// variant in full, which must give the same plan byte for byte, only slower.
   bool prune_insertions = true;
+  /// Crew-block approaches remembered within one task's proposals (approach_cache_). A test
+  /// hook: false computes every approach afresh, which must give the same plan byte for byte.
+  bool cache_approaches = true;
 
  private:
   struct TaskInfo {
@@ -422,7 +426,15 @@ class Engine {
                    double stint = 0.0);
   double earliest_arrival(const UavSched& u, const TaskInfo& t, int slot, bool recharge_first,
                           double* dist) const;
-  Approach best_approach(const UavSched& u, int task, int slot, double start, double offset) const;
+  /// The approach to slot `slot` of `task` anchored at `start` that leaves the most charge
+  /// (then the least distance), appended after `u`'s schedule; empty when none fits. Reused
+  /// from approach_cache_ when asked again for the same UAV, end cursor and arguments. The
+  /// reference is valid until the next task's proposals begin (propose clears the cache).
+  const Approach& best_approach(const UavSched& u, int task, int slot, double start,
+                                double offset) const;
+  /// best_approach without the cache: a function of `u`'s UAV and end cursor and the arguments.
+  Approach compute_approach(const UavSched& u, int task, int slot, double start,
+                            double offset) const;
   /// best_approach's last touch: a UAV idle on the ground gets an explicit landed wait.
   void add_landed_wait(const UavSched& u, const Cursor& c0, const model::Vec3& place, double start,
                        Approach& best) const;
@@ -555,6 +567,18 @@ class Engine {
   std::string time_limit_detail_;              // out_of_time()'s detail, formatted once
   std::vector<Item> insertion_scratch_;        // eval_single_at's variant, reused across positions
   mutable std::vector<Item> arrival_scratch_;  // earliest_arrival's prefix (no state: scratch)
+  /// What an approach depends on, bit for bit: the UAV, its end cursor, task, slot, start,
+  /// offset (the relay search asks the same ones again for every strategy, delay and rotation).
+  struct ApproachKey {
+    std::array<std::uint64_t, 12> words{};
+    bool operator==(const ApproachKey& o) const { return words == o.words; }
+  };
+  struct ApproachKeyHash {
+    std::size_t operator()(const ApproachKey& k) const;
+  };
+  static ApproachKey approach_key(int uav, const Cursor& c, int task, int slot, double start,
+                                  double offset);
+  mutable std::unordered_map<ApproachKey, Approach, ApproachKeyHash> approach_cache_;
 };
 
 /// Planning margin inside every limit (check/tolerance.hpp): tighter than the validator's slack

@@ -119,7 +119,7 @@ std::vector<Engine::PieceSlot> Engine::round_list(int t, const Crew& crew, bool 
       if (in_place) {
         charge = end_cursor(u).charge;
       } else {
-        const Approach app = best_approach(u, t, crew.slots[i], start, 0.0);
+        const Approach& app = best_approach(u, t, crew.slots[i], start, 0.0);
         charge = app.items.empty() ? -kInf : app.charge_start;
       }
       cap = std::min(cap, piece_capacity(u, info, crew.slots[i], charge));

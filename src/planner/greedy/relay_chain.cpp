@@ -76,7 +76,7 @@ int Engine::best_relief(const BlockBuild& b, int k, double at, double offset, in
       if (most <= best_work + 1e-9 && direct - kBoundSlack >= best_app.distance) continue;
     }
     ++nodes;
-    Approach app = best_approach(uavs_[ui], b.task, k, at, offset);
+    const Approach& app = best_approach(uavs_[ui], b.task, k, at, offset);
     if (app.items.empty()) continue;
     const double w = std::min(rem, piece_capacity(uavs_[ui], info, k, app.charge_start));
     if (!(w > kEps) || (w < task.min_fragment && w < rem)) continue;
@@ -84,7 +84,7 @@ int Engine::best_relief(const BlockBuild& b, int k, double at, double offset, in
         (std::abs(w - best_work) <= 1e-9 && best >= 0 && app.distance < best_app.distance)) {
       best = static_cast<int>(ui);
       best_work = w;
-      best_app = std::move(app);
+      best_app = app;
     }
   }
   return best;
