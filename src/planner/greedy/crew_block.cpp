@@ -211,6 +211,19 @@ bool Engine::place_piece(BlockBuild& b, int ui, int k, double at, double offset,
 
 double Engine::earliest_arrival(const UavSched& u, const TaskInfo& t, int slot, bool recharge_first,
                                 double* dist) const {
+  const int ui = static_cast<int>(&u - uavs_.data());
+  const int task = static_cast<int>(&t - tasks_.data());
+  const EndKey key = end_key(ui, end_cursor(u), task, slot, recharge_first ? 1.0 : 0.0, 0.0);
+  if (!cache_approaches) arrival_cache_.erase(key);
+  auto it = arrival_cache_.find(key);
+  if (it == arrival_cache_.end())
+    it = arrival_cache_.emplace(key, compute_arrival(u, t, slot, recharge_first)).first;
+  if (dist && it->second.time < kInf) *dist = it->second.dist;
+  return it->second.time;
+}
+
+Engine::Arrival Engine::compute_arrival(const UavSched& u, const TaskInfo& t, int slot,
+                                        bool recharge_first) const {
   Cursor c = cursor_before(u, u.items.size());
   const model::Vec3& place = t.task->slot_position(slot);
   // Called for every capable UAV at every relay cut: the scratch keeps its capacity.
@@ -220,32 +233,30 @@ double Engine::earliest_arrival(const UavSched& u, const TaskInfo& t, int slot, 
     Item rc;
     rc.kind = StepKind::recharge;
     rc.station = best_station(c.pos, place);
-    if (rc.station < 0) return kInf;
+    if (rc.station < 0) return {};
     ins.push_back(rc);
   }
-  if (t.tool >= 0 && !tool_prefix(u, c.tool, t.tool, ins)) return kInf;
+  if (t.tool >= 0 && !tool_prefix(u, c.tool, t.tool, ins)) return {};
   const double d0 = c.dist;
   for (auto& x : ins) {
-    if (!advance(u, c, x)) return kInf;
+    if (!advance(u, c, x)) return {};
   }
   const double d = model::distance(c.pos, place);
   const double tt = d / u.uav->speed;
   const double charge = c.charge - battery_.travel_energy(*u.uav, tt);
   if (charge <
       u.uav->battery.reserve + home_energy(u, t.home_dist[static_cast<std::size_t>(slot)]) + kEps)
-    return kInf;
-  if (dist) *dist = c.dist - d0 + d;
-  return c.time + tt;
+    return {};
+  return {c.time + tt, c.dist - d0 + d};
 }
 
-Engine::ApproachKey Engine::approach_key(int uav, const Cursor& c, int task, int slot, double start,
-                                         double offset) {
+Engine::EndKey Engine::end_key(int uav, const Cursor& c, int task, int slot, double a, double b) {
   const auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
-  const auto pack = [](int a, int b) {
-    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
-           static_cast<std::uint32_t>(b);
+  const auto pack = [](int hi, int lo) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(hi)) << 32) |
+           static_cast<std::uint32_t>(lo);
   };
-  ApproachKey k;
+  EndKey k;
   k.words = {pack(uav, task),
              pack(slot, c.tool),
              pack(c.near_station, (c.landed ? 1 : 0) | (c.emergency ? 2 : 0)),
@@ -256,23 +267,15 @@ Engine::ApproachKey Engine::approach_key(int uav, const Cursor& c, int task, int
              bits(c.charge),
              bits(c.dist),
              bits(c.max_exec_end),
-             bits(start),
-             bits(offset)};
+             bits(a),
+             bits(b)};
   return k;
-}
-
-std::size_t Engine::ApproachKeyHash::operator()(const ApproachKey& k) const {
-  std::uint64_t h = 0x9e3779b97f4a7c15ULL;
-  for (const std::uint64_t w : k.words) {
-    h ^= w + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
-  }
-  return static_cast<std::size_t>(h);
 }
 
 const Engine::Approach& Engine::best_approach(const UavSched& u, int task, int slot, double start,
                                               double offset) const {
   const int ui = static_cast<int>(&u - uavs_.data());
-  const ApproachKey key = approach_key(ui, end_cursor(u), task, slot, start, offset);
+  const EndKey key = end_key(ui, end_cursor(u), task, slot, start, offset);
   if (!cache_approaches) approach_cache_.erase(key);
   auto it = approach_cache_.find(key);
   if (it == approach_cache_.end())

@@ -158,9 +158,10 @@ Engine::Proposal Engine::propose(int t) {
   const auto& task = *info.task;
   const bool fragment = task.split == SplitPolicy::fragment;
   Proposal best;
-  // Approaches are remembered for one task's proposals only (a bounded cache; see
+  // Approaches and arrivals are remembered for one task's proposals only (a bounded cache; see
   // best_approach): between tasks, schedules grow and old entries are rarely asked again.
   approach_cache_.clear();
+  arrival_cache_.clear();
   // A task no plan of the model can hold is not worth any construction (fail() says why).
   if (!impossibility(info).empty()) return best;
   const auto consider = [&](Proposal p) {

@@ -209,8 +209,9 @@ class Engine {
   /// stop once re-timing is back in the old state). A test hook: false costs every position and
   /// variant in full, which must give the same plan byte for byte, only slower.
   bool prune_insertions = true;
-  /// Crew-block approaches remembered within one task's proposals (approach_cache_). A test
-  /// hook: false computes every approach afresh, which must give the same plan byte for byte.
+  /// Crew-block approaches and arrivals remembered within one task's proposals
+  /// (approach_cache_, arrival_cache_). A test hook: false computes each afresh, which must
+  /// give the same plan byte for byte.
   bool cache_approaches = true;
 
  private:
@@ -384,6 +385,11 @@ class Engine {
                      double bar, bool recharged, double& end) const;
 
   // ---- crew_block.cpp -----------------------------------------------------------------------
+  /// earliest_arrival's answer: arrival time and distance flown.
+  struct Arrival {
+    double time = kInf;
+    double dist = 0.0;
+  };
   struct Approach {
     std::vector<Item> items;  // prefix + the anchored execute (length to be set)
     double charge_start = -kInf;
@@ -424,8 +430,13 @@ class Engine {
   /// limit but the battery); false when it cannot work at all.
   bool place_piece(BlockBuild& b, int ui, int k, double at, double offset, const Approach* app,
                    double stint = 0.0);
+  /// When `u` can be at `slot` of the task at the earliest after its schedule (a recharge and
+  /// the tool first as asked or needed), and the distance flown (`dist`); inf when it cannot.
+  /// Reused from arrival_cache_ like best_approach's answers.
   double earliest_arrival(const UavSched& u, const TaskInfo& t, int slot, bool recharge_first,
                           double* dist) const;
+  Arrival compute_arrival(const UavSched& u, const TaskInfo& t, int slot,
+                          bool recharge_first) const;
   /// The approach to slot `slot` of `task` anchored at `start` that leaves the most charge
   /// (then the least distance), appended after `u`'s schedule; empty when none fits. Reused
   /// from approach_cache_ when asked again for the same UAV, end cursor and arguments. The
@@ -567,18 +578,24 @@ class Engine {
   std::string time_limit_detail_;              // out_of_time()'s detail, formatted once
   std::vector<Item> insertion_scratch_;        // eval_single_at's variant, reused across positions
   mutable std::vector<Item> arrival_scratch_;  // earliest_arrival's prefix (no state: scratch)
-  /// What an approach depends on, bit for bit: the UAV, its end cursor, task, slot, start,
-  /// offset (the relay search asks the same ones again for every strategy, delay and rotation).
-  struct ApproachKey {
+  /// What a question about the end of a UAV's schedule depends on, bit for bit: the UAV, its
+  /// end cursor, task, slot and two arguments (the relay search asks the same ones again for
+  /// every strategy, delay and rotation, after rolling the tentative block back).
+  struct EndKey {
     std::array<std::uint64_t, 12> words{};
-    bool operator==(const ApproachKey& o) const { return words == o.words; }
+    bool operator==(const EndKey& o) const { return words == o.words; }
   };
-  struct ApproachKeyHash {
-    std::size_t operator()(const ApproachKey& k) const;
+  struct EndKeyHash {
+    std::size_t operator()(const EndKey& k) const {
+      std::uint64_t h = 0;
+      for (const std::uint64_t w : k.words) h = (h ^ w) * 0x9e3779b97f4a7c15ULL;
+      return static_cast<std::size_t>(h ^ (h >> 29));
+    }
   };
-  static ApproachKey approach_key(int uav, const Cursor& c, int task, int slot, double start,
-                                  double offset);
-  mutable std::unordered_map<ApproachKey, Approach, ApproachKeyHash> approach_cache_;
+  static EndKey end_key(int uav, const Cursor& c, int task, int slot, double a, double b);
+  // Both cleared by propose() (one task's proposals).
+  mutable std::unordered_map<EndKey, Approach, EndKeyHash> approach_cache_;  // start, offset
+  mutable std::unordered_map<EndKey, Arrival, EndKeyHash> arrival_cache_;    // recharge first
 };
 
 /// Planning margin inside every limit (check/tolerance.hpp): tighter than the validator's slack
