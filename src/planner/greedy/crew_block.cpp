@@ -123,12 +123,13 @@ bool Engine::choose_members(BlockBuild& b, int strategy) {
     double dist = 0.0;
     const double a = earliest_arrival(u, info, 0, charged, &dist);
     if (!std::isfinite(a)) continue;
-    double score =
-        (weights_.makespan + weights_.weighted_completion * task.priority) * a +
-        weights_.type_cost * check::fragment_type_cost(problem_, *u.uav, task, task.duration) +
-        weights_.travel_distance * dist;
     // Strategy 2: longest endurance first, so weaker UAVs are left to relay.
-    if (strategy == 2) score = -piece_capacity(u, info, 0, u.uav->battery.capacity) * u.uav->speed;
+    const double score =
+        strategy == 2 ? -piece_capacity(u, info, 0, u.uav->battery.capacity) * u.uav->speed
+                      : (weights_.makespan + weights_.weighted_completion * task.priority) * a +
+                            weights_.type_cost *
+                                check::fragment_type_cost(problem_, *u.uav, task, task.duration) +
+                            weights_.travel_distance * dist;
     ranked.emplace_back(score, static_cast<int>(ui), a);
   }
   if (static_cast<int>(ranked.size()) < b.slots) return false;
