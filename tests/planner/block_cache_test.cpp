@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "../../src/planner/greedy/engine.hpp"
+#include "fixtures.hpp"
 #include "linecrew/io/json.hpp"
 #include "linecrew/planner/generator.hpp"
 
@@ -45,13 +46,9 @@ int compare(ScenarioFamily family, const std::vector<std::pair<int, int>>& sizes
   int compared = 0;
   for (const auto& [uavs, tasks] : sizes) {
     for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
-      GeneratorOptions g;
-      g.family = family;
-      g.uavs = uavs;
-      g.tasks = tasks;
-      g.seed = seed;
-      if (seed % 2 == 0) g.arrival_spread = 600.0;
-      const auto problem = model::make_problem(generate_scenario(g));
+      // Every other seed: tasks arriving over time.
+      const auto problem =
+          testing::generated_problem(family, uavs, tasks, seed, seed % 2 == 0 ? 600.0 : 0.0);
       for (const bool makespan_only : {false, true}) {
         PlannerOptions options;
         if (makespan_only) options.weights = model::ObjectiveWeights::makespan_only();

@@ -1,8 +1,11 @@
 #pragma once
 // Hand-built scenarios shared by the planner tests (JSON IO lives in another branch).
 
+#include <cstdint>
+
 #include "linecrew/model/problem.hpp"
 #include "linecrew/model/scenario.hpp"
+#include "linecrew/planner/generator.hpp"
 
 namespace linecrew::planner::testing {
 
@@ -54,6 +57,18 @@ inline model::Scenario fig3_scenario() {
 inline model::Action new_inspect_action() {
   return {"NEW", 2.0, 0.0, std::nullopt,
           model::InspectRequest{{model::Vec3(100, 100, 15), model::Vec3(110, 100, 15)}, 5.0}};
+}
+
+/// A generated problem of `family`; `arrival_spread` > 0 spreads the tasks' arrivals.
+inline model::Problem generated_problem(ScenarioFamily family, int uavs, int tasks,
+                                        std::uint64_t seed, double arrival_spread = 0.0) {
+  GeneratorOptions g;
+  g.family = family;
+  g.uavs = uavs;
+  g.tasks = tasks;
+  g.seed = seed;
+  g.arrival_spread = arrival_spread;
+  return model::make_problem(generate_scenario(g));
 }
 
 }  // namespace linecrew::planner::testing
