@@ -35,6 +35,13 @@ constexpr std::size_t kExclusionMaxTasks = 8;
 
 using TaskUav = std::pair<std::string, std::string>;
 
+/// What a pass changes in the construction: (task, UAV) pairs treated as incapable, and
+/// whether fragment work begins with the charge each UAV has (greedy::Engine).
+struct PassRules {
+  std::set<TaskUav> excluded;
+  bool leftover_first = false;
+};
+
 /// One construction (+ improvement) run, checked by the shared validator and objective.
 struct Pass {
   model::Plan plan;
@@ -49,11 +56,11 @@ struct Pass {
 Pass run_pass(const model::Problem& problem, const PlannerOptions& options,
               const Deadline& deadline, const model::ObjectiveWeights& weights,
               const battery::BatteryModel& battery, const std::set<std::string>& banned,
-              const std::vector<int>* order, const std::set<TaskUav>& excluded,
-              PlannerStats& stats) {
+              const std::vector<int>* order, const PassRules& rules, PlannerStats& stats) {
   greedy::Engine engine(problem, options);
   engine.banned = banned;
-  engine.excluded = excluded;
+  engine.excluded = rules.excluded;
+  engine.leftover_first = rules.leftover_first;
   engine.deadline = deadline;
   if (order) engine.set_queue(*order);
   engine.seed_state();
@@ -192,12 +199,27 @@ void improve_small(const model::Problem& problem, const PlannerOptions& options,
     Pass other = run_pass(problem, options, deadline, weights, battery, banned, &order, {}, stats);
     if (better(other, pass)) pass = std::move(other);
   }
+  // Fragment work begun with the charge each UAV has, on the best order so far: the exclusion
+  // passes below keep this rule if it won.
+  PassRules rules;
+  const bool fragments = std::any_of(pass.queue.begin(), pass.queue.end(), [&](int t) {
+    return problem.tasks[static_cast<std::size_t>(t)].split == model::SplitPolicy::fragment;
+  });
+  if (fragments && !deadline.passed()) {
+    const PassRules leftover{{}, true};
+    Pass other = run_pass(problem, options, deadline, weights, battery, banned, &pass.queue,
+                          leftover, stats);
+    if (better(other, pass)) {
+      pass = std::move(other);
+      rules = leftover;
+    }
+  }
   // A best-improvement descent over exclusion sets: each round tries every pair of the best
   // plan on top of the exclusions kept so far and keeps the best pass, if any beat it. At most
   // kExclusionPasses passes in all.
   if (pass.queue.size() > kExclusionMaxTasks) return;
   const std::vector<int> order = pass.queue;
-  std::set<TaskUav> kept;
+  std::set<TaskUav>& kept = rules.excluded;
   std::size_t passes = 0;
   for (bool improved = true; improved;) {
     improved = false;
@@ -206,16 +228,16 @@ void improve_small(const model::Problem& problem, const PlannerOptions& options,
     for (const TaskUav& pair : exclusions(round_start.plan)) {
       if (deadline.passed() || passes == kExclusionPasses) break;
       if (kept.count(pair) > 0) continue;
-      std::set<TaskUav> excluded = kept;
-      excluded.insert(pair);
+      PassRules trial = rules;
+      trial.excluded.insert(pair);
       ++passes;
       Pass other =
-          run_pass(problem, options, deadline, weights, battery, banned, &order, excluded, stats);
+          run_pass(problem, options, deadline, weights, battery, banned, &order, trial, stats);
       // A task the exclusions made impossible would be reported with a reason that is not true
       // of the problem: a pass counts only if it leaves out no task the round's plan placed.
       if (leaves_out_no_other(other.plan, round_start.plan) && better(other, pass)) {
         pass = std::move(other);
-        round_best = std::move(excluded);
+        round_best = std::move(trial.excluded);
         improved = true;
       }
     }

@@ -149,6 +149,35 @@ TEST(GreedyPlanner, FragmentTaskSplitAroundRecharge) {
   EXPECT_GE(recharges, 1);
 }
 
+// A UAV starting on the ground away from a station is airborne in the model: it leaves at
+// once, and hovering until a late task arrives would drain it (capacity 200, hover 0.8/s,
+// the task arrives at 400 s). With a full battery no recharge helps; waiting landed at the
+// station does, for free (before, the task was left out as `other`).
+TEST(GreedyPlanner, FullUavWaitsLandedForALateTask) {
+  model::Scenario s = two_uav_site();
+  s.uavs.resize(1);
+  s.uavs[0].start_position = model::Vec3(-40, 0, 0);
+  model::Task late;
+  late.id = "late";
+  late.action_id = "late";
+  late.capability = "inspect";
+  late.position = model::Vec3(30, 0, 5);
+  late.duration = 60.0;
+  late.arrival_time = 400.0;
+  s.tasks = {late};
+  const model::Problem problem = model::make_problem(s);
+  ASSERT_FALSE(problem.state.uavs[0].landed);
+  const PlanResult r = GreedyPlanner().plan(problem, {});
+  expect_valid(problem, r.plan);
+  ASSERT_TRUE(r.plan.unassignable.empty());
+  const auto& steps = r.plan.uavs[0].steps;
+  ASSERT_EQ(steps.size(), 2U);
+  EXPECT_EQ(steps[0].kind, model::StepKind::wait);
+  EXPECT_EQ(steps[0].station, "S1");
+  EXPECT_EQ(steps[1].kind, model::StepKind::execute);
+  EXPECT_DOUBLE_EQ(steps[1].start, 400.0);
+}
+
 TEST(GreedyPlanner, Deterministic) {
   GeneratorOptions g;
   g.uavs = 10;

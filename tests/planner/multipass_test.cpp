@@ -2,8 +2,10 @@
 // valid, deterministic; problems above the size cap take the single pass unchanged.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <set>
 #include <string>
+#include <utility>
 
 #include "../../src/planner/greedy/engine.hpp"
 #include "linecrew/check/objective.hpp"
@@ -125,6 +127,34 @@ TEST(GreedyMultiPass, OtherOrdersAndExclusionsReachTheExactPlan) {
     ASSERT_TRUE(check::validate(problem, greedy.plan, options.battery_model()).empty());
     EXPECT_TRUE(greedy.plan.unassignable.empty()) << "seed " << seed;
     EXPECT_LE(greedy.stats.objective, exact.stats.objective * (1 + 1e-9)) << "seed " << seed;
+  }
+}
+
+// Long family, 3 UAVs x 6 tasks, makespan only. The construction begins fragment work on
+// recharged UAVs (the piece ends a few seconds sooner) and leaves them short of charge for the
+// next tasks: 9.0 % (seed 1) and 9.0 % (seed 9) above the exact planner's plans, kept in
+// tests/data/plans. The pass that begins fragment work with the charge each UAV has reaches
+// the first and comes within 1 % of the second.
+TEST(GreedyMultiPass, FragmentWorkBegunWithTheChargeLeftReachesTheExactPlan) {
+  for (const auto& [seed, within] : {std::pair{1U, 1e-9}, std::pair{9U, 0.01}}) {
+    GeneratorOptions g;
+    g.uavs = 3;
+    g.tasks = 6;
+    g.seed = seed;
+    g.family = ScenarioFamily::long_work;
+    const auto problem = model::make_problem(generate_scenario(g));
+    PlannerOptions options;
+    options.weights = model::ObjectiveWeights::makespan_only();
+    const auto weights = *options.weights;
+    const auto reference =
+        io::load_plan(std::filesystem::path(LINECREW_SOURCE_DIR) / "tests" / "data" / "plans" /
+                      ("long_3x6_seed" + std::to_string(seed) + "_exact_makespan.json"));
+    ASSERT_TRUE(check::validate(problem, reference, options.battery_model()).empty());
+    const double best = check::evaluate(problem, reference, weights, options.battery_model()).total;
+    const auto greedy = GreedyPlanner().plan(problem, options);
+    ASSERT_TRUE(check::validate(problem, greedy.plan, options.battery_model()).empty());
+    EXPECT_TRUE(greedy.plan.unassignable.empty()) << "seed " << seed;
+    EXPECT_LE(greedy.stats.objective, best * (1 + within)) << "seed " << seed;
   }
 }
 

@@ -203,6 +203,11 @@ class Engine {
   /// (task id, UAV id) pairs this run treats as incapable: the small-problem passes that take
   /// a task away from a UAV the first plan gave it to (GreedyPlanner; docs/planner.md).
   std::set<std::pair<std::string, std::string>> excluded;
+  /// Fragment work begins with the charge a UAV has: the "recharged first" ways to begin a
+  /// piece or a round are not tried where the "as it is" way exists. A small-problem pass
+  /// (GreedyPlanner): the construction picks per task, and the charge a recharge-first piece
+  /// leaves unused can cost a recharge later that no single insertion sees.
+  bool leftover_first = false;
   Deadline deadline;  // the whole run's time limit; default: none
   /// Single-insertion pruning (cost and delay bounds, charge margins, early suffix aborts, the
   /// stop once re-timing is back in the old state). A test hook: false costs every position and

@@ -30,7 +30,7 @@ Engine::Proposal Engine::propose_rounds(int t, int slots) {
   Proposal best;
   for (auto& crew : crews) {
     for (const bool recharged : {false, true}) {
-      if (recharged && crew.in_place) continue;
+      if (recharged && (crew.in_place || (leftover_first && !crew.variants.empty()))) continue;
       std::vector<PieceSlot> list = round_list(t, crew, recharged);
       if (!list.empty()) crew.variants.push_back(std::move(list));
     }

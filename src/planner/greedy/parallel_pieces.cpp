@@ -83,6 +83,7 @@ Engine::Crew Engine::single_crew(int t, int slot, int ui) {
     if (variant == 1) {
       // Recharged first (a UAV continuing its work in progress does not leave it).
       if (crew.in_place || (c.charge >= u.uav->battery.capacity - kEps && !c.emergency)) continue;
+      if (leftover_first && !crew.variants.empty()) continue;
       Item rc;
       rc.kind = StepKind::recharge;
       rc.station = detour_station(c, info.home_station[static_cast<std::size_t>(slot)],

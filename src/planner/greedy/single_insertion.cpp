@@ -197,7 +197,8 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
   ex.offset = info.done;
   ex.length = work;
   ex.last_piece = true;
-  // Variants (bits): 1 = recharge first; 2 = (tool tasks) recharge after fetching the tool.
+  // Variants (bits): 1 = recharge first (with a full battery: wait landed at the station);
+  // 2 = (tool tasks) recharge after fetching the tool.
   // The plain variant is taken when it beats the best so far; otherwise the cheapest of all.
   const int options = info.tool >= 0 && c.tool != info.tool ? 4 : 2;
   std::vector<Item>& ins = insertion_scratch_;
@@ -309,11 +310,22 @@ bool Engine::single_variant(const UavSched& u, const TaskInfo& info, const Curso
   ins.clear();
   const model::Vec3& place = info.task->slot_position(0);
   if (option & 1) {
-    if (c.charge >= u.uav->battery.capacity - kEps && !c.emergency) return false;
     Item rc;
     rc.kind = StepKind::recharge;
     rc.station = detour_station(c, info.home_station[0], place);
     if (rc.station < 0) return false;
+    if (c.charge >= u.uav->battery.capacity - kEps && !c.emergency) {
+      // A full battery gains nothing from a recharge; but an airborne UAV that would hover
+      // until the task arrives may wait landed at the station instead, for free, and leave
+      // just in time (not with a tool to fetch first: the flight to the depot comes later).
+      const bool fetches = info.tool >= 0 && c.tool != info.tool;
+      const double to_task = model::distance(c.pos, place) / u.uav->speed;
+      if (c.landed || fetches || !(c.time + to_task < info.task->arrival_time)) return false;
+      rc.kind = StepKind::wait;
+      rc.wait_end =
+          info.task->arrival_time -
+          model::distance(stations_[static_cast<std::size_t>(rc.station)], place) / u.uav->speed;
+    }
     ins.push_back(rc);
   } else if (c.emergency) {
     return false;
