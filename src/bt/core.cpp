@@ -18,6 +18,7 @@
 #include "linecrew/bt/ports.hpp"
 #include "linecrew/bt/status.hpp"
 #include "linecrew/bt/tree_spec.hpp"
+#include "node_arena.hpp"
 
 namespace linecrew::bt {
 
@@ -227,6 +228,75 @@ std::vector<std::string> Blackboard::keys() const {
   for (const auto& [k, v] : entries_) out.push_back(k);
   std::sort(out.begin(), out.end());
   return out;
+}
+
+// Node memory ---------------------------------------------------------------------------------
+namespace detail {
+namespace {
+thread_local NodeArena* current_arena = nullptr;
+constexpr std::size_t kNodeAlignment = __STDCPP_DEFAULT_NEW_ALIGNMENT__;
+constexpr std::size_t kArenaChunk = 16384;
+// Every node allocation starts with the arena it came from (null: the global heap), so
+// operator delete knows whether to give the memory back.
+struct alignas(kNodeAlignment) NodeHeader {
+  NodeArena* arena;
+};
+constexpr std::size_t round_up(std::size_t bytes) {
+  return (bytes + kNodeAlignment - 1) / kNodeAlignment * kNodeAlignment;
+}
+}  // namespace
+
+void* NodeArena::allocate(std::size_t bytes) {
+  bytes = round_up(bytes);
+  if (bytes > left_) {
+    const std::size_t size = std::max(bytes, kArenaChunk);
+    chunks_.push_back(std::make_unique<std::byte[]>(size));
+    next_ = chunks_.back().get();
+    left_ = size;
+  }
+  void* out = next_;
+  next_ += bytes;
+  left_ -= bytes;
+  return out;
+}
+
+NodeArenaScope::NodeArenaScope(NodeArena& arena) noexcept : previous_(current_arena) {
+  current_arena = &arena;
+}
+NodeArenaScope::~NodeArenaScope() {
+  current_arena = previous_;
+}
+}  // namespace detail
+
+void* TreeNode::operator new(std::size_t size) {
+  using detail::NodeHeader;
+  const std::size_t total = sizeof(NodeHeader) + size;
+  detail::NodeArena* arena = detail::current_arena;
+  void* block = arena != nullptr ? arena->allocate(total) : ::operator new(total);
+  auto* header = ::new (block) NodeHeader{arena};
+  return header + 1;
+}
+
+void TreeNode::operator delete(void* pointer, std::size_t size) noexcept {
+  if (pointer == nullptr) return;
+  using detail::NodeHeader;
+  NodeHeader* header = static_cast<NodeHeader*>(pointer) - 1;
+  // Arena memory is released with its arena (after all its nodes).
+  if (header->arena == nullptr) ::operator delete(header, sizeof(NodeHeader) + size);
+}
+
+void* TreeNode::operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  try {
+    return operator new(size);
+  } catch (...) {
+    return nullptr;
+  }
+}
+
+void TreeNode::operator delete(void* pointer, const std::nothrow_t&) noexcept {
+  if (pointer == nullptr) return;
+  detail::NodeHeader* header = static_cast<detail::NodeHeader*>(pointer) - 1;
+  if (header->arena == nullptr) ::operator delete(header);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -38,6 +38,7 @@
 #include "linecrew/bt/decorators/timeout.hpp"
 #include "linecrew/bt/script.hpp"
 #include "linecrew/bt/xml_loader.hpp"
+#include "node_arena.hpp"
 
 namespace linecrew::bt {
 
@@ -447,6 +448,7 @@ struct Instantiator {
     TreeNode* raw = node.get();
     nodes.push_back(std::move(node));
     if (auto* control = dynamic_cast<ControlNode*>(raw)) {
+      control->reserve_children(spec.children.size());
       for (const NodeSpec& child : spec.children) {
         control->add_child(build(child, bb, src, depth + 1));
       }
@@ -545,12 +547,19 @@ struct Instantiator {
 };
 
 Tree Factory::instantiate(const TreeSpec& spec, Blackboard::Ptr bb) const {
+  // Declared before the nodes so that it outlives them, also when building throws.
+  auto arena = std::make_shared<detail::NodeArena>();
   Instantiator in{*this, {}, {}, {}};
   if (!bb) bb = Blackboard::create();
   in.blackboards.push_back(bb);
   in.stack.push_back(spec.id);
-  in.build(spec.root, bb, spec.source, 0);
-  return Tree(spec.id, std::move(in.nodes), std::move(in.blackboards));
+  {
+    const detail::NodeArenaScope scope(*arena);
+    in.build(spec.root, bb, spec.source, 0);
+  }
+  Tree tree(spec.id, std::move(in.nodes), std::move(in.blackboards));
+  tree.arena_ = std::move(arena);
+  return tree;
 }
 
 Tree Factory::create_tree(std::string_view tree_id, Blackboard::Ptr blackboard) const {

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "linecrew/bt/observer.hpp"
+#include "node_arena.hpp"
 
 namespace linecrew::bt {
 
@@ -50,7 +51,18 @@ Tree::Tree(std::string id, std::vector<std::unique_ptr<TreeNode>> nodes,
 }
 
 Tree::Tree(Tree&&) noexcept = default;
-Tree& Tree::operator=(Tree&&) noexcept = default;
+Tree& Tree::operator=(Tree&& other) noexcept {
+  if (this != &other) {
+    // The old nodes go before the arena that may hold their memory.
+    nodes_.clear();
+    nodes_ = std::move(other.nodes_);
+    blackboards_ = std::move(other.blackboards_);
+    ctx_ = std::move(other.ctx_);
+    id_ = std::move(other.id_);
+    arena_ = std::move(other.arena_);
+  }
+  return *this;
+}
 Tree::~Tree() = default;
 
 Status Tree::tick_once() {

@@ -2,8 +2,13 @@
 // WasEntryUpdated, UnsetBlackboard: multi-tick scenarios with exact leaf events.
 #include <gtest/gtest.h>
 
+#include <cstddef>
+#include <cstdint>
 #include <deque>
 #include <memory>
+#include <new>
+#include <string>
+#include <vector>
 
 #include "bt_test_util.hpp"
 #include "linecrew/bt/decorators/loop.hpp"
@@ -151,4 +156,89 @@ TEST(TryCatch, ScriptErrorWhileHaltingReachesTheCaller) {
       <TryCatch catch_on_halt="true"><Sleep msec="1000"/><Script code="x := missing"/></TryCatch>)"));
   EXPECT_EQ(tree.tick_once(), bt::Status::Running);
   EXPECT_THROW(tree.halt(), bt::ScriptRuntimeError);
+}
+
+namespace {
+// 1 + 3 * (1 + 20) = 64 nodes: a Sequence of three Fallbacks of 20 leaves each.
+std::string wide_tree_xml() {
+  std::string body = "<Sequence>";
+  for (int f = 0; f < 3; ++f) {
+    body += "<Fallback>";
+    for (int leaf = 0; leaf < 20; ++leaf) body += "<AlwaysFailure/>";
+    body += "</Fallback>";
+  }
+  body += "<AlwaysSuccess/></Sequence>";
+  return bt_test::wrap(body);
+}
+// Pairs of pre-order neighbours whose addresses are not close and ascending.
+int scattered_neighbours(const bt::Tree& tree) {
+  int breaks = 0;
+  const auto nodes = tree.nodes();
+  for (std::size_t i = 1; i < nodes.size(); ++i) {
+    const auto prev = reinterpret_cast<std::uintptr_t>(nodes[i - 1].get());
+    const auto next = reinterpret_cast<std::uintptr_t>(nodes[i].get());
+    if (next <= prev || next - prev > 1024) ++breaks;
+  }
+  return breaks;
+}
+}  // namespace
+
+TEST(NodeMemory, FactoryPlacesATreesNodesConsecutivelyInPreOrder) {
+  bt::Factory factory;
+  // Heap allocations in between (other trees, strings) must not separate a tree's nodes.
+  std::vector<bt::Tree> trees;
+  for (int i = 0; i < 4; ++i) trees.push_back(factory.create_tree_from_text(wide_tree_xml()));
+  for (bt::Tree& tree : trees) {
+    ASSERT_EQ(tree.nodes().size(), 65U);
+    // Only a new arena chunk may start elsewhere.
+    EXPECT_LE(scattered_neighbours(tree), 1);
+    EXPECT_EQ(tree.tick_once(), bt::Status::Failure);
+  }
+  // Move assignment destroys the old nodes before the memory that holds them.
+  trees[0] = std::move(trees[1]);
+  EXPECT_EQ(trees[0].tick_once(), bt::Status::Failure);
+  trees[2] = bt::Tree{};
+  EXPECT_EQ(trees[2].root(), nullptr);
+}
+
+namespace {
+struct PlainAction : bt::TreeNode {
+  using TreeNode::TreeNode;
+  bt::NodeKind kind() const override { return bt::NodeKind::Action; }
+  bt::Status tick() override { return bt::Status::Success; }
+};
+struct alignas(64) OverAlignedAction : PlainAction {
+  using PlainAction::PlainAction;
+};
+}  // namespace
+
+TEST(NodeMemory, NodesBuiltInCodeAndOverAlignedNodesUseTheHeap) {
+  // An over-aligned node type built by a factory keeps its alignment (global heap).
+  bt::Factory factory;
+  factory.register_node<OverAlignedAction>("Aligned");
+  bt::Tree built = factory.create_tree_from_text(
+      bt_test::wrap("<Sequence><AlwaysSuccess/><Aligned/><Aligned/></Sequence>"));
+  for (const auto& node : built.nodes()) {
+    if (node->type_id() == "Aligned") {
+      EXPECT_EQ(reinterpret_cast<std::uintptr_t>(node.get()) % 64, 0U);
+    }
+  }
+  EXPECT_EQ(built.tick_once(), bt::Status::Success);
+  // A tree assembled from nodes made in code.
+  bt::NodeConfig config;
+  config.name = "aligned";
+  auto aligned = std::make_unique<OverAlignedAction>(config);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(aligned.get()) % 64, 0U);
+  std::vector<std::unique_ptr<bt::TreeNode>> nodes;
+  nodes.push_back(std::move(aligned));
+  bt::Tree tree("Main", std::move(nodes), {bt::Blackboard::create()});
+  EXPECT_EQ(tree.tick_once(), bt::Status::Success);
+  // The nothrow and placement forms of new still work for node types.
+  std::unique_ptr<bt::TreeNode> nothrow(new (std::nothrow) PlainAction(config));
+  ASSERT_NE(nothrow, nullptr);
+  EXPECT_EQ(nothrow->execute_tick(), bt::Status::Success);
+  alignas(PlainAction) std::byte place[sizeof(PlainAction)];
+  auto* placed = new (place) PlainAction(config);
+  EXPECT_EQ(placed->execute_tick(), bt::Status::Success);
+  placed->~PlainAction();
 }

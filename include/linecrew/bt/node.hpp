@@ -2,8 +2,10 @@
 /// \file TreeNode: the base of every node, its configuration and resolved ports.
 
 #include <any>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <new>
 #include <optional>
 #include <span>
 #include <string>
@@ -90,6 +92,26 @@ class TreeNode {
   virtual ~TreeNode();
   TreeNode(const TreeNode&) = delete;
   TreeNode& operator=(const TreeNode&) = delete;
+
+  /// Nodes created while a Factory instantiates a tree are placed one after the other, in
+  /// pre-order, in memory owned by that Tree (a tick then walks nearby memory instead of
+  /// nodes scattered over the heap); any other node comes from the global heap.
+  static void* operator new(std::size_t size);
+  static void operator delete(void* pointer, std::size_t size) noexcept;
+  /// Over-aligned node types always use the global heap.
+  static void* operator new(std::size_t size, std::align_val_t alignment) {
+    return ::operator new(size, alignment);
+  }
+  static void operator delete(void* pointer, std::size_t size,
+                              std::align_val_t alignment) noexcept {
+    ::operator delete(pointer, size, alignment);
+  }
+  /// Placement and nothrow forms, so that `new (place) Node(...)` and
+  /// `new (std::nothrow) Node(...)` keep working for node types.
+  static void* operator new(std::size_t, void* place) noexcept { return place; }
+  static void operator delete(void*, void*) noexcept {}
+  static void* operator new(std::size_t size, const std::nothrow_t&) noexcept;
+  static void operator delete(void* pointer, const std::nothrow_t&) noexcept;
 
   /// Ticks the node: calls tick() and records the returned status (IDLE is a logic error).
   /// SKIPPED is returned to the parent but not recorded: a skipped node keeps its status

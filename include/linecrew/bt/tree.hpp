@@ -16,6 +16,9 @@
 namespace linecrew::bt {
 
 class Observer;
+namespace detail {
+class NodeArena;
+}
 
 /// A ready-to-tick tree. Movable, not copyable. Single-threaded; deterministic.
 class Tree {
@@ -59,6 +62,9 @@ class Tree {
 
  private:
   static void assign_paths(TreeNode& node);
+  friend class Factory;
+  // Declared first, so destroyed last: it holds the memory of the nodes a Factory built.
+  std::shared_ptr<detail::NodeArena> arena_;
   std::string id_;
   std::unique_ptr<TreeContext> ctx_;
   std::vector<std::unique_ptr<TreeNode>> nodes_;

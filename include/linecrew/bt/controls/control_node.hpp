@@ -17,6 +17,8 @@ class ControlNode : public TreeNode {
   std::span<TreeNode* const> children() const override { return children_; }
   /// Appends a child (done by the factory; the Tree owns it).
   void add_child(TreeNode* child) { children_.push_back(child); }
+  /// Room for n children, so adding them does not reallocate (done by the factory).
+  void reserve_children(std::size_t n) { children_.reserve(n); }
   std::size_t children_count() const noexcept { return children_.size(); }
 
  protected:
