@@ -176,8 +176,16 @@ std::optional<double> any_to_double(const std::any& v) {
 }  // namespace detail
 
 // ---------------------------------------------------------------------------------------------
+Blackboard::Blackboard(Ptr parent)
+    : parent_(std::move(parent)), entries_store_(std::make_shared<std::deque<Entry>>()) {}
+
 Blackboard::Ptr Blackboard::create(Ptr parent) {
   return Ptr(new Blackboard(std::move(parent)));
+}
+
+std::shared_ptr<Blackboard::Entry> Blackboard::new_entry() {
+  Entry& entry = entries_store_->emplace_back();
+  return std::shared_ptr<Entry>(entries_store_, &entry);
 }
 
 Blackboard& Blackboard::root() noexcept {
@@ -212,7 +220,7 @@ std::shared_ptr<Blackboard::Entry> Blackboard::get_or_create_entry(std::string_v
   if (auto it = entries_.find(key); it != entries_.end()) return it->second;
   std::shared_ptr<Entry> entry = auto_remap_ && parent_ && !is_private_key(key)
                                      ? parent_->get_or_create_entry(key)
-                                     : std::make_shared<Entry>();
+                                     : new_entry();
   entries_.emplace(std::string(key), entry);
   return entry;
 }

@@ -242,3 +242,32 @@ TEST(NodeMemory, NodesBuiltInCodeAndOverAlignedNodesUseTheHeap) {
   EXPECT_EQ(placed->execute_tick(), bt::Status::Success);
   placed->~PlainAction();
 }
+
+TEST(BlackboardMemory, EntriesOfOneScopeAreStoredSideBySideAndOutliveIt) {
+  auto board = bt::Blackboard::create();
+  std::vector<std::shared_ptr<bt::Blackboard::Entry>> entries;
+  for (int i = 0; i < 32; ++i) {
+    const char key[] = {'k', static_cast<char>('A' + i), '\0'};
+    entries.push_back(board->get_or_create_entry(key));
+  }
+  int adjacent = 0;
+  for (std::size_t i = 1; i < entries.size(); ++i) {
+    const auto prev = reinterpret_cast<std::uintptr_t>(entries[i - 1].get());
+    const auto next = reinterpret_cast<std::uintptr_t>(entries[i].get());
+    if (next == prev + sizeof(bt::Blackboard::Entry)) ++adjacent;
+  }
+  // Only a new block of the store may start elsewhere.
+  EXPECT_GE(adjacent, 28);
+  const std::string text(100, 'x');  // a heap-held value
+  board->set("kD", text);            // entries[3]
+  auto child = bt::Blackboard::create(board);
+  child->add_remap("alias", "kD");
+  auto alias = child->find_entry("alias");
+  EXPECT_EQ(alias.get(), entries[3].get());
+  // Entries handed out keep their values when every scope is gone.
+  board.reset();
+  child.reset();
+  EXPECT_EQ(bt::detail::read_any<std::string>(alias->value), text);
+  entries.clear();
+  EXPECT_EQ(bt::detail::read_any<std::string>(alias->value), text);
+}

@@ -3,6 +3,7 @@
 
 #include <any>
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
@@ -123,8 +124,14 @@ class Blackboard : public std::enable_shared_from_this<Blackboard> {
   std::vector<std::string> keys() const;
 
  private:
-  explicit Blackboard(Ptr parent) : parent_(std::move(parent)) {}
+  explicit Blackboard(Ptr parent);
+  /// A new empty entry in entries_store_.
+  std::shared_ptr<Entry> new_entry();
   Ptr parent_;
+  // The entries this scope created, side by side (a deque never moves its elements); every
+  // Entry pointer handed out shares ownership of the whole store, so an entry lives as long
+  // as any scope or node that refers to it.
+  std::shared_ptr<std::deque<Entry>> entries_store_;
   bool auto_remap_ = false;
   std::unordered_map<std::string, std::shared_ptr<Entry>, detail::StringHash, std::equal_to<>>
       entries_;
