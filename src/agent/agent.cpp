@@ -81,7 +81,7 @@ void AgentBehaviorManager::Impl::apply(const TaskQueue& next) {
   ctx.queue = next;
   ctx.index = 0;
   ctx.own_drop_failures = 0;
-  ctx.refuge.reset();
+  ctx.refuge = nullptr;
   ctx.emergency = false;
   ctx.emergency_reason.clear();
   ctx.publish();
@@ -170,7 +170,7 @@ void AgentBehaviorManager::Impl::prepare() {
   if (ctx.emergency || ctx.idle() || ctx.low_battery) {
     ctx.choose_refuge();
   } else {
-    ctx.refuge.reset();
+    ctx.refuge = nullptr;
   }
   ctx.publish();
 }

@@ -175,7 +175,7 @@ void MissionContext::choose_refuge() {
   for (const auto& station : config.stations) {
     if (model::distance(at, station.second) < model::distance(at, best->second)) best = &station;
   }
-  refuge = *best;
+  refuge = best;
 }
 
 void MissionContext::begin_work() {
@@ -248,23 +248,40 @@ void MissionContext::publish() {
   // unchanged key keeps its stored value, see put(); its sequence still counts the write).
   const Sensors& s = sensors();
   const QueuedStep* step = current();
-  const model::Vec3 home = refuge ? refuge->second : config.home_position;
+  // The string keys are what they were at the last publish while their basis is the same
+  // (most ticks): then they are not computed and compared again.
+  const PublishBasis basis{step, queue.plan_version, queue.steps.size(), refuge};
+  const bool same = basis_ == basis;
+  const std::string& tool = current_tool();
+  if (!same) {
+    basis_ = basis;
+    basis_depot_ = depot_of(tool);
+  }
+  const model::Vec3& home = refuge ? refuge->second : config.home_position;
   const std::string& home_station = refuge ? refuge->first : config.home_station;
+  const bool recharge = step && step->step.kind == model::StepKind::recharge;
+  const auto put_string = [&](Published<std::string>& slot, const char* key,
+                              const std::string& value) {
+    if (same) {
+      put_again(slot, key);
+    } else {
+      put(slot, key, value);
+    }
+  };
   put(home_, keys::home, home);
-  put(home_station_, keys::home_station, home_station);
+  put_string(home_station_, keys::home_station, home_station);
   put(place_, keys::place, step ? step->place : s.position);
   put(step_start_, keys::step_start, step ? step->step.start : now);
   put(step_end_, keys::step_end, step ? step->step.end : now);
   put(step_length_, keys::step_length, step ? step->step.length : 0.0);
-  const std::string& tool = current_tool();
-  put(task_tool_, keys::task_tool, tool);
-  put(worker_, keys::worker, step && step->task ? step->task->worker : kNoString);
-  put(station_, keys::station, step ? step->step.station : kNoString);
+  put_string(task_tool_, keys::task_tool, tool);
+  put_string(worker_, keys::worker, step && step->task ? step->task->worker : kNoString);
+  put_string(station_, keys::station, step ? step->step.station : kNoString);
   // Unknown depot: act where the UAV is (the controller reports a failure if it cannot).
-  put(tool_depot_, keys::tool_depot, depot_of(tool).value_or(s.position));
-  const bool recharge = step && step->step.kind == model::StepKind::recharge;
+  put(tool_depot_, keys::tool_depot, basis_depot_.value_or(s.position));
   put(charging_spot_, keys::charging_spot, recharge ? step->place : home);
-  put(charging_station_, keys::charging_station, recharge ? step->step.station : home_station);
+  put_string(charging_station_, keys::charging_station,
+             recharge ? step->step.station : home_station);
   put_once(drop_tool_, keys::drop_tool, std::string());
   put_once(drop_depot_, keys::drop_depot, s.position);
 }

@@ -63,8 +63,9 @@ class MissionContext {
   bool low_battery = false;  ///< latched below enough_charge until full
   /// Planner silence longer than config.pause_after: discrete work waits.
   bool paused = false;
-  /// The station chosen when the agent last had to land on its own (config.stations).
-  std::optional<std::pair<std::string, model::Vec3>> refuge;
+  /// The station chosen when the agent last had to land on its own: an element of
+  /// config.stations (which outlives the context), or null.
+  const StationPlace* refuge = nullptr;
   std::string last_failure;  ///< reason of the last failed action (for ReportStepFailure)
   /// Failed own tool drops during the current step (see AgentConfig::max_own_drop_attempts).
   int own_drop_failures = 0;
@@ -231,6 +232,13 @@ class MissionContext {
     if (stored == nullptr || !same_bits(*stored, value)) bt::detail::write_any(slot->value, value);
     ++slot->sequence;
   }
+  /// A string key whose value is known to equal our last write (same PublishBasis): only the
+  /// sequence moves, unless something else wrote the entry since (then our value is written
+  /// again, as put() would).
+  void put_again(Published<std::string>& slot, const char* key) {
+    if (!claim(slot, key)) bt::detail::write_any(slot.entry->value, slot.value);
+    slot.sequence = ++slot.entry->sequence;
+  }
   /// Finds the entry on first use; true when it still holds our last write.
   bool claim(PublishedEntry& slot, const char* key) {
     if (slot.entry == nullptr) {
@@ -256,6 +264,21 @@ class MissionContext {
     return same_bits(a.x(), b.x()) && same_bits(a.y(), b.y()) && same_bits(a.z(), b.z());
   }
   static bool same_bits(const std::string& a, const std::string& b) noexcept { return a == b; }
+
+  /// What publish()'s string keys and the depot of task_tool are computed from, besides the
+  /// constant configuration: the queue (a new one always has a newer plan version or no
+  /// steps: steps are never changed in place), the current step and the refuge.
+  struct PublishBasis {
+    const QueuedStep* step = nullptr;
+    std::uint64_t plan_version = 0;
+    std::size_t steps = 0;
+    const StationPlace* refuge = nullptr;
+    bool operator==(const PublishBasis&) const = default;
+  };
+  /// The basis of the last publish() (nothing before the first one).
+  std::optional<PublishBasis> basis_;
+  /// depot_of(current_tool()) at basis_.
+  std::optional<model::Vec3> basis_depot_;
 
   // In publish()'s order, which is also the order the keys are created in.
   Published<model::Vec3> home_;

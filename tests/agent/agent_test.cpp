@@ -654,6 +654,28 @@ TEST_F(AgentTest, EveryPublishCountsAsAWriteForEntryWatchers) {
   }
 }
 
+TEST_F(AgentTest, HomeKeysFollowTheRefugeAlsoWhileTheStepStaysTheSame) {
+  // The refuge is chosen when the agent is idle or latches low battery, and forgotten with a
+  // new queue: home / home_station follow it, also when the current step does not change.
+  AgentConfig c = with_sequence_tree("<AlwaysSuccess/>");
+  c.stations = {{"S1", Vec3(0, 0, 0)}, {"S2", Vec3(50, 0, 0)}};
+  AgentBehaviorManager agent(c, ctrl);
+  ctrl.state.position = Vec3(45, 0, 0);
+  const auto board = agent.tree().root_blackboard();
+  agent.tick(0);  // idle: the nearest station
+  EXPECT_EQ(board->get<std::string>("home_station"), "S2");
+  EXPECT_EQ(board->get<Vec3>("home"), Vec3(50, 0, 0));
+  agent.receive(make_queue(1, {inspect("I1", Vec3(10, 0, 0), 1000)}));
+  agent.tick(1);  // a queue: the configured home
+  EXPECT_EQ(board->get<std::string>("home_station"), "S1");
+  ctrl.state.charge = 15;  // below enough_charge (20), above critical (10): same step
+  agent.tick(2);
+  EXPECT_EQ(board->get<std::string>("home_station"), "S2");
+  EXPECT_EQ(board->get<std::string>("charging_station"), "S2");
+  EXPECT_EQ(board->get<Vec3>("home"), Vec3(50, 0, 0));
+  EXPECT_EQ(agent.current_step(), std::optional<std::size_t>(0));
+}
+
 TEST_F(AgentTest, BadCustomTreeIsALoadError) {
   AgentConfig c = config();
   c.tree_xml = R"(<root BTCPP_format="4"><BehaviorTree ID="X"><NoSuchLeaf/></BehaviorTree></root>)";
