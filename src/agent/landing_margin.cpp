@@ -21,22 +21,41 @@ LandingMargin::LandingMargin(model::Uav uav, std::vector<StationPlace> stations,
 
 const StationPlace* LandingMargin::nearest_station(const model::Vec3& at) const {
   if (stations_.empty()) return nullptr;
-  // Agents ask every tick, mostly from where they asked last (hovering, working): the last
-  // answer is remembered (by index, so copies stay valid).
-  if (nearest_memo_ && nearest_memo_->first == at) return &stations_[nearest_memo_->second];
+  // Agents ask every tick, mostly from where they asked last (hovering, working) or a few
+  // metres from it (flying): the last scan's answer holds while the UAV is closer to where
+  // that scan was made than half the gap between the nearest and the second nearest station
+  // (less a rounding margin): every distance changes by at most that much, so the same
+  // station stays the strict nearest. Remembered by index, so copies stay valid.
+  if (nearest_memo_) {
+    const NearestMemo& memo = *nearest_memo_;
+    if (memo.at == at || (at - memo.at).squaredNorm() < memo.reuse_squared)
+      return &stations_[memo.index];
+  }
   // model::distance is the root of the squared norm and the root is monotone: a station is
   // nearer only if its square is smaller, and then only if the rounded roots differ too (strict:
   // ties go to the first listed). So the roots are taken only for a candidate, same answer.
   std::size_t best = 0;
   double best_squared = (at - positions_[0]).squaredNorm();
+  double second_squared = std::numeric_limits<double>::infinity();
   for (std::size_t i = 1; i < positions_.size(); ++i) {
     const double squared = (at - positions_[i]).squaredNorm();
     if (squared < best_squared && std::sqrt(squared) < std::sqrt(best_squared)) {
       best = i;
+      second_squared = best_squared;
       best_squared = squared;
+    } else {
+      second_squared = std::min(second_squared, squared);
     }
   }
-  nearest_memo_.emplace(at, best);
+  // Rounding of the distances is ~1e-16 of them; the margin is far above it. A tie, or a NaN,
+  // leaves no reuse radius (only the same position reuses the answer); a single station is
+  // the answer everywhere.
+  const double second = std::sqrt(second_squared);
+  const double radius = std::isfinite(second)
+                            ? 0.5 * (second - std::sqrt(best_squared)) - 1e-9 * (1.0 + second)
+                            : second;
+  const double reuse_squared = radius > 0.0 ? radius * radius : 0.0;
+  nearest_memo_ = NearestMemo{at, best, reuse_squared};
   return &stations_[best];
 }
 

@@ -97,6 +97,50 @@ TEST(LandingMargin, NearestStationIsTheFirstListedMinimumOfTheDistance) {
   }
 }
 
+/// The first-listed minimum of model::distance: what nearest_station must answer.
+std::size_t nearest_by_distance(const std::vector<StationPlace>& stations, const Vec3& at) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < stations.size(); ++i) {
+    if (model::distance(at, stations[i].second) < model::distance(at, stations[best].second)) {
+      best = i;
+    }
+  }
+  return best;
+}
+
+// nearest_station reuses its last scan while the UAV stays close to where it was made: asked
+// along flights of small steps, and across the bisector of two stations in steps down to 1e-9
+// m, it must still give the first-listed minimum of the distance at every point.
+TEST(LandingMargin, NearestStationStaysExactAlongFlightsOfSmallSteps) {
+  util::Rng rng(11);
+  for (int round = 0; round < 100; ++round) {
+    std::vector<StationPlace> stations;
+    const int n = 2 + static_cast<int>(rng.uniform(0.0, 7.0));
+    for (int i = 0; i < n; ++i) {
+      const Vec3 p(rng.uniform(-2000, 2000), rng.uniform(-2000, 2000), rng.uniform(0, 50));
+      stations.emplace_back(std::string("S").append(std::to_string(i)), p);
+      if (round % 4 == 0) stations.emplace_back(std::string("T").append(std::to_string(i)), p);
+    }
+    const LandingMargin m(margin_model().uav(), stations, 4.0);
+    const auto check = [&](const Vec3& at, int k) {
+      ASSERT_EQ(m.nearest_station(at)->first, stations[nearest_by_distance(stations, at)].first)
+          << round << "/" << k;
+    };
+    Vec3 at(rng.uniform(-2000, 2000), rng.uniform(-2000, 2000), rng.uniform(0, 50));
+    const Vec3 to(rng.uniform(-2000, 2000), rng.uniform(-2000, 2000), rng.uniform(0, 50));
+    for (int k = 0; k < 300; ++k) {
+      at += (to - at).normalized() * rng.uniform(0.0, 25.0);
+      check(at, k);
+    }
+    const Vec3 a = stations.front().second;
+    const Vec3 b = stations.back().second;
+    const Vec3 mid = 0.5 * (a + b);
+    const Vec3 across = (b - a).normalized();
+    for (int k = -40; k <= 40; ++k) check(mid + across * (0.05 * k), k);
+    for (const double t : {-1e-6, -1e-9, 0.0, 1e-9, 1e-6, -1e-9, 1e-6}) check(mid + across * t, 0);
+  }
+}
+
 TEST(LandingMargin, OutOfReachKeepsOneSecondOfHoverToSpare) {
   const LandingMargin m = margin_model();
   EXPECT_FALSE(m.out_of_reach(Vec3(100, 0, 0), 20.6, Vec3(0, 0, 0)));  // 20 + 0.5 covered

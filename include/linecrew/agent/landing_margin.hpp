@@ -53,7 +53,8 @@ class LandingMargin {
   const model::Uav& uav() const { return uav_; }
   double reserve() const { return uav_.battery.reserve; }
   /// The station nearest to `at`; nullptr without stations. Ties go to the first listed.
-  /// Remembers its last answer, so concurrent calls on one object are not allowed.
+  /// Remembers its last scan (reused near where it was made, same answer), so concurrent
+  /// calls on one object are not allowed.
   const StationPlace* nearest_station(const model::Vec3& at) const;
   /// Energy to fly from `from` to `to` at cruise speed.
   double flight_energy(const model::Vec3& from, const model::Vec3& to) const;
@@ -86,8 +87,14 @@ class LandingMargin {
   std::vector<model::Vec3> positions_;
   double tool_handling_time_ = 0.0;
   const battery::BatteryModel* battery_;
-  /// The last nearest_station() question and answer (a cache: not for concurrent calls).
-  mutable std::optional<std::pair<model::Vec3, std::size_t>> nearest_memo_;
+  /// The last nearest_station() scan (a cache: not for concurrent calls): where it was made,
+  /// its answer, and the squared distance from there within which that answer still holds.
+  struct NearestMemo {
+    model::Vec3 at;
+    std::size_t index = 0;
+    double reuse_squared = 0.0;
+  };
+  mutable std::optional<NearestMemo> nearest_memo_;
 };
 
 }  // namespace linecrew::agent
