@@ -133,7 +133,7 @@ void MissionControl::Impl::on_beacon(const agent::Beacon& beacon, double now) {
   while (first + 1 < track.issued.size() && track.issued[first].plan_version < beacon.plan_version)
     ++first;
   track.issued.erase(track.issued.begin(), track.issued.begin() + static_cast<long>(first));
-  say(BeaconHeard{now, beacon});
+  if (beacon_records) say(BeaconHeard{now, beacon});
   if (watchdog->heard(i, now) == WatchdogChange::back) {
     heard_back(i, now);
   } else if (beacon.awaiting_plan && !track.resync_requested && !track.answered_while_awaiting &&
@@ -339,6 +339,9 @@ void MissionControl::set_state_query(StateQuery query) {
 }
 void MissionControl::set_validate_plans(bool on) {
   impl_->config.validate_plans = on;
+}
+void MissionControl::set_beacon_records(bool on) {
+  impl_->beacon_records = on;
 }
 void MissionControl::tick(double now) {
   impl_->tick(now);

@@ -142,6 +142,7 @@ struct MissionControl::Impl {
   bool any_held = false;
   int plan_violations = 0;
   StateQuery query;
+  bool beacon_records = true;  // say BeaconHeard for every beacon (set_beacon_records)
 };
 
 }  // namespace linecrew::mission

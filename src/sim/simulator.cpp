@@ -125,6 +125,8 @@ class Simulator::Impl {
       if (!link_up(i, now)) return std::nullopt;
       return beacon_of(i, now);
     });
+    // Only a full trace writes what mission control records of each beacon heard.
+    control_.set_beacon_records(tracing() && config_.trace_level == TraceLevel::full);
     last_state_.resize(links_.size());
     worker_reported_.resize(world_.workers.size());
     for (std::size_t w = 0; w < world_.workers.size(); ++w)
@@ -163,11 +165,9 @@ class Simulator::Impl {
         if (tracing()) write(trace_line(record, up));
         continue;
       }
-      if (!tracing()) continue;
-      if (config_.trace_level == TraceLevel::compact &&
-          std::holds_alternative<mission::BeaconHeard>(record))
-        continue;  // the state lines say where and how charged each UAV is
-      write(trace_line(record));
+      // Compact traces: the state lines say where and how charged each UAV is, so mission
+      // control records no BeaconHeard for them (set_beacon_records).
+      if (tracing()) write(trace_line(record));
     }
   }
 

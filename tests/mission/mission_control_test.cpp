@@ -343,6 +343,28 @@ TEST(MissionControl, AQueueLostInADropoutIsSentAgain) {
   EXPECT_EQ(s.control.replans().size(), 1u);
 }
 
+TEST(MissionControl, BeaconRecordsOffStillHearTheBeacon) {
+  // Off, a beacon is not recorded as BeaconHeard; what it does (its state kept, a lost queue
+  // sent again) is the same. On again, it is recorded again.
+  Script s(two_uav_scenario());
+  s.tick(0);
+  const std::size_t heard_before = s.all<mission::BeaconHeard>().size();
+  const std::size_t queues_before = s.all<mission::QueueIssued>().size();
+  s.control.set_beacon_records(false);
+  agent::Beacon b = s.beacon("U1", 2);
+  b.plan_version = 0;  // never got plan 1
+  b.charge = 900;
+  s.hear(b, 2);
+  EXPECT_EQ(s.all<mission::BeaconHeard>().size(), heard_before);
+  EXPECT_EQ(s.all<mission::QueueIssued>().size(), queues_before + 1);
+  EXPECT_DOUBLE_EQ(s.control.last_report(0).charge, 900);
+  s.control.set_beacon_records(true);
+  s.hear(s.beacon("U1", 3), 3);
+  const auto heard = s.all<mission::BeaconHeard>();
+  ASSERT_EQ(heard.size(), heard_before + 1);
+  EXPECT_EQ(heard.back().beacon.time, 3);
+}
+
 TEST(MissionControl, BeaconsOfUnknownUavsOrOlderThanTheLastAreRefused) {
   Script s(two_uav_scenario());
   s.tick(0);

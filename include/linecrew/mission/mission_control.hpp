@@ -94,6 +94,9 @@ class MissionControl {
   void set_state_query(StateQuery query);
   /// Check every plan from now on with check::validate (MissionConfig::validate_plans).
   void set_validate_plans(bool on);
+  /// Record every beacon heard as a BeaconHeard (on, the default) or not (off: a caller that
+  /// would drop them anyway saves the copies; everything else a beacon does is unchanged).
+  void set_beacon_records(bool on);
 
   /// Time passes: the watchdog (when due), release of held work, the initial plan (once the
   /// start-up wait is over) and at most one replan listing every pending trigger.
