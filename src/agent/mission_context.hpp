@@ -91,7 +91,7 @@ class MissionContext {
   /// that may change the controller (start, poll, cancel) or a new tick (forget_sensors()).
   const Sensors& sensors() const {
     if (!sensors_fresh_) {
-      sensors_ = controller.sensors();
+      controller.read_sensors(sensors_);
       sensors_fresh_ = true;
     }
     return sensors_;

@@ -59,14 +59,18 @@ void SimulatedController::cancel() {
 }
 
 agent::Sensors SimulatedController::sensors() const {
-  const UavBody& body = world_->uavs[index_];
   agent::Sensors sensors;
-  sensors.position = body.position;
-  sensors.charge = body.charge;
-  sensors.has_tool = body.has_tool;
-  sensors.tool = body.tool;
-  sensors.landed = body.landed;
+  read_sensors(sensors);
   return sensors;
+}
+
+void SimulatedController::read_sensors(agent::Sensors& out) const {
+  const UavBody& body = world_->uavs[index_];
+  out.position = body.position;
+  out.charge = body.charge;
+  out.has_tool = body.has_tool;
+  out.tool = body.tool;  // reuses out's storage
+  out.landed = body.landed;
 }
 
 void SimulatedController::arm_failure(std::vector<model::Vec3> places, std::string reason) {

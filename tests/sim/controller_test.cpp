@@ -60,6 +60,30 @@ class SimController : public ::testing::Test {
   sim::WorldState world;
 };
 
+TEST_F(SimController, SensorsReadInPlaceAreTheSensors) {
+  // read_sensors fills the agent's one Sensors object every tick: it must leave exactly what
+  // sensors() returns, whatever the object held before (a tool carried, then none).
+  sim::SimulatedController controller(world, 0);
+  const auto same = [](const agent::Sensors& a, const agent::Sensors& b) {
+    return a.position == b.position && a.charge == b.charge && a.has_tool == b.has_tool &&
+           a.tool == b.tool && a.landed == b.landed;
+  };
+  agent::Sensors out;
+  out.tool = "a tool name longer than any short-string buffer";
+  out.has_tool = true;
+  controller.read_sensors(out);
+  EXPECT_TRUE(same(out, controller.sensors()));
+  EXPECT_EQ(out.tool, "");
+  world.uavs[0].has_tool = true;
+  world.uavs[0].tool = "wrench";
+  world.uavs[0].landed = true;
+  run(controller, 3);
+  controller.read_sensors(out);
+  EXPECT_TRUE(same(out, controller.sensors()));
+  EXPECT_EQ(out.tool, "wrench");
+  EXPECT_TRUE(out.landed);
+}
+
 TEST_F(SimController, LandAndChargeAwayFromEveryStationChargesNothingAndNeverSucceeds) {
   sim::SimulatedController controller(world, 0);
   ASSERT_FALSE(world.uavs[0].landed);

@@ -73,6 +73,9 @@ class Controller {
   virtual CommandState poll() = 0;
   virtual void cancel() = 0;
   virtual Sensors sensors() const = 0;
+  /// The sensors into `out`, as `out = sensors()` (the default) would leave it. An agent reads
+  /// them every tick into the same object: a controller may override this to fill it in place.
+  virtual void read_sensors(Sensors& out) const { out = sensors(); }
 };
 
 }  // namespace linecrew::agent

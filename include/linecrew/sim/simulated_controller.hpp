@@ -32,6 +32,7 @@ class SimulatedController final : public agent::Controller {
   agent::CommandState poll() override;
   void cancel() override;
   agent::Sensors sensors() const override;
+  void read_sensors(agent::Sensors& out) const override;
 
   /// Advance the running command by `dt` seconds of world time.
   void advance(double dt);
