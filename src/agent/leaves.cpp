@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 
 #include "linecrew/agent/mission_tree.hpp"
@@ -65,6 +66,12 @@ class ControllerAction : public bt::StatefulActionNode {
   std::optional<T> in(const char* port) const {
     return get_input<T>(port);
   }
+  /// Reads the port at `index` of the type's ports() list (the `k...` constants next to it):
+  /// the ports a leaf reads every tick skip the lookup by name.
+  template <class T>
+  std::optional<T> in(std::size_t index) const {
+    return get_input<T>(index);
+  }
 
   MissionContext& ctx_;
 };
@@ -75,6 +82,7 @@ class ControllerAction : public bt::StatefulActionNode {
 class GoTo final : public ControllerAction {
  public:
   using ControllerAction::ControllerAction;
+  static constexpr std::size_t kTarget = 0, kArriveBy = 1;  // in ports()
   static bt::PortsList ports() {
     return {bt::input_port<Vec3>("target", "where to fly"),
             bt::input_port<double>("arrive_by", "planned arrival time (optional)").optional()};
@@ -91,15 +99,15 @@ class GoTo final : public ControllerAction {
   }
   Status on_running() override {
     if (ctx_.command_owner() == this) return follow();
-    const auto target = in<Vec3>("target");
+    const auto target = in<Vec3>(kTarget);
     if (!target) return fail("go to: no target");
     return must_leave(*target) ? fly(*target) : Status::Running;
   }
 
  private:
   bool must_leave(const Vec3& target) const {
-    const Sensors s = ctx_.sensors();
-    const auto arrive_by = in<double>("arrive_by");
+    const Sensors& s = ctx_.sensors();
+    const auto arrive_by = in<double>(kArriveBy);
     if (!s.landed || !arrive_by || ctx_.config.speed <= 0.0) return true;
     return ctx_.now >= *arrive_by - model::distance(s.position, target) / ctx_.config.speed - 1e-9;
   }
@@ -190,6 +198,7 @@ class TakeImage final : public DiscreteWork {
 class MonitorWorker final : public ControllerAction {
  public:
   using ControllerAction::ControllerAction;
+  static constexpr std::size_t kTarget = 1, kUntil = 2, kLength = 3;  // in ports()
   static bt::PortsList ports() {
     return {bt::input_port<std::string>("worker", "worker id").with_default(""),
             bt::input_port<Vec3>("target", "the viewpoint").optional(),
@@ -214,8 +223,8 @@ class MonitorWorker final : public ControllerAction {
   Status on_running() override {
     // Read every tick: a new queue keeping this step may move its end. With a length the
     // fragment's work decides (a late start still monitors the whole fragment), else the time.
-    const auto length = in<double>("length");
-    const auto until = in<double>("until");
+    const auto length = in<double>(kLength);
+    const auto until = in<double>(kUntil);
     const bool over =
         length ? check::at_least(ctx_.progress(), *length) : (until && ctx_.now >= *until);
     if (over) {
@@ -259,7 +268,7 @@ class MonitorWorker final : public ControllerAction {
   void check_margin(const std::optional<double>& until) {
     if (ctx_.command_owner() != this) return;
     const bool late = until && ctx_.now > *until;
-    const auto target = in<Vec3>("target");
+    const auto target = in<Vec3>(kTarget);
     const bool away =
         target && model::distance(ctx_.sensors().position, *target) > ctx_.config.arrival_tolerance;
     if ((late || away) && ctx_.queue_slack() < -ctx_.margin_noise()) {
@@ -376,6 +385,7 @@ class DeliverTool final : public DiscreteWork {
 class LandAndRecharge final : public ControllerAction {
  public:
   using ControllerAction::ControllerAction;
+  static constexpr std::size_t kUntil = 1;  // in ports()
   static bt::PortsList ports() {
     return {bt::input_port<std::string>("station", "station id").with_default(""),
             bt::input_port<double>("until", "stop charging at this time (optional)").optional()};
@@ -384,7 +394,7 @@ class LandAndRecharge final : public ControllerAction {
  protected:
   CommandKind command_kind() const override { return CommandKind::land_and_charge; }
   bool time_up() const {
-    const auto until = in<double>("until");
+    const auto until = in<double>(kUntil);
     return until && ctx_.now >= *until;
   }
   Status on_running() override {
@@ -408,6 +418,7 @@ class LandAndRecharge final : public ControllerAction {
 class WaitUntil final : public ControllerAction {
  public:
   using ControllerAction::ControllerAction;
+  static constexpr std::size_t kTime = 0;  // in ports()
   static bt::PortsList ports() {
     return {bt::input_port<double>("time", "absolute time to wait for")};
   }
@@ -421,7 +432,7 @@ class WaitUntil final : public ControllerAction {
     return hold_until(*time);
   }
   Status on_running() override {
-    const auto time = in<double>("time");
+    const auto time = in<double>(kTime);
     if (!time || ctx_.now >= *time) {
       ctx_.cancel(this);
       return Status::Success;
@@ -505,14 +516,15 @@ void register_mission_leaves(bt::Factory& f, MissionContext& ctx) {
     cond(
         id,
         [c](bt::TreeNode& node) {
-          const auto target = node.get_input<Vec3>("target");
+          // target_port() declares one port: index 0 (read every tick; no lookup by name).
+          const auto target = node.get_input<Vec3>(std::size_t{0});
           return target && c->near(*target);
         },
         target_port());
   }
   cond("HasTool",
        [c](bt::TreeNode& node) {
-         const Sensors s = c->sensors();
+         const Sensors& s = c->sensors();
          const std::string tool = node.get_input<std::string>("tool").value_or("");
          return s.has_tool && (tool.empty() || s.tool == tool);
        },
