@@ -64,39 +64,6 @@ TEST(LandingMargin, NearestStationStaysRightWhenAskedAgainAndOnCopies) {
   EXPECT_EQ(none.nearest_station(Vec3(0, 0, 0)), nullptr);
 }
 
-// The scan compares squared distances and takes roots only for a candidate: it must pick the
-// same station as the first-listed minimum of model::distance, ties and near-ties included.
-TEST(LandingMargin, NearestStationIsTheFirstListedMinimumOfTheDistance) {
-  util::Rng rng(7);
-  for (int round = 0; round < 200; ++round) {
-    std::vector<StationPlace> stations;
-    const int n = 1 + static_cast<int>(rng.uniform(0.0, 8.0));
-    for (int i = 0; i < n; ++i) {
-      const Vec3 p(rng.uniform(-3000, 3000), rng.uniform(-3000, 3000), rng.uniform(0, 50));
-      // (append, not operator+: GCC 12 emits a false -Wrestrict for the latter)
-      stations.emplace_back(std::string("S").append(std::to_string(i)), p);
-      if (round % 3 == 0) {
-        stations.emplace_back(std::string("T").append(std::to_string(i)), p);  // exact ties
-      }
-    }
-    const LandingMargin m(margin_model().uav(), stations, 4.0);
-    for (int k = 0; k < 20; ++k) {
-      Vec3 at(rng.uniform(-3000, 3000), rng.uniform(-3000, 3000), rng.uniform(0, 50));
-      if (k % 4 == 0) {  // halfway between two stations: equal or nearly equal distances
-        at = 0.5 * (stations.front().second + stations.back().second);
-      }
-      std::size_t expected = 0;
-      for (std::size_t i = 1; i < stations.size(); ++i) {
-        if (model::distance(at, stations[i].second) <
-            model::distance(at, stations[expected].second)) {
-          expected = i;
-        }
-      }
-      ASSERT_EQ(m.nearest_station(at)->first, stations[expected].first) << round << "/" << k;
-    }
-  }
-}
-
 /// The first-listed minimum of model::distance: what nearest_station must answer.
 std::size_t nearest_by_distance(const std::vector<StationPlace>& stations, const Vec3& at) {
   std::size_t best = 0;
@@ -108,19 +75,46 @@ std::size_t nearest_by_distance(const std::vector<StationPlace>& stations, const
   return best;
 }
 
+/// `n` stations "S<i>" at random within ±`half` m (0–50 m up); with `ties`, each one twice
+/// (a "T<i>" at the same place).
+std::vector<StationPlace> random_stations(util::Rng& rng, int n, double half, bool ties) {
+  std::vector<StationPlace> stations;
+  for (int i = 0; i < n; ++i) {
+    const Vec3 p(rng.uniform(-half, half), rng.uniform(-half, half), rng.uniform(0, 50));
+    // (append, not operator+: GCC 12 emits a false -Wrestrict for the latter)
+    stations.emplace_back(std::string("S").append(std::to_string(i)), p);
+    if (ties) stations.emplace_back(std::string("T").append(std::to_string(i)), p);
+  }
+  return stations;
+}
+
+// The scan compares squared distances and takes roots only for a candidate: it must pick the
+// same station as the first-listed minimum of model::distance, ties and near-ties included.
+TEST(LandingMargin, NearestStationIsTheFirstListedMinimumOfTheDistance) {
+  util::Rng rng(7);
+  for (int round = 0; round < 200; ++round) {
+    const int n = 1 + static_cast<int>(rng.uniform(0.0, 8.0));
+    const std::vector<StationPlace> stations = random_stations(rng, n, 3000, round % 3 == 0);
+    const LandingMargin m(margin_model().uav(), stations, 4.0);
+    for (int k = 0; k < 20; ++k) {
+      Vec3 at(rng.uniform(-3000, 3000), rng.uniform(-3000, 3000), rng.uniform(0, 50));
+      if (k % 4 == 0) {  // halfway between two stations: equal or nearly equal distances
+        at = 0.5 * (stations.front().second + stations.back().second);
+      }
+      ASSERT_EQ(m.nearest_station(at)->first, stations[nearest_by_distance(stations, at)].first)
+          << round << "/" << k;
+    }
+  }
+}
+
 // nearest_station reuses its last scan while the UAV stays close to where it was made: asked
 // along flights of small steps, and across the bisector of two stations in steps down to 1e-9
 // m, it must still give the first-listed minimum of the distance at every point.
 TEST(LandingMargin, NearestStationStaysExactAlongFlightsOfSmallSteps) {
   util::Rng rng(11);
   for (int round = 0; round < 100; ++round) {
-    std::vector<StationPlace> stations;
     const int n = 2 + static_cast<int>(rng.uniform(0.0, 7.0));
-    for (int i = 0; i < n; ++i) {
-      const Vec3 p(rng.uniform(-2000, 2000), rng.uniform(-2000, 2000), rng.uniform(0, 50));
-      stations.emplace_back(std::string("S").append(std::to_string(i)), p);
-      if (round % 4 == 0) stations.emplace_back(std::string("T").append(std::to_string(i)), p);
-    }
+    const std::vector<StationPlace> stations = random_stations(rng, n, 2000, round % 4 == 0);
     const LandingMargin m(margin_model().uav(), stations, 4.0);
     const auto check = [&](const Vec3& at, int k) {
       ASSERT_EQ(m.nearest_station(at)->first, stations[nearest_by_distance(stations, at)].first)
