@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "../../src/planner/greedy/engine.hpp"
+#include "fixtures.hpp"
 #include "linecrew/check/objective.hpp"
 #include "linecrew/check/validator.hpp"
 #include "linecrew/io/json.hpp"
@@ -114,12 +115,7 @@ TEST(GreedyMultiPass, LargeProblemsTakeTheSinglePass) {
 // planner's optimum.
 TEST(GreedyMultiPass, OtherOrdersAndExclusionsReachTheExactPlan) {
   for (const std::uint64_t seed : {5U, 18U}) {
-    GeneratorOptions g;
-    g.uavs = 3;
-    g.tasks = 3;
-    g.seed = seed;
-    g.family = ScenarioFamily::long_work;
-    const auto problem = model::make_problem(generate_scenario(g));
+    const auto problem = testing::generated_problem(ScenarioFamily::long_work, 3, 3, seed);
     PlannerOptions options;
     options.weights = model::ObjectiveWeights::makespan_only();
     const auto greedy = GreedyPlanner().plan(problem, options);
@@ -137,12 +133,7 @@ TEST(GreedyMultiPass, OtherOrdersAndExclusionsReachTheExactPlan) {
 // the first and comes within 1 % of the second.
 TEST(GreedyMultiPass, FragmentWorkBegunWithTheChargeLeftReachesTheExactPlan) {
   for (const auto& [seed, within] : {std::pair{1U, 1e-9}, std::pair{9U, 0.01}}) {
-    GeneratorOptions g;
-    g.uavs = 3;
-    g.tasks = 6;
-    g.seed = seed;
-    g.family = ScenarioFamily::long_work;
-    const auto problem = model::make_problem(generate_scenario(g));
+    const auto problem = testing::generated_problem(ScenarioFamily::long_work, 3, 6, seed);
     PlannerOptions options;
     options.weights = model::ObjectiveWeights::makespan_only();
     const auto weights = *options.weights;
