@@ -285,12 +285,12 @@ void* TreeNode::operator new(std::size_t size) {
   return header + 1;
 }
 
-void TreeNode::operator delete(void* pointer, std::size_t size) noexcept {
+void TreeNode::operator delete(void* pointer, std::size_t /*size*/) noexcept {
   if (pointer == nullptr) return;
   using detail::NodeHeader;
   NodeHeader* header = static_cast<NodeHeader*>(pointer) - 1;
   // Arena memory is released with its arena (after all its nodes).
-  if (header->arena == nullptr) ::operator delete(header, sizeof(NodeHeader) + size);
+  if (header->arena == nullptr) ::operator delete(header);  // unsized: see node.hpp
 }
 
 void* TreeNode::operator new(std::size_t size, const std::nothrow_t&) noexcept {

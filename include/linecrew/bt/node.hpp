@@ -102,9 +102,11 @@ class TreeNode {
   static void* operator new(std::size_t size, std::align_val_t alignment) {
     return ::operator new(size, alignment);
   }
-  static void operator delete(void* pointer, std::size_t size,
+  /// (The global sized forms exist only with -fsized-deallocation, not clang's default, so
+  /// the unsized ones are called.)
+  static void operator delete(void* pointer, std::size_t /*size*/,
                               std::align_val_t alignment) noexcept {
-    ::operator delete(pointer, size, alignment);
+    ::operator delete(pointer, alignment);
   }
   /// Placement and nothrow forms, so that `new (place) Node(...)` and
   /// `new (std::nothrow) Node(...)` keep working for node types.
