@@ -59,7 +59,7 @@ Pass run_pass(const model::Problem& problem, const PlannerOptions& options,
               const std::vector<int>* order, const PassRules& rules, PlannerStats& stats) {
   greedy::Engine engine(problem, options);
   engine.banned = banned;
-  engine.excluded = rules.excluded;
+  engine.exclude(rules.excluded);
   engine.leftover_first = rules.leftover_first;
   engine.deadline = deadline;
   if (order) engine.set_queue(*order);

@@ -215,12 +215,17 @@ double Engine::earliest_arrival(const UavSched& u, const TaskInfo& t, int slot, 
   const int ui = static_cast<int>(&u - uavs_.data());
   const int task = static_cast<int>(&t - tasks_.data());
   const EndKey key = end_key(ui, end_cursor(u), task, slot, recharge_first ? 1.0 : 0.0, 0.0);
-  if (!cache_approaches) arrival_cache_.erase(key);
-  auto it = arrival_cache_.find(key);
-  if (it == arrival_cache_.end())
-    it = arrival_cache_.emplace(key, compute_arrival(u, t, slot, recharge_first)).first;
-  if (dist && it->second.time < kInf) *dist = it->second.dist;
-  return it->second.time;
+  const auto index =
+      (static_cast<std::size_t>(ui) * memo_slots_ + static_cast<std::size_t>(slot)) * 2 +
+      (recharge_first ? 1 : 0);
+  const bool memo = cache_approaches && slot >= 0 && static_cast<std::size_t>(slot) < memo_slots_ &&
+                    index < arrival_cache_.size();
+  const Arrival* found = memo ? arrival_cache_.find(index, key) : nullptr;
+  const Arrival computed = found ? Arrival{} : compute_arrival(u, t, slot, recharge_first);
+  if (memo && !found) found = &arrival_cache_.put(index, key, computed);
+  const Arrival& a = found ? *found : computed;
+  if (dist && a.time < kInf) *dist = a.dist;
+  return a.time;
 }
 
 Engine::Arrival Engine::compute_arrival(const UavSched& u, const TaskInfo& t, int slot,
@@ -277,11 +282,21 @@ const Engine::Approach& Engine::best_approach(const UavSched& u, int task, int s
                                               double offset) const {
   const int ui = static_cast<int>(&u - uavs_.data());
   const EndKey key = end_key(ui, end_cursor(u), task, slot, start, offset);
-  if (!cache_approaches) approach_cache_.erase(key);
-  auto it = approach_cache_.find(key);
-  if (it == approach_cache_.end())
-    it = approach_cache_.emplace(key, compute_approach(u, task, slot, start, offset)).first;
-  return it->second;
+  // The set: the start and offset asked (the rest of the key is the UAV's, fixed by the index).
+  const std::uint64_t mix =
+      (key.words[10] ^ (key.words[11] * 0x9e3779b97f4a7c15ULL)) * 0xbf58476d1ce4e5b9ULL;
+  const std::size_t index =
+      (static_cast<std::size_t>(ui) * memo_slots_ + static_cast<std::size_t>(slot)) *
+          kApproachSets +
+      static_cast<std::size_t>(mix >> 61);
+  const bool memo = cache_approaches && slot >= 0 && static_cast<std::size_t>(slot) < memo_slots_ &&
+                    index < approach_cache_.size();
+  if (!memo) {
+    approach_scratch_ = compute_approach(u, task, slot, start, offset);
+    return approach_scratch_;
+  }
+  if (const Approach* found = approach_cache_.find(index, key)) return *found;
+  return approach_cache_.put(index, key, compute_approach(u, task, slot, start, offset));
 }
 
 Engine::Approach Engine::compute_approach(const UavSched& u, int task, int slot, double start,

@@ -160,8 +160,9 @@ Engine::Proposal Engine::propose(int t) {
   Proposal best;
   // Approaches and arrivals are remembered for one task's proposals only (a bounded cache; see
   // best_approach): between tasks, schedules grow and old entries are rarely asked again.
-  approach_cache_.clear();
-  arrival_cache_.clear();
+  memo_slots_ = static_cast<std::size_t>(std::max(1, task.crew_size));
+  arrival_cache_.reset(uavs_.size() * memo_slots_ * 2);
+  approach_cache_.reset(uavs_.size() * memo_slots_ * kApproachSets);
   // A task no plan of the model can hold is not worth any construction (fail() says why).
   if (!impossibility(info).empty()) return best;
   const auto consider = [&](Proposal p) {

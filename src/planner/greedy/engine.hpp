@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "../deadline.hpp"
+#include "direct_memo.hpp"
 #include "linecrew/check/tolerance.hpp"
 #include "linecrew/planner/planner.hpp"
 
@@ -201,9 +202,10 @@ class Engine {
   std::uint64_t nodes = 0;
   std::uint64_t moves = 0;
   std::set<std::string> banned;  // tasks forced unassignable (validator safety net)
-  /// (task id, UAV id) pairs this run treats as incapable: the small-problem passes that take
-  /// a task away from a UAV the first plan gave it to (GreedyPlanner; docs/planner.md).
-  std::set<std::pair<std::string, std::string>> excluded;
+  /// Treats these (task id, UAV id) pairs as incapable: the small-problem passes that take a
+  /// task away from a UAV the first plan gave it to (GreedyPlanner; docs/planner.md). Ids the
+  /// problem does not hold are ignored.
+  void exclude(const std::set<std::pair<std::string, std::string>>& pairs);
   /// Fragment work begins with the charge a UAV has: the "recharged first" ways to begin a
   /// piece or a round are not tried where the "as it is" way exists. A small-problem pass
   /// (GreedyPlanner): the construction picks per task, and the charge a recharge-first piece
@@ -230,6 +232,7 @@ class Engine {
     std::vector<double> home_dist;  // per slot: distance to the nearest station
     std::vector<int> home_station;  // per slot: that station
     double slope = 0.0;  // steepest completion cost per second (with a soft deadline passed)
+    std::vector<int> excluded_uavs;  // sorted: UAVs exclude() made incapable of it
   };
   struct Unplaced {
     int task;
@@ -445,7 +448,7 @@ class Engine {
   /// The approach to slot `slot` of `task` anchored at `start` that leaves the most charge
   /// (then the least distance), appended after `u`'s schedule; empty when none fits. Reused
   /// from approach_cache_ when asked again for the same UAV, end cursor and arguments. The
-  /// reference is valid until the next task's proposals begin (propose clears the cache).
+  /// reference is valid until the next call (the memo may reuse its way).
   const Approach& best_approach(const UavSched& u, int task, int slot, double start,
                                 double offset) const;
   /// best_approach without the cache: a function of `u`'s UAV and end cursor and the arguments.
@@ -588,7 +591,15 @@ class Engine {
   /// every strategy, delay and rotation, after rolling the tentative block back).
   struct EndKey {
     std::array<std::uint64_t, 12> words{};
-    bool operator==(const EndKey& o) const { return words == o.words; }
+    bool operator==(const EndKey& o) const {
+      // Inline, the cursor's time and charge first: they differ most often (a call to memcmp
+      // cost more than the compare).
+      for (std::size_t i = 0; i < words.size(); ++i) {
+        const std::size_t w = (i + 6) % words.size();
+        if (words[w] != o.words[w]) return false;
+      }
+      return true;
+    }
   };
   struct EndKeyHash {
     std::size_t operator()(const EndKey& k) const {
@@ -599,8 +610,14 @@ class Engine {
   };
   static EndKey end_key(int uav, const Cursor& c, int task, int slot, double a, double b);
   // Both cleared by propose() (one task's proposals).
-  mutable std::unordered_map<EndKey, Approach, EndKeyHash> approach_cache_;  // start, offset
-  mutable std::unordered_map<EndKey, Arrival, EndKeyHash> arrival_cache_;    // recharge first
+  // Approaches: the same memo, 8 sets per UAV and slot chosen by the start and offset asked.
+  static constexpr std::size_t kApproachSets = 8;
+  mutable DirectMemo<EndKey, Approach> approach_cache_;
+  mutable Approach approach_scratch_;  // best_approach's answer when not memoised
+  // Arrivals are asked ~10^6 times per small mission (every relay cut, every capable UAV), often
+  // again for an unchanged UAV: a memo per UAV, slot and variant (direct_memo.hpp).
+  mutable DirectMemo<EndKey, Arrival> arrival_cache_;
+  std::size_t memo_slots_ = 1;  // the slots of the task whose proposals the memos hold
 };
 
 /// Planning margin inside every limit (check/tolerance.hpp): tighter than the validator's slack

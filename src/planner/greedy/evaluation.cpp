@@ -4,6 +4,7 @@
 // changes.
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "engine.hpp"
 #include "linecrew/check/objective.hpp"
@@ -55,9 +56,31 @@ double Engine::home_energy(const UavSched& u, double dist) const {
 
 bool Engine::capable(const UavSched& u, const TaskInfo& t) const {
   if (!u.usable || !u.has_capability[static_cast<std::size_t>(t.capability)]) return false;
-  if (!excluded.empty() && excluded.count({t.task->id, u.uav->id}) > 0) return false;
+  if (!t.excluded_uavs.empty() && std::binary_search(t.excluded_uavs.begin(), t.excluded_uavs.end(),
+                                                     static_cast<int>(&u - uavs_.data())))
+    return false;
   if (t.tool < 0) return true;
   return u.initial.tool == t.tool || tool_depot_[static_cast<std::size_t>(t.tool)] >= 0;
+}
+
+void Engine::exclude(const std::set<std::pair<std::string, std::string>>& pairs) {
+  // Indices once, so that capable() (asked for every UAV at every cut) compares no strings.
+  std::map<std::string, int> uav_index;
+  for (std::size_t ui = 0; ui < uavs_.size(); ++ui)
+    uav_index[uavs_[ui].uav->id] = static_cast<int>(ui);
+  std::map<std::string, std::vector<std::size_t>> task_index;
+  for (std::size_t ti = 0; ti < tasks_.size(); ++ti) task_index[tasks_[ti].task->id].push_back(ti);
+  for (const auto& [task, uav] : pairs) {
+    const auto t = task_index.find(task);
+    const auto v = uav_index.find(uav);
+    if (t == task_index.end() || v == uav_index.end()) continue;
+    for (const std::size_t ti : t->second) tasks_[ti].excluded_uavs.push_back(v->second);
+  }
+  for (auto& info : tasks_) {
+    std::sort(info.excluded_uavs.begin(), info.excluded_uavs.end());
+    info.excluded_uavs.erase(std::unique(info.excluded_uavs.begin(), info.excluded_uavs.end()),
+                             info.excluded_uavs.end());
+  }
 }
 
 bool Engine::tool_prefix(const UavSched& /*u*/, int carried, int needed,
