@@ -601,16 +601,9 @@ class Engine {
       return true;
     }
   };
-  struct EndKeyHash {
-    std::size_t operator()(const EndKey& k) const {
-      std::uint64_t h = 0;
-      for (const std::uint64_t w : k.words) h = (h ^ w) * 0x9e3779b97f4a7c15ULL;
-      return static_cast<std::size_t>(h ^ (h >> 29));
-    }
-  };
   static EndKey end_key(int uav, const Cursor& c, int task, int slot, double a, double b);
-  // Both cleared by propose() (one task's proposals).
-  // Approaches: the same memo, 8 sets per UAV and slot chosen by the start and offset asked.
+  // Both emptied by propose() (one task's proposals). Approaches: 8 sets per UAV and slot, the
+  // set chosen by the start and offset asked.
   static constexpr std::size_t kApproachSets = 8;
   mutable DirectMemo<EndKey, Approach> approach_cache_;
   mutable Approach approach_scratch_;  // best_approach's answer when not memoised
