@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <limits>
 #include <set>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -224,7 +225,7 @@ void check_mission(std::uint64_t seed, sim::AgentKind agent) {
 }
 
 void run_campaign(std::uint64_t first, std::uint64_t count, sim::AgentKind agent) {
-  for (std::uint64_t seed = first; seed < first + count; ++seed) {
+  for (const std::uint64_t seed : testing::campaign_seeds(first, first + count - 1)) {
     check_mission(seed, agent);
     if (::testing::Test::HasFailure()) break;  // one failing mission is enough to look at
   }
@@ -247,6 +248,28 @@ TEST_P(SimCampaignFull, ThousandSeededMissionsKeepTheInvariants) {
 
 std::string agent_name(const ::testing::TestParamInfo<sim::AgentKind>& info) {
   return std::string(sim::to_string(info.param));
+}
+
+TEST(SimCampaignSeeds, AllSeedsOrAnEvenSpreadUnderTheLimit) {
+  // CI's sanitized stage sets LINECREW_CAMPAIGN_LIMIT; this test sets its own and restores it.
+  const char* outer = std::getenv("LINECREW_CAMPAIGN_LIMIT");
+  const std::string saved = outer ? outer : "";
+  unsetenv("LINECREW_CAMPAIGN_LIMIT");
+  EXPECT_EQ(testing::campaign_seeds(1, 100).size(), 100U);
+  setenv("LINECREW_CAMPAIGN_LIMIT", "25", 1);
+  const auto seeds = testing::campaign_seeds(1, 100);
+  EXPECT_EQ(seeds.size(), 25U);
+  EXPECT_EQ(seeds.front(), 1U);
+  EXPECT_EQ(seeds.back(), 97U);  // every 4th: the whole range's shapes stay in
+  const auto few = testing::campaign_seeds(1, 40);
+  EXPECT_EQ(few.size(), 20U);
+  EXPECT_EQ(few.back(), 39U);  // the landing-margin campaign's big missions (seeds > 30) stay in
+  EXPECT_EQ(testing::campaign_seeds(5, 20).size(), 16U);  // under the limit: all
+  if (outer) {
+    setenv("LINECREW_CAMPAIGN_LIMIT", saved.c_str(), 1);
+  } else {
+    unsetenv("LINECREW_CAMPAIGN_LIMIT");
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Agents, SimCampaign,

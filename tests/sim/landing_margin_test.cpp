@@ -139,7 +139,7 @@ TEST_P(SimLandingMargin, HandOverChasingAWorkerWhoWalksAwayIsBounded) {
 /// Fault-free missions of the campaign's shape (3-6 UAVs, 4-12 tasks) and of the shape the
 /// reliability campaign found the failures in (8 UAVs, 24 tasks).
 TEST_P(SimLandingMargin, FaultFreeMissionsRaiseNoBatteryFaultAndNeverRunDry) {
-  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+  for (const std::uint64_t seed : testing::campaign_seeds(1, 40)) {
     util::Rng rng(seed);
     const bool big = seed > 30;
     const int uavs = big ? 8 : static_cast<int>(rng.integer(3, 6));
@@ -168,7 +168,7 @@ TEST_P(SimLandingMargin, FaultFreeMissionsRaiseNoBatteryFaultAndNeverRunDry) {
 /// a drop-out: in a drop-out the agent pauses its image (the planner could not hear of it) and
 /// takes it again once heard, energy the plan did not give, which the trigger rightly sees.
 TEST_P(SimLandingMargin, BatteryFaultTriggersNameOnlyUavsWithAnInjectedBatteryFault) {
-  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+  for (const std::uint64_t seed : testing::campaign_seeds(1, 60)) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     util::Rng rng(seed);
     const model::Scenario scenario = testing::sim_scenario(

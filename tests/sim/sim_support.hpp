@@ -3,7 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "linecrew/planner/generator.hpp"
 #include "linecrew/sim/simulator.hpp"
@@ -17,6 +21,26 @@ inline model::Scenario sim_scenario(std::uint64_t seed, int uavs = 3, int tasks 
   options.uavs = uavs;
   options.tasks = tasks;
   return planner::generate_scenario(options);
+}
+
+/// The seeds first..last a seeded campaign runs: all of them, or, with LINECREW_CAMPAIGN_LIMIT=N
+/// set (CI's sanitized stage, where a mission costs ~20 times as much), every k-th seed from
+/// `first` so that at most N run, spread over the same range (the range's shapes stay in).
+inline std::vector<std::uint64_t> campaign_seeds(std::uint64_t first, std::uint64_t last) {
+  std::uint64_t stride = 1;
+  const std::uint64_t count = last >= first ? last - first + 1 : 0;
+  if (const char* limit = std::getenv("LINECREW_CAMPAIGN_LIMIT")) {
+    const std::uint64_t n = std::strtoull(limit, nullptr, 10);
+    if (n > 0 && count > n) stride = (count + n - 1) / n;
+  }
+  std::vector<std::uint64_t> seeds;
+  for (std::uint64_t seed = first; seed <= last; seed += stride) seeds.push_back(seed);
+  if (stride > 1) {
+    ::testing::Test::RecordProperty("campaign_seeds", static_cast<int>(seeds.size()));
+    std::printf("LINECREW_CAMPAIGN_LIMIT: %zu of %llu seeds (one in %llu)\n", seeds.size(),
+                static_cast<unsigned long long>(count), static_cast<unsigned long long>(stride));
+  }
+  return seeds;
 }
 
 /// Fast settings for tests: no improvement pass (replans are frequent).
