@@ -215,17 +215,24 @@ double Engine::earliest_arrival(const UavSched& u, const TaskInfo& t, int slot, 
   const int ui = static_cast<int>(&u - uavs_.data());
   const int task = static_cast<int>(&t - tasks_.data());
   const EndKey key = end_key(ui, end_cursor(u), task, slot, recharge_first ? 1.0 : 0.0, 0.0);
-  const auto index =
-      (static_cast<std::size_t>(ui) * memo_slots_ + static_cast<std::size_t>(slot)) * 2 +
-      (recharge_first ? 1 : 0);
-  const bool memo = cache_approaches && slot >= 0 && static_cast<std::size_t>(slot) < memo_slots_ &&
-                    index < arrival_cache_.size();
-  const Arrival* found = memo ? arrival_cache_.find(index, key) : nullptr;
-  const Arrival computed = found ? Arrival{} : compute_arrival(u, t, slot, recharge_first);
-  if (memo && !found) found = &arrival_cache_.put(index, key, computed);
-  const Arrival& a = found ? *found : computed;
+  const std::size_t index = memo_index(ui, slot, 2, recharge_first ? 1 : 0, arrival_cache_.size());
+  const Arrival* found = index != kNoMemo ? arrival_cache_.find(index, key) : nullptr;
+  const Arrival a = found ? *found : compute_arrival(u, t, slot, recharge_first);
+  if (!found && index != kNoMemo) arrival_cache_.put(index, key, a);
   if (dist && a.time < kInf) *dist = a.dist;
   return a.time;
+}
+
+std::size_t Engine::memo_index(int ui, int slot, std::size_t per_slot, std::size_t way,
+                               std::size_t size) const {
+  // Row ui, column slot, `per_slot` entries each; kNoMemo for what the memo was not sized for
+  // (a slot past the task's crew, before the first propose()) or with the test hook off.
+  if (!cache_approaches || slot < 0 || static_cast<std::size_t>(slot) >= memo_slots_)
+    return kNoMemo;
+  const std::size_t index =
+      (static_cast<std::size_t>(ui) * memo_slots_ + static_cast<std::size_t>(slot)) * per_slot +
+      way;
+  return index < size ? index : kNoMemo;
 }
 
 Engine::Arrival Engine::compute_arrival(const UavSched& u, const TaskInfo& t, int slot,
@@ -285,13 +292,9 @@ const Engine::Approach& Engine::best_approach(const UavSched& u, int task, int s
   // The set: the start and offset asked (the rest of the key is the UAV's, fixed by the index).
   const std::uint64_t mix =
       (key.words[10] ^ (key.words[11] * 0x9e3779b97f4a7c15ULL)) * 0xbf58476d1ce4e5b9ULL;
-  const std::size_t index =
-      (static_cast<std::size_t>(ui) * memo_slots_ + static_cast<std::size_t>(slot)) *
-          kApproachSets +
-      static_cast<std::size_t>(mix >> 61);
-  const bool memo = cache_approaches && slot >= 0 && static_cast<std::size_t>(slot) < memo_slots_ &&
-                    index < approach_cache_.size();
-  if (!memo) {
+  const std::size_t index = memo_index(ui, slot, kApproachSets, static_cast<std::size_t>(mix >> 61),
+                                       approach_cache_.size());
+  if (index == kNoMemo) {
     approach_scratch_ = compute_approach(u, task, slot, start, offset);
     return approach_scratch_;
   }

@@ -611,6 +611,10 @@ class Engine {
   // again for an unchanged UAV: a memo per UAV, slot and variant (direct_memo.hpp).
   mutable DirectMemo<EndKey, Arrival> arrival_cache_;
   std::size_t memo_slots_ = 1;  // the slots of the task whose proposals the memos hold
+  static constexpr std::size_t kNoMemo = static_cast<std::size_t>(-1);
+  /// Where (UAV ui, slot, `way` of `per_slot`) stands in a memo of `size` entries, or kNoMemo.
+  std::size_t memo_index(int ui, int slot, std::size_t per_slot, std::size_t way,
+                         std::size_t size) const;
 };
 
 /// Planning margin inside every limit (check/tolerance.hpp): tighter than the validator's slack

@@ -65,6 +65,8 @@ bool Engine::capable(const UavSched& u, const TaskInfo& t) const {
 
 void Engine::exclude(const std::set<std::pair<std::string, std::string>>& pairs) {
   // Indices once, so that capable() (asked for every UAV at every cut) compares no strings.
+  // Most runs exclude nothing: no id maps for them.
+  if (pairs.empty()) return;
   std::map<std::string, int> uav_index;
   for (std::size_t ui = 0; ui < uavs_.size(); ++ui)
     uav_index[uavs_[ui].uav->id] = static_cast<int>(ui);
