@@ -53,9 +53,9 @@ void append_text(std::string& out, const ScriptValue& v) {
 }
 
 template <class T>
-constexpr Type kind_of = std::is_floating_point_v<T> ? Type::Real
-                         : std::is_same_v<T, bool>   ? Type::Bool
-                                                     : Type::Int;
+constexpr Type script_type_of = std::is_floating_point_v<T> ? Type::Real
+                                : std::is_same_v<T, bool>   ? Type::Bool
+                                                            : Type::Int;
 
 /// Calls fn(value, kind) with the arithmetic value an entry holds; false for other types.
 /// type() is asked once; type_info addresses are compared first (unique within a statically
@@ -69,7 +69,7 @@ struct ArithmeticTypes {
     } else {
       if (t != typeid(T)) return false;
     }
-    fn(*std::any_cast<T>(&value), kind_of<T>);
+    fn(*std::any_cast<T>(&value), script_type_of<T>);
     return true;
   }
   template <class AnyRef, class Fn>
@@ -120,7 +120,7 @@ bool read_as(const std::any& value, ScriptValue& out) {
   if constexpr (std::is_same_v<T, std::string>) {
     out = string_value(*p);
   } else {
-    out = number(kind_of<T>, static_cast<double>(*p));
+    out = number(script_type_of<T>, static_cast<double>(*p));
   }
   return true;
 }

@@ -39,7 +39,7 @@ MapOverlay paths_from_plan(const model::Problem& problem, const model::Plan& pla
 
 namespace {
 
-constexpr double kMargin = 36.0;
+constexpr double kMapMargin = 36.0;
 constexpr double kFont = 10.0;
 
 /// World → picture transform (north up).
@@ -178,7 +178,7 @@ MapFrame fit_frame(const model::Scenario& scenario, const Marks& marks, const Ma
   max_y += pad;
 
   const double width = std::max(300.0, overlay.width);
-  const double map_w = width - 2 * kMargin;
+  const double map_w = width - 2 * kMapMargin;
   const double dx = max_x - min_x, dy = max_y - min_y;
   const double scale = std::min(map_w / dx, 1.3 * map_w / dy);
   const double title_h = 30;
@@ -188,8 +188,8 @@ MapFrame fit_frame(const model::Scenario& scenario, const Marks& marks, const Ma
   f.min_y = min_y;
   f.max_y = max_y;
   f.scale = scale;
-  f.ox = kMargin + (map_w - dx * scale) / 2;
-  f.oy = kMargin + title_h;
+  f.ox = kMapMargin + (map_w - dx * scale) / 2;
+  f.oy = kMapMargin + title_h;
   f.frame_width = dx * scale;
   f.frame_height = dy * scale;
   return f;
@@ -221,8 +221,8 @@ std::string render_map_svg(const model::Scenario& scenario, const MapOverlay& ov
 
   std::string body;
   const std::string title = overlay.title.empty() ? scenario.name : overlay.title;
-  body +=
-      text(kMargin, kMargin + 4, title, "class=\"title\" font-size=\"16\" font-weight=\"bold\"");
+  body += text(kMapMargin, kMapMargin + 4, title,
+               "class=\"title\" font-size=\"16\" font-weight=\"bold\"");
   const double fx = v.ox, fy = v.oy, fw = dx * scale, fh = map_h;
   body += "<rect class=\"frame\" x=\"" + num(fx) + "\" y=\"" + num(fy) + "\" width=\"" + num(fw) +
           "\" height=\"" + num(fh) +
@@ -381,12 +381,12 @@ std::string render_map_svg(const model::Scenario& scenario, const MapOverlay& ov
           "</g>\n";
 
   // Legend under the frame.
-  double lx = kMargin, ly = fy + fh + 22;
+  double lx = kMapMargin, ly = fy + fh + 22;
   // Glyphs are made after wrapping so each swatch sits with its name.
   auto item = [&](const std::function<std::string(double, double)>& glyph, std::string_view name) {
     const double w = 24 + detail::text_width(name, kFont + 1) + 14;
-    if (lx + w > width - kMargin && lx > kMargin) {
-      lx = kMargin;
+    if (lx + w > width - kMapMargin && lx > kMapMargin) {
+      lx = kMapMargin;
       ly += 20;
     }
     body += glyph(lx + 4, ly);
@@ -413,7 +413,7 @@ std::string render_map_svg(const model::Scenario& scenario, const MapOverlay& ov
         "path " + overlay.paths[i].uav);
   }
   body += "</g>\n";
-  const double height = ly + 20 + kMargin / 2;
+  const double height = ly + 20 + kMapMargin / 2;
 
   std::string out;
   out += "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n";

@@ -23,8 +23,6 @@ namespace {
 
 using nlohmann::json;
 
-constexpr double kTol = check::kTolerance;
-
 // Trace numbers are derived (clock, positions, charge): the plan bound of io::limits applies,
 // so time axes and pictures only ever see representable values.
 constexpr double kMaxTraceNumber = io::limits::kMaxPlanTime;
@@ -228,17 +226,17 @@ bool is_work(BarKind k) {
 }
 
 /// Appends (t, c), dropping the previous point when it lies on the line from its predecessor.
-void sample(std::vector<std::pair<double, double>>& curve, double t, double c) {
+void append_dropping_collinear(std::vector<std::pair<double, double>>& curve, double t, double c) {
   if (curve.size() >= 2) {
     const auto& a = curve[curve.size() - 2];
     const auto& b = curve.back();
     const double dt = t - a.first;
-    if (dt > kTol) {
+    if (dt > check::kTolerance) {
       const double expected = a.second + (c - a.second) * (b.first - a.first) / dt;
       if (std::fabs(expected - b.second) <= 1e-3) curve.pop_back();
     }
   }
-  if (!curve.empty() && std::fabs(curve.back().first - t) <= kTol) {
+  if (!curve.empty() && std::fabs(curve.back().first - t) <= check::kTolerance) {
     curve.back().second = c;
     return;
   }
@@ -316,7 +314,7 @@ GanttChart gantt_from_trace(const model::Scenario& scenario, const TraceData& tr
   for (const auto& [id, samples] : by_uav) {
     for (std::size_t i = 1; i < samples.size(); ++i) {
       const double d = samples[i]->t - samples[i - 1]->t;
-      if (d > kTol) period = std::min(period, d);
+      if (d > check::kTolerance) period = std::min(period, d);
     }
   }
   if (!std::isfinite(period)) period = 1.0;
@@ -338,7 +336,7 @@ GanttChart gantt_from_trace(const model::Scenario& scenario, const TraceData& tr
       std::vector<std::pair<double, double>> curve;
       for (std::size_t i = 0; i < samples.size(); ++i) {
         const TraceState& s = *samples[i];
-        sample(curve, s.t, s.charge);
+        append_dropping_collinear(curve, s.t, s.charge);
         if (s.bt == "failed") break;  // the UAV is down: nothing more to draw
         const TraceState* next = i + 1 < samples.size() ? samples[i + 1] : nullptr;
         const double end = next ? next->t : trace.end_time;
@@ -346,7 +344,8 @@ GanttChart gantt_from_trace(const model::Scenario& scenario, const TraceData& tr
         std::string task = is_work(kind) ? s.task : std::string();
         if (!row.bars.empty()) {
           GanttBar& last = row.bars.back();
-          if (last.kind == kind && last.task == task && std::fabs(last.end - s.t) <= kTol) {
+          if (last.kind == kind && last.task == task &&
+              std::fabs(last.end - s.t) <= check::kTolerance) {
             last.end = std::max(last.end, end);
             continue;
           }
@@ -372,7 +371,8 @@ GanttChart gantt_from_trace(const model::Scenario& scenario, const TraceData& tr
         }
         row.bars.push_back(std::move(bar));
       }
-      std::erase_if(row.bars, [](const GanttBar& b) { return b.end - b.start <= kTol; });
+      std::erase_if(row.bars,
+                    [](const GanttBar& b) { return b.end - b.start <= check::kTolerance; });
       if (curve.size() >= 2) row.charge = std::move(curve);
     }
     chart.rows.push_back(std::move(row));
