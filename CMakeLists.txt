@@ -22,6 +22,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 include(GNUInstallDirs)
 include(cmake/LinecrewWarnings.cmake)
+include(cmake/LinecrewPrecompiledHeaders.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.2 REQUIRED)
@@ -59,6 +60,7 @@ target_include_directories(linecrew PUBLIC
 target_compile_features(linecrew PUBLIC cxx_std_20)
 target_link_libraries(linecrew PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 linecrew_set_warnings(linecrew)
+linecrew_precompile(linecrew)
 set_target_properties(linecrew PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 # ---------------------------------------------------------------------------
@@ -89,6 +91,7 @@ if(LINECREW_BUILD_CLI OR LINECREW_FUZZ)
   target_include_directories(linecrew_cli_commands PUBLIC ${PROJECT_SOURCE_DIR}/src/cli)
   target_link_libraries(linecrew_cli_commands PUBLIC linecrew CLI11::CLI11)
   linecrew_set_warnings(linecrew_cli_commands)
+  linecrew_precompile(linecrew_cli_commands CLI11)
 
   set(LINECREW_CLI_APP_SOURCES ${PROJECT_SOURCE_DIR}/src/cli/app.cpp)
   if(TARGET linecrew_dds)
@@ -102,6 +105,7 @@ if(LINECREW_BUILD_CLI OR LINECREW_FUZZ)
     target_compile_definitions(linecrew_cli_core PRIVATE LINECREW_DDS)
   endif()
   linecrew_set_warnings(linecrew_cli_core)
+  linecrew_precompile(linecrew_cli_core CLI11)
 endif()
 if(LINECREW_BUILD_CLI)
   add_executable(linecrew_cli ${PROJECT_SOURCE_DIR}/src/cli/main.cpp)

@@ -2,6 +2,10 @@ find_package(GTest REQUIRED)
 find_package(tinyxml2 REQUIRED)  # the viz tests parse SVG with it; the library has its own BT XML reader
 include(GoogleTest)
 
+# Test files compile one by one even in a unity build (CMAKE_UNITY_BUILD, CI's sanitizer stage):
+# files of one area each have their own local helpers, often with the same names.
+set(CMAKE_UNITY_BUILD OFF)
+
 # One test executable per area folder (tests/model, tests/bt, ...): each area builds and runs alone.
 file(GLOB LINECREW_TEST_AREAS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(area IN LISTS LINECREW_TEST_AREAS)
@@ -23,6 +27,13 @@ foreach(area IN LISTS LINECREW_TEST_AREAS)
     LINECREW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LINECREW_CLI_PATH="$<$<TARGET_EXISTS:linecrew_cli>:$<TARGET_FILE:linecrew_cli>>")
   linecrew_set_warnings(${target})
+  # One precompiled header for every area: same flags, definitions and include directories.
+  if(NOT linecrew_test_pch_owner)
+    set(linecrew_test_pch_owner ${target})
+    linecrew_precompile(${target} GTEST)
+  else()
+    linecrew_precompile(${target} REUSE_FROM ${linecrew_test_pch_owner})
+  endif()
   if(TARGET linecrew_cli)
     add_dependencies(${target} linecrew_cli)
   endif()

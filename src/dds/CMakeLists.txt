@@ -22,6 +22,7 @@ target_include_directories(linecrew_dds SYSTEM PUBLIC $<BUILD_INTERFACE:${LINECR
 target_link_libraries(linecrew_dds PUBLIC linecrew CycloneDDS::ddsc)
 target_compile_features(linecrew_dds PUBLIC cxx_std_20)
 linecrew_set_warnings(linecrew_dds)
+linecrew_precompile(linecrew_dds)
 
 install(TARGETS linecrew_dds EXPORT linecrewDdsTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -26,8 +26,13 @@ using testing::slurp;
 
 const fs::path kData = fs::path(LINECREW_SOURCE_DIR) / "tests" / "data";
 
+// Appends rather than `"'" + path`: GCC 12 at -O3 reports a false -Wstringop-overflow in the
+// inlined std::string::insert of that form.
 std::string data(const std::string& relative) {
-  return "'" + (kData / relative).string() + "'";
+  std::string quoted = "'";
+  quoted += (kData / relative).string();
+  quoted += "'";
+  return quoted;
 }
 std::string reliability(const std::string& relative) {
   return data("reliability/" + relative);
@@ -327,7 +332,7 @@ TEST_F(ReliabilityCli, UnknownCommandIsNamedAsSuch) {
 TEST_F(ReliabilityCli, HundredThousandCapabilityTagsLoad) {
   nlohmann::json s = nlohmann::json::parse(slurp(kData / "scenarios" / "two_uavs.json"));
   nlohmann::json caps = {"inspect", "deliver"};
-  for (int i = 0; i < 100000; ++i) caps.push_back("t" + std::to_string(i));
+  for (int i = 0; i < 100000; ++i) caps.push_back(std::string("t").append(std::to_string(i)));
   s["uavs"][0]["capabilities"] = caps;
   std::ofstream(dir / "caps.json") << s.dump();
   const int code = run("validate " + file("caps.json") + " " + kTwoUavsPlan);

@@ -8,6 +8,7 @@ target_link_libraries(linecrew_tests_dds PRIVATE linecrew_dds GTest::gtest GTest
 target_include_directories(linecrew_tests_dds PRIVATE ${PROJECT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(linecrew_tests_dds PRIVATE LINECREW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 linecrew_set_warnings(linecrew_tests_dds)
+linecrew_precompile(linecrew_tests_dds GTEST)
 gtest_discover_tests(linecrew_tests_dds DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "dds_unit" TIMEOUT 120)
 
 file(GLOB dds_integration_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/integration/*.cpp)
@@ -18,6 +19,7 @@ target_compile_definitions(linecrew_tests_dds_integration PRIVATE
   LINECREW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LINECREW_CLI_PATH="$<$<TARGET_EXISTS:linecrew_cli>:$<TARGET_FILE:linecrew_cli>>")
 linecrew_set_warnings(linecrew_tests_dds_integration)
+linecrew_precompile(linecrew_tests_dds_integration GTEST)
 if(TARGET linecrew_cli)
   add_dependencies(linecrew_tests_dds_integration linecrew_cli)
 endif()

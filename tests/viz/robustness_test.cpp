@@ -48,7 +48,7 @@ GanttChart chart_at(double t0, double length) {
   row.charge = std::vector<std::pair<double, double>>{{t0, 100.0}, {t0 + length, 50.0}};
   row.capacity = 100.0;
   chart.rows.push_back(row);
-  chart.markers.push_back({t0 + length / 2, "v2 task_finished"});
+  chart.markers.emplace_back(t0 + length / 2, "v2 task_finished");
   fit_time_axis(chart, t0, t0 + length);
   return chart;
 }
