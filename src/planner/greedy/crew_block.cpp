@@ -295,15 +295,17 @@ const Engine::Approach& Engine::best_approach(const UavSched& u, int task, int s
   const std::size_t index = memo_index(ui, slot, kApproachSets, static_cast<std::size_t>(mix >> 61),
                                        approach_cache_.size());
   if (index == kNoMemo) {
-    approach_scratch_ = compute_approach(u, task, slot, start, offset);
+    compute_approach(u, task, slot, start, offset, approach_scratch_);
     return approach_scratch_;
   }
   if (const Approach* found = approach_cache_.find(index, key)) return *found;
-  return approach_cache_.put(index, key, compute_approach(u, task, slot, start, offset));
+  Approach& fresh = approach_cache_.claim(index, key);
+  compute_approach(u, task, slot, start, offset, fresh);
+  return fresh;
 }
 
-Engine::Approach Engine::compute_approach(const UavSched& u, int task, int slot, double start,
-                                          double offset) const {
+void Engine::compute_approach(const UavSched& u, int task, int slot, double start, double offset,
+                              Approach& best) const {
   const TaskInfo& info = tasks_[static_cast<std::size_t>(task)];
   const Cursor c0 = cursor_before(u, u.items.size());
   const model::Vec3& place = info.task->slot_position(slot);
@@ -315,8 +317,11 @@ Engine::Approach Engine::compute_approach(const UavSched& u, int task, int slot,
   ex.length = 0.0;
   ex.anchored = true;
   ex.anchor = start;
-  Approach best;
-  std::vector<Item> ins;  // a losing variant's buffer is reused by the next one
+  best.items.clear();
+  best.charge_start = -kInf;
+  best.distance = 0.0;
+  // A losing variant's buffer is reused by the next one (and by the next call).
+  std::vector<Item>& ins = approach_variant_scratch_;
   for (int option = 0; option < 3; ++option) {
     ins.clear();
     if (option == 1) {
@@ -328,7 +333,7 @@ Engine::Approach Engine::compute_approach(const UavSched& u, int task, int slot,
       if (rc.station < 0) continue;
       ins.push_back(rc);
     }
-    if (info.tool >= 0 && !tool_prefix(u, c0.tool, info.tool, ins)) return best;
+    if (info.tool >= 0 && !tool_prefix(u, c0.tool, info.tool, ins)) return;
     if (option == 2) {
       // Wait landed at the station nearest the place instead of hovering there.
       if (c0.landed && ins.empty()) continue;
@@ -356,7 +361,6 @@ Engine::Approach Engine::compute_approach(const UavSched& u, int task, int slot,
     }
   }
   if (!best.items.empty()) add_landed_wait(u, c0, place, start, best);
-  return best;
 }
 
 void Engine::add_landed_wait(const UavSched& u, const Cursor& c0, const model::Vec3& place,
@@ -378,8 +382,8 @@ void Engine::add_landed_wait(const UavSched& u, const Cursor& c0, const model::V
   if (!landed || station < 0 || (before && before->kind == StepKind::wait) ||
       !(leave - idle_from > 1.0))
     return;
-  std::vector<Item> items(best.items.begin(),
-                          best.items.begin() + static_cast<std::ptrdiff_t>(last));
+  std::vector<Item>& items = approach_variant_scratch_;
+  items.assign(best.items.begin(), best.items.begin() + static_cast<std::ptrdiff_t>(last));
   Item wt;
   wt.kind = StepKind::wait;
   wt.station = station;
@@ -389,7 +393,7 @@ void Engine::add_landed_wait(const UavSched& u, const Cursor& c0, const model::V
   Cursor c = c0;
   bool ok = true;
   for (auto& x : items) ok = ok && advance(u, c, x);
-  if (ok) best.items = std::move(items);
+  if (ok) std::swap(best.items, items);
 }
 
 }  // namespace linecrew::planner::greedy

@@ -45,6 +45,13 @@ class DirectMemo {
   /// Remembers `value` for `key` at `index`: in the way holding `key` already, else in a free
   /// one, else in the one used least recently.
   const Value& put(std::size_t index, const Key& key, Value value) {
+    Value& slot = claim(index, key);
+    slot = std::move(value);
+    return slot;
+  }
+  /// The way put() would use for `key` at `index`, now holding `key`: the caller overwrites its
+  /// value in place (an old value's buffers are reused, not freed and allocated again).
+  Value& claim(std::size_t index, const Key& key) {
     Way* w = &ways_[2 * index];
     const auto holds = [&](const Way& x) { return x.stamp == stamp_ && x.key == key; };
     const bool first =
@@ -52,7 +59,6 @@ class DirectMemo {
                         (w[0].stamp != stamp_ || (w[1].stamp == stamp_ && w[0].used <= w[1].used)));
     Way& slot = first ? w[0] : w[1];
     slot.key = key;
-    slot.value = std::move(value);
     slot.stamp = stamp_;
     slot.used = ++clock_;
     return slot.value;

@@ -349,10 +349,22 @@ class Engine {
     double out = 0.0;
     double old = 0.0;
   };
+  /// Whether the delay bounds hold at position `p`: not at the end, nor before an airborne
+  /// wait (it hovers where the UAV will be, so it moves with the insertion: the flights after
+  /// it change).
+  static bool bounded_at(const UavSched& u, std::size_t p) {
+    return p < u.items.size() && !hovers_in_place(u.items[p]);
+  }
   /// The delay and energy bounds at position `p` (cursor `c`) on top of the cost bound `lb`:
-  /// false when no variant can fit or beat `bar`; `plain_loses` when the plain one cannot.
-  bool delay_bounds(const UavSched& u, const Cursor& c, std::size_t p, double work, double lb,
-                    const Legs& legs, double bar, bool& plain_loses) const;
+  /// false when no variant can fit the time; `plain_loses` when the plain one (no recharge)
+  /// cannot fit or beat `bar`.
+  bool plain_bound(const UavSched& u, const TaskInfo& info, const Cursor& c, std::size_t p,
+                   double lb, const Legs& legs, double bar, bool& plain_loses) const;
+  /// Whether no variant holding a recharge at position `p` can fit or beat `bar`: the
+  /// recharge's time delays the task and the items after it, up to and past the next recharge
+  /// (by what that one's shortening does not make up for).
+  bool recharged_loses(const UavSched& u, const TaskInfo& info, const Cursor& c, std::size_t p,
+                       double lb, const Legs& legs, double bar) const;
   /// After building a variant (ending at cursor `w`): whether its exact extra energy and delay
   /// still fit the margins and tolerances of position `p`.
   bool variant_fits(const UavSched& u, const Cursor& c, const Cursor& w, std::size_t p, int option,
@@ -451,9 +463,10 @@ class Engine {
   /// reference is valid until the next call (the memo may reuse its way).
   const Approach& best_approach(const UavSched& u, int task, int slot, double start,
                                 double offset) const;
-  /// best_approach without the cache: a function of `u`'s UAV and end cursor and the arguments.
-  Approach compute_approach(const UavSched& u, int task, int slot, double start,
-                            double offset) const;
+  /// best_approach without the cache, into `best` (its buffers reused): a function of `u`'s
+  /// UAV and end cursor and the arguments.
+  void compute_approach(const UavSched& u, int task, int slot, double start, double offset,
+                        Approach& best) const;
   /// best_approach's last touch: a UAV idle on the ground gets an explicit landed wait.
   void add_landed_wait(const UavSched& u, const Cursor& c0, const model::Vec3& place, double start,
                        Approach& best) const;
@@ -606,7 +619,8 @@ class Engine {
   // set chosen by the start and offset asked.
   static constexpr std::size_t kApproachSets = 8;
   mutable DirectMemo<EndKey, Approach> approach_cache_;
-  mutable Approach approach_scratch_;  // best_approach's answer when not memoised
+  mutable Approach approach_scratch_;                   // best_approach's answer when not memoised
+  mutable std::vector<Item> approach_variant_scratch_;  // compute_approach's variant buffer
   // Arrivals are asked ~10^6 times per small mission (every relay cut, every capable UAV), often
   // again for an unchanged UAV: a memo per UAV, slot and variant (direct_memo.hpp).
   mutable DirectMemo<EndKey, Arrival> arrival_cache_;

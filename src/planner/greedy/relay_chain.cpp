@@ -23,6 +23,7 @@ constexpr double kBoundSlack = 1e-6;
 bool Engine::run_relays(BlockBuild& b) {
   const TaskInfo& info = tasks_[static_cast<std::size_t>(b.task)];
   const auto& task = *info.task;
+  Approach app;  // the relief's approach; its buffer reused from cut to cut
   for (int guard = 0; guard < 64 * b.slots; ++guard) {
     int k = -1;
     for (int j = 0; j < b.slots; ++j) {
@@ -33,7 +34,6 @@ bool Engine::run_relays(BlockBuild& b) {
     const double at = b.cut[static_cast<std::size_t>(k)];
     const double offset = b.reached[static_cast<std::size_t>(k)];
     const int leaving = b.member[static_cast<std::size_t>(k)];
-    Approach app;
     const int relief = best_relief(b, k, at, offset, leaving, app);
     if (relief < 0) {
       if (b.policy.delta > 0.0 && postpone_cut(b, k, leaving)) continue;

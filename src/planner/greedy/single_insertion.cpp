@@ -187,10 +187,17 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
                      weights_.makespan * std::max(0.0, lb_end2 - makespan_) +
                      weights_.travel_distance * detour;
   if (prune_insertions && lb2 >= best.cost && loses(lb2, gain_any(), best.cost)) return true;
+  const Legs legs{d_in, d_out, d_old};
   bool plain_loses = false;
-  if (prune_insertions &&
-      !delay_bounds(u, c, p, work, lb2, {d_in, d_out, d_old}, best.cost, plain_loses))
-    return true;
+  // Whether every variant holding a recharge is known to lose (worked out when first needed).
+  bool recharged_known = !prune_insertions;
+  if (prune_insertions) {
+    if (!plain_bound(u, info, c, p, lb2, legs, best.cost, plain_loses)) return true;
+    if (plain_loses) {
+      if (recharged_loses(u, info, c, p, lb2, legs, best.cost)) return true;
+      recharged_known = true;
+    }
+  }
   Item ex;
   ex.kind = StepKind::execute;
   ex.task = t;
@@ -198,11 +205,16 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
   ex.length = work;
   ex.last_piece = true;
   // Variants (bits): 1 = recharge first (with a full battery: wait landed at the station);
-  // 2 = (tool tasks) recharge after fetching the tool.
-  // The plain variant is taken when it beats the best so far; otherwise the cheapest of all.
+  // 2 = (tool tasks) recharge after fetching the tool. Every one but the plain one (0) holds a
+  // recharge. The plain variant is taken when it beats the best so far; otherwise the cheapest
+  // of all.
   const int options = info.tool >= 0 && c.tool != info.tool ? 4 : 2;
   std::vector<Item>& ins = insertion_scratch_;
   for (int option = plain_loses ? 1 : 0; option < options; ++option) {
+    if (option == 1 && !recharged_known) {
+      recharged_known = true;
+      if (recharged_loses(u, info, c, p, lb2, legs, best.cost)) break;
+    }
     ++nodes;
     bool stop = false;
     if (!single_variant(u, info, c, option, ex, ins, stop)) {
@@ -213,8 +225,7 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
     bool ok = true;
     for (auto& x : ins) ok = ok && advance(u, w, x);
     if (!ok) continue;
-    if (prune_insertions && p < n && !variant_fits(u, c, w, p, option, {d_in, d_out, d_old}))
-      continue;
+    if (prune_insertions && p < n && !variant_fits(u, c, w, p, option, legs)) continue;
     const double own = type_cost + j3 + completion_cost(info, ins.back().end);
     double end = 0.0;
     const double cost =
@@ -232,65 +243,87 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
   return true;
 }
 
-bool Engine::delay_bounds(const UavSched& u, const Cursor& c, std::size_t p, double work, double lb,
-                          const Legs& legs, double bar, bool& plain_loses) const {
+bool Engine::plain_bound(const UavSched& u, const TaskInfo& info, const Cursor& c, std::size_t p,
+                         double lb, const Legs& legs, double bar, bool& plain_loses) const {
   // Item p started as soon as the flight from c allowed (else its weights are 0), so every
   // variant delays it by at least the direct detour's flight time plus the work (a station or
   // depot on the way only lengthens it). Margins keep rounding from pruning a winner.
-  // An airborne wait there hovers where the UAV will be, so it moves with the insertion: the
-  // flights after it change and none of these bounds hold.
-  const bool bounded = p < u.items.size() && !hovers_in_place(u.items[p]);
-  double delay = 0.0;
+  const double work = info.task->duration - info.done;
   double lb_plain = lb;
   bool plain_fits = true;
-  if (bounded) {
-    const double detour = legs.in + legs.out - legs.old;
-    delay = std::max(0.0, detour) / u.uav->speed + work;
+  if (bounded_at(u, p)) {
+    const double delay = std::max(0.0, legs.in + legs.out - legs.old) / u.uav->speed + work;
     // Past what the schedule absorbs before an anchored execute, no variant fits (the plain
     // one, without a recharge, is held by the recharges too).
     const double slack = 1e-9 * std::max(1.0, c.time + delay);
     if (delay > u.bounds.delay_tolerance_any[p] + slack) return false;
     plain_fits = delay <= u.bounds.delay_tolerance_plain[p] + slack;
-    // The plain variant spends at least the work and the detour's flight more before item p.
-    // (Worked out only when the time fits.)
-    if (plain_fits) {
-      const double spent = battery_.work_energy(*u.uav, work) + home_energy(u, legs.in) +
-                           home_energy(u, legs.out) - home_energy(u, legs.old);
-      plain_fits =
-          spent <= u.bounds.energy_margin[p] + 1e-9 * std::max(1.0, u.uav->battery.capacity);
-    }
     lb_plain += delay * u.bounds.delay_weight_plain[p];
   }
-  // What the rest of the schedule may gain lowers both bounds (delay_weights).
+  // What the rest of the schedule may gain lowers the bound (delay_weights).
+  // (Worked out only when the bound reaches the bar: a gain can only weaken it.)
   const double margin = 1e-9 * std::max(1.0, std::abs(bar));
-  // (Worked out only when a bound reaches the bar: a gain can only weaken it.)
   plain_loses = !plain_fits ||
                 (lb_plain - margin >= bar &&
                  loses(lb_plain - margin, rest_gain(u, p, false, legs.in, c.charge, 0.0), bar));
-  if (!plain_loses) return true;
-  // Every variant loses when the plain one does and so do those holding a recharge.
-  double lb_recharged = lb;
-  double late = 0.0;
-  if (bounded) {
-    // A variant holding a recharge also spends that recharge's time: it starts with at most
-    // the charge at c, so it takes at least as long as one from c's charge (a recharge is never
-    // shorter from a lower charge).
-    const double delay_recharged = delay + battery_.recharge_duration(*u.uav, c.charge);
-    if (delay_recharged >
-        u.bounds.delay_tolerance_any[p] + 1e-9 * std::max(1.0, c.time + delay_recharged))
-      return false;
-    lb_recharged += delay_recharged * u.bounds.delay_weight_any[p];
-    // The same delay reaches the first recharge ahead when every step up to it passes it on:
-    // the recharge's shortening then first makes up for it.
-    late = u.bounds.reaches_recharge[p] ? delay_recharged : 0.0;
+  if (!plain_loses && bounded_at(u, p)) {
+    // The plain variant spends at least the work and the detour's flight more before item p.
+    // (Worked out only when the cost does not already lose.)
+    const double spent = battery_.work_energy(*u.uav, work) + home_energy(u, legs.in) +
+                         home_energy(u, legs.out) - home_energy(u, legs.old);
+    plain_loses = spent > u.bounds.energy_margin[p] + 1e-9 * std::max(1.0, u.uav->battery.capacity);
   }
-  return !(lb_recharged - margin >= bar &&
-           loses(lb_recharged - margin, rest_gain(u, p, true, legs.in, c.charge, late), bar));
+  return true;
+}
+
+bool Engine::recharged_loses(const UavSched& u, const TaskInfo& info, const Cursor& c,
+                             std::size_t p, double lb, const Legs& legs, double bar) const {
+  // A variant holding a recharge also spends that recharge's time: it starts with at most the
+  // charge at c, so it takes at least as long as one from c's charge (a recharge is never
+  // shorter from a lower charge). The task itself ends that much later too (lb holds its end
+  // after the direct flight), and so do item p and the items the delay reaches from there.
+  const double work = info.task->duration - info.done;
+  const double recharge = battery_.recharge_duration(*u.uav, c.charge);
+  const auto own = [&](double end) {
+    return completion_cost(info, end) + weights_.makespan * std::max(0.0, end - makespan_);
+  };
+  const double flown = c.time + legs.in / u.uav->speed;
+  const double arrival = info.task->arrival_time;
+  double bound =
+      lb + own(std::max(flown + recharge, arrival) + work) - own(std::max(flown, arrival) + work);
+  double late = 0.0;
+  if (bounded_at(u, p)) {
+    const double delay =
+        std::max(0.0, legs.in + legs.out - legs.old) / u.uav->speed + work + recharge;
+    if (delay > u.bounds.delay_tolerance_any[p] + 1e-9 * std::max(1.0, c.time + delay)) return true;
+    bound += delay * u.bounds.delay_weight_any[p];
+    // The same delay reaches the first recharge ahead when every step up to it passes it on:
+    // the recharge's shortening then first makes up for it. What it does not make up for (a
+    // clean one shortens by at most first_recharge_shortening) goes on past it, where both
+    // timings continue from a full battery: with the plain weights from there on.
+    late = u.bounds.reaches_recharge[p] ? delay : 0.0;
+  }
+  const double margin = 1e-9 * std::max(1.0, std::abs(bar));
+  double gain = -1.0;  // (worked out once, when first needed)
+  const auto bound_loses = [&] {
+    if (bound - margin < bar) return false;
+    if (gain < 0.0) gain = rest_gain(u, p, true, legs.in, c.charge, late);
+    return loses(bound - margin, gain, bar);
+  };
+  if (bound_loses()) return true;
+  if (!(late > 0.0)) return false;  // (then bounded_at, and u.bounds is that of the schedule)
+  const std::size_t k = u.bounds.next_recharge[p];
+  if (!(k < u.items.size() && u.bounds.clean_recharge[k])) return false;
+  const double more = u.uav->battery.capacity - c.charge + home_energy(u, legs.in);
+  const double residual = late - first_recharge_shortening(u, p, more);
+  if (!(residual > 0.0) || !(u.bounds.delay_weight_plain[k + 1] > 0.0)) return false;
+  bound += residual * u.bounds.delay_weight_plain[k + 1];
+  return bound_loses();
 }
 
 bool Engine::variant_fits(const UavSched& u, const Cursor& c, const Cursor& w, std::size_t p,
                           int option, const Legs& legs) const {
-  if (hovers_in_place(u.items[p])) return true;  // see delay_bounds
+  if (hovers_in_place(u.items[p])) return true;  // see bounded_at
   // Energy: item p and the ones energy_margin covers start with less charge by exactly the
   // insertion's cost; more than their margin (plus rounding) cannot fit.
   const double spent =
