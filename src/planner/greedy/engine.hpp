@@ -151,6 +151,9 @@ struct InsertionBounds {
   /// An airborne wait there or later (it moves with an insertion right before it, which
   /// changes the next flight: a later position may gain more, so no break there).
   std::vector<char> wait_ahead;
+  /// The slack of the items from there up to the next recharge: the most of a delay they
+  /// absorb before it reaches that recharge.
+  std::vector<double> slack_to_recharge;
 };
 
 /// One UAV's schedule.
@@ -365,6 +368,10 @@ class Engine {
   /// (by what that one's shortening does not make up for).
   bool recharged_loses(const UavSched& u, const TaskInfo& info, const Cursor& c, std::size_t p,
                        double lb, const Legs& legs, double bar) const;
+  /// Whether a delay of `delay` at position `p` from a variant holding a recharge surely
+  /// misses an anchored execute past the next recharge of the schedule (`slack`: rounding).
+  bool past_recharge_missed(const UavSched& u, const Cursor& c, std::size_t p, const Legs& legs,
+                            double delay, double slack) const;
   /// After building a variant (ending at cursor `w`): whether its exact extra energy and delay
   /// still fit the margins and tolerances of position `p`.
   bool variant_fits(const UavSched& u, const Cursor& c, const Cursor& w, std::size_t p, int option,

@@ -64,6 +64,7 @@ void Engine::delay_weights(UavSched& u, std::size_t first) {
   u.bounds.gain_plain.assign(n + 1, 0.0);
   u.bounds.slope_sum.assign(n + 1, 0.0);
   u.bounds.wait_ahead.assign(n + 1, 0);
+  u.bounds.slack_to_recharge.assign(n + 1, 0.0);
   // A recharge lengthens a delay or keeps it when the charge arriving there is lower: true
   // for an insertion without a recharge, unless some item since the last recharge hovers (a
   // delay shortens its hover and so leaves more charge).
@@ -93,6 +94,7 @@ void Engine::delay_weights(UavSched& u, std::size_t first) {
     u.bounds.gain_any_max[j] =
         std::max(u.bounds.gain_plain[j] + first_clean_drop, u.bounds.gain_any_max[j + 1]);
     u.bounds.wait_ahead[j] = u.bounds.wait_ahead[j + 1] || hovers_in_place(x);
+    u.bounds.slack_to_recharge[j] = recharge ? 0.0 : x.slack + u.bounds.slack_to_recharge[j + 1];
     double& plain = u.bounds.delay_tolerance_plain[j];
     double& any = u.bounds.delay_tolerance_any[j];
     if (x.kind == StepKind::execute && x.anchored) {
@@ -295,7 +297,9 @@ bool Engine::recharged_loses(const UavSched& u, const TaskInfo& info, const Curs
   if (bounded_at(u, p)) {
     const double delay =
         std::max(0.0, legs.in + legs.out - legs.old) / u.uav->speed + work + recharge;
-    if (delay > u.bounds.delay_tolerance_any[p] + 1e-9 * std::max(1.0, c.time + delay)) return true;
+    const double slack = 1e-9 * std::max(1.0, c.time + delay);
+    if (delay > u.bounds.delay_tolerance_any[p] + slack) return true;
+    if (past_recharge_missed(u, c, p, legs, delay, slack)) return true;
     bound += delay * u.bounds.delay_weight_any[p];
     // The same delay reaches the first recharge ahead when every step up to it passes it on:
     // the recharge's shortening then first makes up for it. What it does not make up for (a
@@ -319,6 +323,24 @@ bool Engine::recharged_loses(const UavSched& u, const TaskInfo& info, const Curs
   if (!(residual > 0.0) || !(u.bounds.delay_weight_plain[k + 1] > 0.0)) return false;
   bound += residual * u.bounds.delay_weight_plain[k + 1];
   return bound_loses();
+}
+
+bool Engine::past_recharge_missed(const UavSched& u, const Cursor& c, std::size_t p,
+                                  const Legs& legs, double delay, double slack) const {
+  // With no anchored execute before the next recharge k (else delay_tolerance_any is finite
+  // and holds), the items up to k absorb at most their slack and k itself at most its
+  // shortening: the rest reaches the items past k, where both timings continue from a full
+  // battery, so the plain tolerance there holds.
+  const std::size_t k = u.bounds.next_recharge[p];
+  if (k >= u.items.size() || u.bounds.delay_tolerance_any[p] < kInf) return false;
+  const double after = u.bounds.delay_tolerance_plain[k + 1];
+  if (!(after < kInf)) return false;
+  const double reaching = delay - u.bounds.slack_to_recharge[p];
+  const Item& r = u.items[k];
+  if (reaching - (r.end - r.start) > after + slack) return true;  // (at most its whole length)
+  if (!u.bounds.clean_recharge[k]) return false;
+  const double more = u.uav->battery.capacity - c.charge + home_energy(u, legs.in);
+  return reaching - first_recharge_shortening(u, p, more) > after + slack;
 }
 
 bool Engine::variant_fits(const UavSched& u, const Cursor& c, const Cursor& w, std::size_t p,
