@@ -304,7 +304,22 @@ class Engine {
   bool locate(const Cursor& c, Item& it, double& home) const;
   /// Start of an item reached `earliest`; false when it breaks an anchor or a tool rule.
   bool item_start(const Cursor& c, const Item& it, double earliest, double& start) const;
-  Cursor cursor_before(const UavSched& u, std::size_t pos) const;
+  /// Where `u` is before item `pos` (inline: asked at every position of every insertion scan).
+  Cursor cursor_before(const UavSched& u, std::size_t pos) const {
+    if (pos == 0) return u.initial;
+    const Item& it = u.items[pos - 1];
+    Cursor c;
+    c.pos = it.place;
+    c.time = it.end;
+    c.charge = it.charge_end;
+    c.tool = it.tool_after;
+    c.landed = it.landed_after;
+    c.emergency = false;
+    c.dist = it.dist_cum;
+    c.max_exec_end = it.max_exec_end;
+    c.near_station = it.near_station;
+    return c;
+  }
   Cursor end_cursor(const UavSched& u) const { return cursor_before(u, u.items.size()); }
   bool resimulate(UavSched& u, std::size_t from);
   void refresh_makespan();
@@ -315,7 +330,15 @@ class Engine {
   int detour_station(const Cursor& c, int target_station, const model::Vec3& target) const;
   bool capable(const UavSched& u, const TaskInfo& t) const;
   bool tool_prefix(const UavSched& u, int carried, int needed, std::vector<Item>& out) const;
-  double completion_cost(const TaskInfo& t, double end) const;
+  /// The completion terms of `t` ending at `end` (inline, as cursor_before).
+  double completion_cost(const TaskInfo& t, double end) const {
+    const auto& task = *t.task;
+    double cost =
+        weights_.weighted_completion * task.priority * std::max(0.0, end - task.arrival_time);
+    if (task.deadline)
+      cost += weights_.deadline_excess * task.priority * std::max(0.0, end - *task.deadline);
+    return cost;
+  }
   /// Longest work a UAV starting a piece at `charge_start` can do at slot `slot` of `t`.
   double piece_capacity(const UavSched& u, const TaskInfo& t, int slot, double charge_start) const;
   /// An execute item of `task` at `slot` (length 0: to be set).

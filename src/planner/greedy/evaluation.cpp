@@ -103,15 +103,6 @@ bool Engine::tool_prefix(const UavSched& /*u*/, int carried, int needed,
   return true;
 }
 
-double Engine::completion_cost(const TaskInfo& t, double end) const {
-  const auto& task = *t.task;
-  double cost =
-      weights_.weighted_completion * task.priority * std::max(0.0, end - task.arrival_time);
-  if (task.deadline)
-    cost += weights_.deadline_excess * task.priority * std::max(0.0, end - *task.deadline);
-  return cost;
-}
-
 double Engine::piece_capacity(const UavSched& u, const TaskInfo& t, int slot,
                               double charge_start) const {
   const double spare = charge_start - u.uav->battery.reserve -
@@ -277,22 +268,6 @@ bool Engine::advance_located(const UavSched& u, Cursor& c, Item& it) const {
   c.landed = it.landed_after;
   if (it.kind == StepKind::recharge) c.emergency = false;
   return true;
-}
-
-Cursor Engine::cursor_before(const UavSched& u, std::size_t pos) const {
-  if (pos == 0) return u.initial;
-  const Item& it = u.items[pos - 1];
-  Cursor c;
-  c.pos = it.place;
-  c.time = it.end;
-  c.charge = it.charge_end;
-  c.tool = it.tool_after;
-  c.landed = it.landed_after;
-  c.emergency = false;
-  c.dist = it.dist_cum;
-  c.max_exec_end = it.max_exec_end;
-  c.near_station = it.near_station;
-  return c;
 }
 
 bool Engine::resimulate(UavSched& u, std::size_t from) {
