@@ -148,11 +148,18 @@ bool Engine::choose_members(BlockBuild& b, int strategy) {
 bool Engine::place_first_pieces(BlockBuild& b) {
   const TaskInfo& info = tasks_[static_cast<std::size_t>(b.task)];
   const double done = info.done;
-  std::vector<Approach> apps(static_cast<std::size_t>(b.slots));
-  std::vector<double> limits(static_cast<std::size_t>(b.slots), 0.0);
+  // Buffers kept from block to block (their item vectors too): asked for every crew size,
+  // strategy and member choice of every block task.
+  std::vector<Approach>& apps = first_approaches_scratch_;
+  std::vector<double>& limits = first_limits_scratch_;
+  apps.resize(static_cast<std::size_t>(b.slots));
+  limits.assign(static_cast<std::size_t>(b.slots), 0.0);
   for (int k = 0; k < b.slots; ++k) {
     const auto ks = static_cast<std::size_t>(k);
     const UavSched& u = uavs_[static_cast<std::size_t>(b.member[ks])];
+    apps[ks].items.clear();
+    apps[ks].charge_start = -kInf;
+    apps[ks].distance = 0.0;
     if (!b.continuation) {
       apps[ks] = best_approach(u, b.task, k, b.start, done);
     } else {

@@ -651,6 +651,8 @@ class Engine {
   mutable DirectMemo<EndKey, Approach> approach_cache_;
   mutable Approach approach_scratch_;                   // best_approach's answer when not memoised
   mutable std::vector<Item> approach_variant_scratch_;  // compute_approach's variant buffer
+  std::vector<Approach> first_approaches_scratch_;      // place_first_pieces' approaches
+  std::vector<double> first_limits_scratch_;            // and their pieces' limits
   // Arrivals are asked ~10^6 times per small mission (every relay cut, every capable UAV), often
   // again for an unchanged UAV: a memo per UAV, slot and variant (direct_memo.hpp).
   mutable DirectMemo<EndKey, Arrival> arrival_cache_;
