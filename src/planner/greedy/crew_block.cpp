@@ -157,12 +157,10 @@ bool Engine::place_first_pieces(BlockBuild& b) {
   for (int k = 0; k < b.slots; ++k) {
     const auto ks = static_cast<std::size_t>(k);
     const UavSched& u = uavs_[static_cast<std::size_t>(b.member[ks])];
-    apps[ks].items.clear();
-    apps[ks].charge_start = -kInf;
-    apps[ks].distance = 0.0;
     if (!b.continuation) {
       apps[ks] = best_approach(u, b.task, k, b.start, done);
     } else {
+      apps[ks].reset();
       // Continue in place: the first step is the task itself, starting now, no travel.
       Item ex = execute_item(b.task, k, done);
       ex.anchored = true;
@@ -324,9 +322,7 @@ void Engine::compute_approach(const UavSched& u, int task, int slot, double star
   ex.length = 0.0;
   ex.anchored = true;
   ex.anchor = start;
-  best.items.clear();
-  best.charge_start = -kInf;
-  best.distance = 0.0;
+  best.reset();
   // A losing variant's buffer is reused by the next one (and by the next call).
   std::vector<Item>& ins = approach_variant_scratch_;
   for (int option = 0; option < 3; ++option) {

@@ -393,8 +393,14 @@ class Engine {
                        double lb, const Legs& legs, double bar) const;
   /// Whether a delay of `delay` at position `p` from a variant holding a recharge surely
   /// misses an anchored execute past the next recharge of the schedule (`slack`: rounding).
+  /// `shortening`: recharged_shortening's memo.
   bool past_recharge_missed(const UavSched& u, const Cursor& c, std::size_t p, const Legs& legs,
-                            double delay, double slack) const;
+                            double delay, double slack, double& shortening) const;
+  /// How much sooner the schedule's next recharge from `p` may end after a variant holding a
+  /// recharge (first_recharge_shortening with what such a variant may leave above the charge
+  /// at `c`); worked out once into `memo` (negative: not yet).
+  double recharged_shortening(const UavSched& u, const Cursor& c, std::size_t p, const Legs& legs,
+                              double& memo) const;
   /// After building a variant (ending at cursor `w`): whether its exact extra energy and delay
   /// still fit the margins and tolerances of position `p`.
   bool variant_fits(const UavSched& u, const Cursor& c, const Cursor& w, std::size_t p, int option,
@@ -444,6 +450,12 @@ class Engine {
     std::vector<Item> items;  // prefix + the anchored execute (length to be set)
     double charge_start = -kInf;
     double distance = 0.0;
+    /// Back to none found, keeping the items' buffer.
+    void reset() {
+      items.clear();
+      charge_start = -kInf;
+      distance = 0.0;
+    }
   };
   /// How relay members are cut: at their battery limit only (delta 0), or on a rotation that
   /// staggers the cuts `delta` seconds apart (first stints delta, 2·delta, ... per slot, later

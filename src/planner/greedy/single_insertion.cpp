@@ -294,12 +294,13 @@ bool Engine::recharged_loses(const UavSched& u, const TaskInfo& info, const Curs
   double bound =
       lb + own(std::max(flown + recharge, arrival) + work) - own(std::max(flown, arrival) + work);
   double late = 0.0;
+  double shortening = -1.0;  // (recharged_shortening's memo)
   if (bounded_at(u, p)) {
     const double delay =
         std::max(0.0, legs.in + legs.out - legs.old) / u.uav->speed + work + recharge;
     const double slack = 1e-9 * std::max(1.0, c.time + delay);
     if (delay > u.bounds.delay_tolerance_any[p] + slack) return true;
-    if (past_recharge_missed(u, c, p, legs, delay, slack)) return true;
+    if (past_recharge_missed(u, c, p, legs, delay, slack, shortening)) return true;
     bound += delay * u.bounds.delay_weight_any[p];
     // The same delay reaches the first recharge ahead when every step up to it passes it on:
     // the recharge's shortening then first makes up for it. What it does not make up for (a
@@ -318,15 +319,24 @@ bool Engine::recharged_loses(const UavSched& u, const TaskInfo& info, const Curs
   if (!(late > 0.0)) return false;  // (then bounded_at, and u.bounds is that of the schedule)
   const std::size_t k = u.bounds.next_recharge[p];
   if (!(k < u.items.size() && u.bounds.clean_recharge[k])) return false;
-  const double more = u.uav->battery.capacity - c.charge + home_energy(u, legs.in);
-  const double residual = late - first_recharge_shortening(u, p, more);
+  const double residual = late - recharged_shortening(u, c, p, legs, shortening);
   if (!(residual > 0.0) || !(u.bounds.delay_weight_plain[k + 1] > 0.0)) return false;
   bound += residual * u.bounds.delay_weight_plain[k + 1];
   return bound_loses();
 }
 
+double Engine::recharged_shortening(const UavSched& u, const Cursor& c, std::size_t p,
+                                    const Legs& legs, double& memo) const {
+  if (memo < 0.0) {
+    const double more = u.uav->battery.capacity - c.charge + home_energy(u, legs.in);
+    memo = first_recharge_shortening(u, p, more);
+  }
+  return memo;
+}
+
 bool Engine::past_recharge_missed(const UavSched& u, const Cursor& c, std::size_t p,
-                                  const Legs& legs, double delay, double slack) const {
+                                  const Legs& legs, double delay, double slack,
+                                  double& shortening) const {
   // With no anchored execute before the next recharge k (else delay_tolerance_any is finite
   // and holds), the items up to k absorb at most their slack and k itself at most its
   // shortening: the rest reaches the items past k, where both timings continue from a full
@@ -339,8 +349,7 @@ bool Engine::past_recharge_missed(const UavSched& u, const Cursor& c, std::size_
   const Item& r = u.items[k];
   if (reaching - (r.end - r.start) > after + slack) return true;  // (at most its whole length)
   if (!u.bounds.clean_recharge[k]) return false;
-  const double more = u.uav->battery.capacity - c.charge + home_energy(u, legs.in);
-  return reaching - first_recharge_shortening(u, p, more) > after + slack;
+  return reaching - recharged_shortening(u, c, p, legs, shortening) > after + slack;
 }
 
 bool Engine::variant_fits(const UavSched& u, const Cursor& c, const Cursor& w, std::size_t p,
