@@ -154,6 +154,12 @@ struct InsertionBounds {
   /// The slack of the items from there up to the next recharge: the most of a delay they
   /// absorb before it reaches that recharge.
   std::vector<double> slack_to_recharge;
+  /// Per item: the length of a recharge from the charge before it (what a variant holding a
+  /// recharge there spends at least on it).
+  std::vector<double> recharge_before;
+  /// Per item: for a recharge, its length from the charge it starts with (the battery model's,
+  /// as first_recharge_shortening compares it with a higher charge).
+  std::vector<double> recharge_length;
 };
 
 /// One UAV's schedule.
@@ -389,8 +395,9 @@ class Engine {
   /// Whether no variant holding a recharge at position `p` can fit or beat `bar`: the
   /// recharge's time delays the task and the items after it, up to and past the next recharge
   /// (by what that one's shortening does not make up for).
+  /// `shortening`: recharged_shortening's memo for this position.
   bool recharged_loses(const UavSched& u, const TaskInfo& info, const Cursor& c, std::size_t p,
-                       double lb, const Legs& legs, double bar) const;
+                       double lb, const Legs& legs, double bar, double& shortening) const;
   /// Whether a delay of `delay` at position `p` from a variant holding a recharge surely
   /// misses an anchored execute past the next recharge of the schedule (`slack`: rounding).
   /// `shortening`: recharged_shortening's memo.
@@ -398,8 +405,8 @@ class Engine {
                             double delay, double slack, double& shortening) const;
   /// How much sooner the schedule's next recharge from `p` may end after a variant holding a
   /// recharge (first_recharge_shortening with what such a variant may leave above the charge
-  /// at `c`); worked out once into `memo` (negative: not yet).
-  double recharged_shortening(const UavSched& u, const Cursor& c, std::size_t p, const Legs& legs,
+  /// at `c`, with a first flight `d_in` long); worked out once into `memo` (negative: not yet).
+  double recharged_shortening(const UavSched& u, const Cursor& c, std::size_t p, double d_in,
                               double& memo) const;
   /// After building a variant (ending at cursor `w`): whether its exact extra energy and delay
   /// still fit the margins and tolerances of position `p`.
@@ -411,11 +418,11 @@ class Engine {
     return tasks_[static_cast<std::size_t>(x.task)].slope;
   }
   /// How much the cost of `u`'s items from `p` on may drop with an insertion at `p` (any
-  /// variant, or one without a recharge; `d_in`: the flight into the insertion, `charge`: the
-  /// charge before it).
-  /// `late`: how much later the first recharge ahead surely starts.
-  double rest_gain(const UavSched& u, std::size_t p, bool any, double d_in, double charge,
-                   double late) const;
+  /// variant, or one without a recharge; `d_in`: the flight into the insertion from cursor `c`).
+  /// `late`: how much later the first recharge ahead surely starts; `shortening`:
+  /// recharged_shortening's memo for this position.
+  double rest_gain(const UavSched& u, const Cursor& c, std::size_t p, bool any, double d_in,
+                   double late, double& shortening) const;
   /// How much the cost of the items after the first recharge from `j` on may drop when that
   /// recharge is clean and the UAV arrives there with up to `delta` more charge than before.
   double first_recharge_gain(const UavSched& u, std::size_t j, double delta, double late) const;

@@ -65,6 +65,11 @@ void Engine::delay_weights(UavSched& u, std::size_t first) {
   u.bounds.slope_sum.assign(n + 1, 0.0);
   u.bounds.wait_ahead.assign(n + 1, 0);
   u.bounds.slack_to_recharge.assign(n + 1, 0.0);
+  u.bounds.recharge_before.assign(n, 0.0);
+  u.bounds.recharge_length.assign(n, 0.0);
+  const auto charge_before = [&](std::size_t j) {
+    return j == 0 ? u.initial.charge : u.items[j - 1].charge_end;
+  };
   // A recharge lengthens a delay or keeps it when the charge arriving there is lower: true
   // for an insertion without a recharge, unless some item since the last recharge hovers (a
   // delay shortens its hover and so leaves more charge).
@@ -95,6 +100,8 @@ void Engine::delay_weights(UavSched& u, std::size_t first) {
         std::max(u.bounds.gain_plain[j] + first_clean_drop, u.bounds.gain_any_max[j + 1]);
     u.bounds.wait_ahead[j] = u.bounds.wait_ahead[j + 1] || hovers_in_place(x);
     u.bounds.slack_to_recharge[j] = recharge ? 0.0 : x.slack + u.bounds.slack_to_recharge[j + 1];
+    u.bounds.recharge_before[j] = battery_.recharge_duration(*u.uav, charge_before(j));
+    if (recharge) u.bounds.recharge_length[j] = battery_.recharge_duration(*u.uav, x.charge_start);
     double& plain = u.bounds.delay_tolerance_plain[j];
     double& any = u.bounds.delay_tolerance_any[j];
     if (x.kind == StepKind::execute && x.anchored) {
@@ -115,19 +122,24 @@ void Engine::delay_weights(UavSched& u, std::size_t first) {
   }
 }
 
-double Engine::rest_gain(const UavSched& u, std::size_t p, bool any, double d_in, double charge,
-                         double late) const {
+double Engine::rest_gain(const UavSched& u, const Cursor& c, std::size_t p, bool any, double d_in,
+                         double late, double& shortening) const {
   if (p >= u.items.size()) return 0.0;
   // The first recharge ahead may be reached with more charge: after a recharge in the
   // insertion, up to a full battery, and with a first flight shorter by up to d_in (flight
   // energy taken as subadditive in distance).
-  const double more = (any ? u.uav->battery.capacity - charge : 0.0) + home_energy(u, d_in);
   // A moved wait ends no earlier than before, but the flight after it may be shorter by up to
   // the flight into the insertion (triangle inequality).
-  if (hovers_in_place(u.items[p]))
+  if (hovers_in_place(u.items[p])) {
+    const double more = (any ? u.uav->battery.capacity - c.charge : 0.0) + home_energy(u, d_in);
     return d_in / u.uav->speed * u.bounds.slope_sum[p + 1] + u.bounds.gain_plain[p + 1] +
            first_recharge_gain(u, p + 1, more, 0.0);
-  return u.bounds.gain_plain[p] + (any ? first_recharge_gain(u, p, more, late) : 0.0);
+  }
+  if (!any) return u.bounds.gain_plain[p];
+  const double sooner = recharged_shortening(u, c, p, d_in, shortening) - late;
+  const double first =
+      sooner > 0.0 ? sooner * u.bounds.slope_sum[u.bounds.next_recharge[p] + 1] : 0.0;
+  return u.bounds.gain_plain[p] + first;
 }
 
 double Engine::first_recharge_gain(const UavSched& u, std::size_t j, double delta,
@@ -142,7 +154,7 @@ double Engine::first_recharge_shortening(const UavSched& u, std::size_t j, doubl
   // (Unclean ones are in gain_plain already, at their full length.)
   const Item& r = u.items[k];
   const double full = u.uav->battery.capacity;
-  const double shorter = battery_.recharge_duration(*u.uav, r.charge_start) -
+  const double shorter = u.bounds.recharge_length[k] -
                          battery_.recharge_duration(*u.uav, std::min(full, r.charge_start + delta));
   return std::clamp(shorter, 0.0, r.end - r.start);
 }
@@ -159,10 +171,11 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
   // bound grows with p (item end times never decrease) and the gain from a later position is
   // at most gain_any_max (unless a moved wait lies ahead), so a loss there may end the scan.
   const double d_in = model::distance(c.pos, place);
+  double shortening = -1.0;  // (recharged_shortening's memo)
   // (Worked out only when a bound reaches the bar: it can only weaken a bound.)
   double gain = -1.0;
   const auto gain_any = [&] {
-    if (gain < 0.0) gain = rest_gain(u, p, true, d_in, c.charge, 0.0);
+    if (gain < 0.0) gain = rest_gain(u, c, p, true, d_in, 0.0, shortening);
     return gain;
   };
   const double lb_end = std::max(c.time, task.arrival_time) + work;
@@ -196,7 +209,7 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
   if (prune_insertions) {
     if (!plain_bound(u, info, c, p, lb2, legs, best.cost, plain_loses)) return true;
     if (plain_loses) {
-      if (recharged_loses(u, info, c, p, lb2, legs, best.cost)) return true;
+      if (recharged_loses(u, info, c, p, lb2, legs, best.cost, shortening)) return true;
       recharged_known = true;
     }
   }
@@ -215,7 +228,7 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
   for (int option = plain_loses ? 1 : 0; option < options; ++option) {
     if (option == 1 && !recharged_known) {
       recharged_known = true;
-      if (recharged_loses(u, info, c, p, lb2, legs, best.cost)) break;
+      if (recharged_loses(u, info, c, p, lb2, legs, best.cost, shortening)) break;
     }
     ++nodes;
     bool stop = false;
@@ -265,9 +278,10 @@ bool Engine::plain_bound(const UavSched& u, const TaskInfo& info, const Cursor& 
   // What the rest of the schedule may gain lowers the bound (delay_weights).
   // (Worked out only when the bound reaches the bar: a gain can only weaken it.)
   const double margin = 1e-9 * std::max(1.0, std::abs(bar));
+  double unused = -1.0;  // (no recharge: rest_gain needs no shortening)
   plain_loses = !plain_fits ||
                 (lb_plain - margin >= bar &&
-                 loses(lb_plain - margin, rest_gain(u, p, false, legs.in, c.charge, 0.0), bar));
+                 loses(lb_plain - margin, rest_gain(u, c, p, false, legs.in, 0.0, unused), bar));
   if (!plain_loses && bounded_at(u, p)) {
     // The plain variant spends at least the work and the detour's flight more before item p.
     // (Worked out only when the cost does not already lose.)
@@ -279,13 +293,16 @@ bool Engine::plain_bound(const UavSched& u, const TaskInfo& info, const Cursor& 
 }
 
 bool Engine::recharged_loses(const UavSched& u, const TaskInfo& info, const Cursor& c,
-                             std::size_t p, double lb, const Legs& legs, double bar) const {
+                             std::size_t p, double lb, const Legs& legs, double bar,
+                             double& shortening) const {
   // A variant holding a recharge also spends that recharge's time: it starts with at most the
   // charge at c, so it takes at least as long as one from c's charge (a recharge is never
   // shorter from a lower charge). The task itself ends that much later too (lb holds its end
   // after the direct flight), and so do item p and the items the delay reaches from there.
   const double work = info.task->duration - info.done;
-  const double recharge = battery_.recharge_duration(*u.uav, c.charge);
+  // (At the end of the schedule the bounds may not be filled: see eval_single.)
+  const double recharge = p < u.items.size() ? u.bounds.recharge_before[p]
+                                             : battery_.recharge_duration(*u.uav, c.charge);
   const auto own = [&](double end) {
     return completion_cost(info, end) + weights_.makespan * std::max(0.0, end - makespan_);
   };
@@ -294,7 +311,6 @@ bool Engine::recharged_loses(const UavSched& u, const TaskInfo& info, const Curs
   double bound =
       lb + own(std::max(flown + recharge, arrival) + work) - own(std::max(flown, arrival) + work);
   double late = 0.0;
-  double shortening = -1.0;  // (recharged_shortening's memo)
   if (bounded_at(u, p)) {
     const double delay =
         std::max(0.0, legs.in + legs.out - legs.old) / u.uav->speed + work + recharge;
@@ -312,23 +328,23 @@ bool Engine::recharged_loses(const UavSched& u, const TaskInfo& info, const Curs
   double gain = -1.0;  // (worked out once, when first needed)
   const auto bound_loses = [&] {
     if (bound - margin < bar) return false;
-    if (gain < 0.0) gain = rest_gain(u, p, true, legs.in, c.charge, late);
+    if (gain < 0.0) gain = rest_gain(u, c, p, true, legs.in, late, shortening);
     return loses(bound - margin, gain, bar);
   };
   if (bound_loses()) return true;
   if (!(late > 0.0)) return false;  // (then bounded_at, and u.bounds is that of the schedule)
   const std::size_t k = u.bounds.next_recharge[p];
   if (!(k < u.items.size() && u.bounds.clean_recharge[k])) return false;
-  const double residual = late - recharged_shortening(u, c, p, legs, shortening);
+  const double residual = late - recharged_shortening(u, c, p, legs.in, shortening);
   if (!(residual > 0.0) || !(u.bounds.delay_weight_plain[k + 1] > 0.0)) return false;
   bound += residual * u.bounds.delay_weight_plain[k + 1];
   return bound_loses();
 }
 
-double Engine::recharged_shortening(const UavSched& u, const Cursor& c, std::size_t p,
-                                    const Legs& legs, double& memo) const {
+double Engine::recharged_shortening(const UavSched& u, const Cursor& c, std::size_t p, double d_in,
+                                    double& memo) const {
   if (memo < 0.0) {
-    const double more = u.uav->battery.capacity - c.charge + home_energy(u, legs.in);
+    const double more = u.uav->battery.capacity - c.charge + home_energy(u, d_in);
     memo = first_recharge_shortening(u, p, more);
   }
   return memo;
@@ -349,7 +365,7 @@ bool Engine::past_recharge_missed(const UavSched& u, const Cursor& c, std::size_
   const Item& r = u.items[k];
   if (reaching - (r.end - r.start) > after + slack) return true;  // (at most its whole length)
   if (!u.bounds.clean_recharge[k]) return false;
-  return reaching - recharged_shortening(u, c, p, legs, shortening) > after + slack;
+  return reaching - recharged_shortening(u, c, p, legs.in, shortening) > after + slack;
 }
 
 bool Engine::variant_fits(const UavSched& u, const Cursor& c, const Cursor& w, std::size_t p,
