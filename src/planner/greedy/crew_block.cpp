@@ -198,12 +198,12 @@ bool Engine::place_piece(BlockBuild& b, int ui, int k, double at, double offset,
   if (!(w > kEps) || (w < task.min_fragment && w < rem)) return false;
   if (!b.relay && w < rem) return false;
   const std::size_t from = u.items.size();
-  std::vector<Item>& items = u.items.edit();
+  std::vector<Item>& items = u.items.edit_from(from);
   items.insert(items.end(), app->items.begin(), app->items.end());
   items.back().length = w;
   items.back().pinned = b.continuation && offset == info.done;
   if (!resimulate(u, from)) {
-    u.items.edit().resize(from);
+    u.items.edit_from(from).resize(from);
     return false;
   }
   const auto ks = static_cast<std::size_t>(k);

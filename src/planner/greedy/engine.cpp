@@ -217,15 +217,23 @@ bool Engine::better(const Proposal& a, const Proposal& b) {
 Engine::Snapshot Engine::snapshot() const {
   Snapshot s;
   s.sizes.reserve(uavs_.size());
-  for (const auto& u : uavs_) s.sizes.push_back(u.items.size());
+  s.versions.reserve(uavs_.size());
+  for (const auto& u : uavs_) {
+    s.sizes.push_back(u.items.size());
+    s.versions.push_back(u.items.version());
+  }
   s.makespan = makespan_;
   return s;
 }
 
 void Engine::rollback(const Snapshot& s) {
   for (std::size_t i = 0; i < uavs_.size(); ++i) {
-    // (Untouched schedules keep their version, and with it their cached bounds.)
-    if (uavs_[i].items.size() != s.sizes[i]) uavs_[i].items.edit().resize(s.sizes[i]);
+    // Constructions only append (or change what they appended): a schedule cut back to its
+    // size is the one of the snapshot again, and keeps its cached bounds.
+    Schedule& items = uavs_[i].items;
+    if (items.size() != s.sizes[i]) items.edit_from(s.sizes[i]).resize(s.sizes[i]);
+    if (items.version() != s.versions[i] && items.prefix_unchanged(s.versions[i], s.sizes[i]))
+      items.restore(s.versions[i]);
   }
   makespan_ = s.makespan;
 }
@@ -277,7 +285,7 @@ void Engine::apply(const Proposal& p, int t) {
     for (const auto& [ui, items] : p.tails) {
       UavSched& u = uavs_[static_cast<std::size_t>(ui)];
       const std::size_t from = u.items.size();
-      u.items.edit().insert(u.items.end(), items.begin(), items.end());
+      u.items.edit_from(from).insert(u.items.end(), items.begin(), items.end());
       resimulate(u, from);
       makespan_ = std::max(makespan_, u.items.back().max_exec_end);
     }
@@ -319,7 +327,7 @@ double Engine::interruption_cost(const Proposal& p, int t) const {
 
 void Engine::commit(const Candidate& c) {
   UavSched& u = uavs_[static_cast<std::size_t>(c.uav)];
-  std::vector<Item>& items = u.items.edit();
+  std::vector<Item>& items = u.items.edit_from(c.pos);
   items.insert(items.begin() + static_cast<std::ptrdiff_t>(c.pos), c.items.begin(), c.items.end());
   resimulate(u, c.pos);
   if (c.pos == 0) u.current_priority = 0.0;  // the continuation is no longer first: J3 paid

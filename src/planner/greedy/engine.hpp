@@ -88,8 +88,10 @@ struct Cursor {
 };
 
 /// A UAV's items, read-only except through edit(): every change goes through it, and it
-/// bumps version(), so what is derived from a schedule (InsertionBounds) is reused exactly as
-/// long as the schedule is unchanged.
+/// moves version() on to a number never used before, so what is derived from a schedule
+/// (InsertionBounds) is reused exactly as long as the schedule is unchanged. Tentative
+/// constructions append and are rolled back: restore() then gives the schedule back the version
+/// it had, so what was derived from it stays valid.
 class Schedule {
  public:
   using const_iterator = std::vector<Item>::const_iterator;
@@ -103,15 +105,37 @@ class Schedule {
   const_iterator begin() const { return items_.begin(); }
   const_iterator end() const { return items_.end(); }
   /// The items to change: the one way to change them (the version moves on).
-  std::vector<Item>& edit() {
-    ++version_;
+  std::vector<Item>& edit() { return edit_from(0); }
+  /// The items to change from index `from` on: those before it stay as they are (appending,
+  /// truncating to `from` or more, changing the items from `from`).
+  std::vector<Item>& edit_from(std::size_t from) {
+    version_ = ++last_version_;
+    while (!edits_.empty() && edits_.back().from >= from) edits_.pop_back();
+    edits_.push_back({version_, from});
     return items_;
   }
   std::uint64_t version() const { return version_; }
+  /// Whether no edit since version `since` reached below index `size`.
+  bool prefix_unchanged(std::uint64_t since, std::size_t size) const {
+    // edits_ is ordered by version with `from` rising: the first edit after `since` left holds
+    // the lowest index any edit after it reached.
+    for (auto it = edits_.rbegin(); it != edits_.rend() && it->version > since; ++it)
+      if (it->from < size) return false;
+    return true;
+  }
+  /// Back to version `v`: only when the items are again exactly what they were then (truncated
+  /// to that size with prefix_unchanged, or reassigned a saved copy).
+  void restore(std::uint64_t v) { version_ = v; }
 
  private:
+  struct Edit {
+    std::uint64_t version;
+    std::size_t from;
+  };
   std::vector<Item> items_;
+  std::vector<Edit> edits_;  // see prefix_unchanged
   std::uint64_t version_ = 0;
+  std::uint64_t last_version_ = 0;
 };
 
 /// Per position of one UAV's schedule: what single insertions there are bounded with
@@ -171,7 +195,8 @@ struct UavSched {
   bool usable = true;
   double current_priority = 0.0;  // priority of a floating in-progress continuation (J3)
   Schedule items;
-  InsertionBounds bounds;  // single-insertion bounds of `items` (a cache: see Schedule)
+  InsertionBounds bounds;          // single-insertion bounds of `items` (a cache: see Schedule)
+  InsertionBounds earlier_bounds;  // the ones before (a relocation tried and undone: its items)
 };
 
 /// The greedy engine: one planning run over one problem.
@@ -259,6 +284,7 @@ class Engine {
   /// Schedule lengths and makespan before a tentative construction (append-only ones).
   struct Snapshot {
     std::vector<std::size_t> sizes;
+    std::vector<std::uint64_t> versions;
     double makespan = 0.0;
   };
   /// One way to place a task, costed and not yet applied: a single-UAV insertion, or items

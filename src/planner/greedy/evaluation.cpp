@@ -272,7 +272,7 @@ bool Engine::advance_located(const UavSched& u, Cursor& c, Item& it) const {
 
 bool Engine::resimulate(UavSched& u, std::size_t from) {
   Cursor c = cursor_before(u, from);
-  std::vector<Item>& items = u.items.edit();
+  std::vector<Item>& items = u.items.edit_from(from);
   for (std::size_t i = from; i < items.size(); ++i) {
     if (!advance(u, c, items[i])) return false;
   }

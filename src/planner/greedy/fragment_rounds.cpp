@@ -151,16 +151,16 @@ bool Engine::append_round(int t, const Crew& crew, double start, double length, 
     }
     if (app.items.empty()) return false;
     const std::size_t from = u.items.size();
-    u.items.edit().insert(u.items.end(), app.items.begin(), app.items.end());
-    u.items.edit().back().length = length;
+    u.items.edit_from(from).insert(u.items.end(), app.items.begin(), app.items.end());
+    u.items.edit_from(from).back().length = length;
     if (recharge_after) {
       Item rc;
       rc.kind = StepKind::recharge;
       rc.station = info.home_station[static_cast<std::size_t>(k)];
-      u.items.edit().push_back(rc);
+      u.items.edit_from(from).push_back(rc);
     }
     if (!resimulate(u, from)) {
-      u.items.edit().resize(from);
+      u.items.edit_from(from).resize(from);
       return false;
     }
   }

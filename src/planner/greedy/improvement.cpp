@@ -70,10 +70,16 @@ bool Engine::try_relocate(std::size_t ui, std::size_t i) {
   const std::uint64_t seen = failed.moves_at;
   failed = {move_count_, makespan_, true};
   const std::vector<Item> backup = u.items;
-  const double before = relocatable_cost(u) + weights_.makespan * makespan_;
-  u.items.edit().erase(u.items.begin() + static_cast<std::ptrdiff_t>(i));
-  if (!resimulate(u, i)) {
+  const std::uint64_t backup_version = u.items.version();
+  // (Undone with the saved copy: the schedule is then the one of that version again.)
+  const auto undo = [&] {
     u.items.edit() = backup;
+    u.items.restore(backup_version);
+  };
+  const double before = relocatable_cost(u) + weights_.makespan * makespan_;
+  u.items.edit_from(i).erase(u.items.begin() + static_cast<std::ptrdiff_t>(i));
+  if (!resimulate(u, i)) {
+    undo();
     return false;
   }
   const double saved_makespan = makespan_;
@@ -98,7 +104,7 @@ bool Engine::try_relocate(std::size_t ui, std::size_t i) {
     failed.valid = false;
     return true;
   }
-  u.items.edit() = backup;
+  undo();
   makespan_ = saved_makespan;
   return false;
 }

@@ -263,17 +263,17 @@ double Engine::build_pieces(int t, int slot, const std::vector<Crew>& crews,
       if (p.crew != static_cast<int>(c)) continue;
       if (!any) {
         const auto& prefix = crews[c].prefixes[static_cast<std::size_t>(crews[c].chosen)];
-        u.items.edit().insert(u.items.end(), prefix.begin(), prefix.end());
+        u.items.edit_from(from).insert(u.items.end(), prefix.begin(), prefix.end());
       } else {
         Item rc;
         rc.kind = StepKind::recharge;
         rc.station = info.home_station[static_cast<std::size_t>(slot)];
-        u.items.edit().push_back(rc);
+        u.items.edit_from(from).push_back(rc);
       }
       Item ex = execute_item(t, slot, p.offset);
       ex.length = p.length;
       ex.pinned = crews[c].in_place && !any;  // continues the work in progress: stays first
-      u.items.edit().push_back(ex);
+      u.items.edit_from(from).push_back(ex);
       type_cost += check::fragment_type_cost(problem_, *u.uav, task, p.length);
       any = true;
     }
@@ -283,7 +283,7 @@ double Engine::build_pieces(int t, int slot, const std::vector<Crew>& crews,
     makespan = std::max(makespan, u.items.back().max_exec_end);
     if (u.items.back().end > end) {
       end = u.items.back().end;
-      latest = &u.items.edit().back();
+      latest = &u.items.edit_from(from).back();
     }
   }
   if (latest) latest->last_piece = true;  // the piece that completes the task last, in time

@@ -101,7 +101,7 @@ void Engine::send_to_recharge(BlockBuild& b, int leaving, int k) {
   rc.station = station;
   Cursor c = cursor_before(old, old.items.size());
   if (advance(old, c, rc)) {
-    old.items.edit().push_back(rc);
+    old.items.edit_from(old.items.size()).push_back(rc);
     b.extra_dist +=
         model::distance(task.slot_position(k), stations_[static_cast<std::size_t>(station)]);
   }
@@ -129,9 +129,10 @@ bool Engine::postpone_cut(BlockBuild& b, int k, int leaving) {
   const Item& piece = u.items.back();
   if (piece.kind != StepKind::execute || piece.task != b.task || piece.slot != k) return false;
   const double extra = until - at;
-  u.items.edit().back().length += extra;
-  if (!resimulate(u, u.items.size() - 1)) {
-    u.items.edit().back().length -= extra;
+  const std::size_t last = u.items.size() - 1;
+  u.items.edit_from(last).back().length += extra;
+  if (!resimulate(u, last)) {
+    u.items.edit_from(last).back().length -= extra;
     resimulate(u, u.items.size() - 1);
     return false;
   }

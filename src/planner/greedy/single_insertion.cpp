@@ -50,6 +50,10 @@ void Engine::delay_weights(UavSched& u, std::size_t first) {
   // recharge is no shorter).
   // Derived from the items alone: kept while the schedule is unchanged (its version).
   if (u.bounds.valid && u.bounds.version == u.items.version()) return;
+  // The ones before are kept too: a relocation tried and undone, or a construction rolled
+  // back, asks for them again.
+  std::swap(u.bounds, u.earlier_bounds);
+  if (u.bounds.valid && u.bounds.version == u.items.version()) return;
   u.bounds.version = u.items.version();
   u.bounds.valid = true;
   const std::size_t n = u.items.size();
