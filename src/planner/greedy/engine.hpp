@@ -138,24 +138,21 @@ class Schedule {
   std::uint64_t last_version_ = 0;
 };
 
-/// Per position of one UAV's schedule: what single insertions there are bounded with
-/// (Engine::delay_weights fills them; valid while the schedule's version is `version`).
-struct InsertionBounds {
-  std::uint64_t version = 0;
-  bool valid = false;
+/// What single insertions at one position of a UAV's schedule are bounded with (one record per
+/// position, so that a scan over the positions reads them side by side).
+struct PositionBound {
   /// The completion weight of the items a delay there surely reaches, for any insertion
   /// variant and for one without a recharge. A delay times it bounds the cost of the later
   /// work from below.
-  std::vector<double> delay_weight_any;
-  std::vector<double> delay_weight_plain;
+  double delay_weight_any = 0.0;
+  double delay_weight_plain = 0.0;
   /// The least margin of the items whose charge drops by exactly what an insertion there
   /// costs (up to and with the next recharge).
-  std::vector<double> energy_margin;
+  double energy_margin = kInf;
   /// The most its earliest start may be delayed before a later anchored execute is missed,
   /// for an insertion without a recharge (plain) and for any.
-  std::vector<double> delay_tolerance_plain;
-  std::vector<double> delay_tolerance_any;
-  std::vector<char> clean_recharge;  // per item: a recharge with no hovering since the last
+  double delay_tolerance_plain = kInf;
+  double delay_tolerance_any = kInf;
   /// How much the cost of the items from there on may drop with an insertion there (any /
   /// without a recharge). Only a recharge can end earlier than before (a higher arrival
   /// charge: after an insertion holding a recharge, or after less hovering), by at most its
@@ -165,25 +162,35 @@ struct InsertionBounds {
   /// An insertion holding a recharge (or a moved wait) may also shorten the first recharge
   /// ahead: by what the higher arrival charge saves (first_recharge_gain), at most its length
   /// (gain_any_max: the most of that length bound from a position on, for the break).
-  std::vector<double> gain_any_max;
-  std::vector<double> gain_plain;
-  std::vector<std::size_t> next_recharge;  // the first recharge from there (or n)
-  /// Every step from there up to and with the next recharge passes a delay on (so that
-  /// recharge starts at least as much later).
-  std::vector<char> reaches_recharge;
-  std::vector<double> slope_sum;  // sum of the completion slopes of the items from there
-  /// An airborne wait there or later (it moves with an insertion right before it, which
-  /// changes the next flight: a later position may gain more, so no break there).
-  std::vector<char> wait_ahead;
+  double gain_any_max = 0.0;
+  double gain_plain = 0.0;
+  double slope_sum = 0.0;  // sum of the completion slopes of the items from there
   /// The slack of the items from there up to the next recharge: the most of a delay they
   /// absorb before it reaches that recharge.
-  std::vector<double> slack_to_recharge;
-  /// Per item: the length of a recharge from the charge before it (what a variant holding a
-  /// recharge there spends at least on it).
-  std::vector<double> recharge_before;
-  /// Per item: for a recharge, its length from the charge it starts with (the battery model's,
-  /// as first_recharge_shortening compares it with a higher charge).
-  std::vector<double> recharge_length;
+  double slack_to_recharge = 0.0;
+  /// The length of a recharge from the charge before the item there (what a variant holding
+  /// a recharge there spends at least on it).
+  double recharge_before = 0.0;
+  /// For a recharge: its length from the charge it starts with (the battery model's, as
+  /// first_recharge_shortening compares it with a higher charge).
+  double recharge_length = 0.0;
+  std::size_t next_recharge = 0;  // the first recharge from there (or n)
+  /// Every step from there up to and with the next recharge passes a delay on (so that
+  /// recharge starts at least as much later).
+  bool reaches_recharge = false;
+  /// An airborne wait there or later (it moves with an insertion right before it, which
+  /// changes the next flight: a later position may gain more, so no break there).
+  bool wait_ahead = false;
+  bool clean_recharge = false;  // a recharge with no hovering since the last
+};
+
+/// Per position of one UAV's schedule (n + 1 of them, the last for the end): what single
+/// insertions there are bounded with (Engine::delay_weights fills them from its `first` on;
+/// valid while the schedule's version is `version`).
+struct InsertionBounds {
+  std::uint64_t version = 0;
+  bool valid = false;
+  std::vector<PositionBound> at;
 };
 
 /// One UAV's schedule.

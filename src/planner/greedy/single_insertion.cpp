@@ -57,32 +57,18 @@ void Engine::delay_weights(UavSched& u, std::size_t first) {
   u.bounds.version = u.items.version();
   u.bounds.valid = true;
   const std::size_t n = u.items.size();
-  u.bounds.delay_weight_any.assign(n + 1, 0.0);
-  u.bounds.delay_weight_plain.assign(n + 1, 0.0);
-  u.bounds.energy_margin.assign(n + 1, kInf);
-  u.bounds.delay_tolerance_plain.assign(n + 1, kInf);
-  u.bounds.delay_tolerance_any.assign(n + 1, kInf);
-  u.bounds.gain_any_max.assign(n + 1, 0.0);
-  u.bounds.next_recharge.assign(n + 1, n);
-  u.bounds.reaches_recharge.assign(n + 1, 0);
-  u.bounds.gain_plain.assign(n + 1, 0.0);
-  u.bounds.slope_sum.assign(n + 1, 0.0);
-  u.bounds.wait_ahead.assign(n + 1, 0);
-  u.bounds.slack_to_recharge.assign(n + 1, 0.0);
-  u.bounds.recharge_before.assign(n, 0.0);
-  u.bounds.recharge_length.assign(n, 0.0);
-  const auto charge_before = [&](std::size_t j) {
-    return j == 0 ? u.initial.charge : u.items[j - 1].charge_end;
-  };
+  PositionBound fill;
+  fill.next_recharge = n;
+  std::vector<PositionBound>& at = u.bounds.at;
+  at.assign(n + 1, fill);
   // A recharge lengthens a delay or keeps it when the charge arriving there is lower: true
   // for an insertion without a recharge, unless some item since the last recharge hovers (a
   // delay shortens its hover and so leaves more charge).
-  u.bounds.clean_recharge.assign(n, 0);
   bool clean = true;
   for (std::size_t j = 0; j < n; ++j) {
     const Item& x = u.items[j];
     if (x.kind == StepKind::recharge) {
-      u.bounds.clean_recharge[j] = clean;
+      at[j].clean_recharge = clean;
       clean = true;
     }
     clean = clean && !x.hovers;
@@ -90,39 +76,37 @@ void Engine::delay_weights(UavSched& u, std::size_t first) {
   double first_clean_drop = 0.0;
   for (std::size_t j = n; j-- > first;) {
     const Item& x = u.items[j];
+    PositionBound& b = at[j];
+    const PositionBound& after = at[j + 1];
     const bool recharge = x.kind == StepKind::recharge;
-    u.bounds.slope_sum[j] = u.bounds.slope_sum[j + 1] + completion_slope(x);
+    b.slope_sum = after.slope_sum + completion_slope(x);
     // A recharge shortened (and every later item sooner) by at most its own length. Without a
     // recharge in the insertion only unclean ones can shorten; with one, also the first ahead
     // (past it, both timings continue from a full battery).
-    const double drop = recharge ? (x.end - x.start) * u.bounds.slope_sum[j + 1] : 0.0;
-    u.bounds.gain_plain[j] = u.bounds.gain_plain[j + 1] + (u.bounds.clean_recharge[j] ? 0.0 : drop);
-    if (recharge) first_clean_drop = u.bounds.clean_recharge[j] ? drop : 0.0;
-    u.bounds.next_recharge[j] = recharge ? j : u.bounds.next_recharge[j + 1];
-    u.bounds.reaches_recharge[j] = x.passes_delay && (recharge || u.bounds.reaches_recharge[j + 1]);
-    u.bounds.gain_any_max[j] =
-        std::max(u.bounds.gain_plain[j] + first_clean_drop, u.bounds.gain_any_max[j + 1]);
-    u.bounds.wait_ahead[j] = u.bounds.wait_ahead[j + 1] || hovers_in_place(x);
-    u.bounds.slack_to_recharge[j] = recharge ? 0.0 : x.slack + u.bounds.slack_to_recharge[j + 1];
-    u.bounds.recharge_before[j] = battery_.recharge_duration(*u.uav, charge_before(j));
-    if (recharge) u.bounds.recharge_length[j] = battery_.recharge_duration(*u.uav, x.charge_start);
-    double& plain = u.bounds.delay_tolerance_plain[j];
-    double& any = u.bounds.delay_tolerance_any[j];
+    const double drop = recharge ? (x.end - x.start) * after.slope_sum : 0.0;
+    b.gain_plain = after.gain_plain + (b.clean_recharge ? 0.0 : drop);
+    if (recharge) first_clean_drop = b.clean_recharge ? drop : 0.0;
+    b.next_recharge = recharge ? j : after.next_recharge;
+    b.reaches_recharge = x.passes_delay && (recharge || after.reaches_recharge);
+    b.gain_any_max = std::max(b.gain_plain + first_clean_drop, after.gain_any_max);
+    b.wait_ahead = after.wait_ahead || hovers_in_place(x);
+    b.slack_to_recharge = recharge ? 0.0 : x.slack + after.slack_to_recharge;
+    b.recharge_before =
+        battery_.recharge_duration(*u.uav, j == 0 ? u.initial.charge : u.items[j - 1].charge_end);
+    if (recharge) b.recharge_length = battery_.recharge_duration(*u.uav, x.charge_start);
     if (x.kind == StepKind::execute && x.anchored) {
-      plain = any = x.slack;
+      b.delay_tolerance_plain = b.delay_tolerance_any = x.slack;
     } else {
-      const bool passes = x.kind != StepKind::recharge || u.bounds.clean_recharge[j];
-      plain = passes ? x.slack + u.bounds.delay_tolerance_plain[j + 1] : kInf;
-      any = x.kind != StepKind::recharge ? x.slack + u.bounds.delay_tolerance_any[j + 1] : kInf;
+      const bool passes = !recharge || b.clean_recharge;
+      b.delay_tolerance_plain = passes ? x.slack + after.delay_tolerance_plain : kInf;
+      b.delay_tolerance_any = !recharge ? x.slack + after.delay_tolerance_any : kInf;
     }
     if (!x.passes_delay) continue;
     // Such an item spends the same energy however late it starts, so an insertion before it
     // lowers its charge by exactly what the insertion costs, up to the next recharge.
-    u.bounds.energy_margin[j] =
-        x.kind == StepKind::recharge ? x.margin : std::min(x.margin, u.bounds.energy_margin[j + 1]);
-    u.bounds.delay_weight_plain[j] = x.delay_weight + u.bounds.delay_weight_plain[j + 1];
-    if (x.kind != StepKind::recharge)
-      u.bounds.delay_weight_any[j] = x.delay_weight + u.bounds.delay_weight_any[j + 1];
+    b.energy_margin = recharge ? x.margin : std::min(x.margin, after.energy_margin);
+    b.delay_weight_plain = x.delay_weight + after.delay_weight_plain;
+    if (!recharge) b.delay_weight_any = x.delay_weight + after.delay_weight_any;
   }
 }
 
@@ -136,29 +120,29 @@ double Engine::rest_gain(const UavSched& u, const Cursor& c, std::size_t p, bool
   // the flight into the insertion (triangle inequality).
   if (hovers_in_place(u.items[p])) {
     const double more = (any ? u.uav->battery.capacity - c.charge : 0.0) + home_energy(u, d_in);
-    return d_in / u.uav->speed * u.bounds.slope_sum[p + 1] + u.bounds.gain_plain[p + 1] +
+    return d_in / u.uav->speed * u.bounds.at[p + 1].slope_sum + u.bounds.at[p + 1].gain_plain +
            first_recharge_gain(u, p + 1, more, 0.0);
   }
-  if (!any) return u.bounds.gain_plain[p];
+  if (!any) return u.bounds.at[p].gain_plain;
   const double sooner = recharged_shortening(u, c, p, d_in, shortening) - late;
   const double first =
-      sooner > 0.0 ? sooner * u.bounds.slope_sum[u.bounds.next_recharge[p] + 1] : 0.0;
-  return u.bounds.gain_plain[p] + first;
+      sooner > 0.0 ? sooner * u.bounds.at[u.bounds.at[p].next_recharge + 1].slope_sum : 0.0;
+  return u.bounds.at[p].gain_plain + first;
 }
 
 double Engine::first_recharge_gain(const UavSched& u, std::size_t j, double delta,
                                    double late) const {
   const double sooner = first_recharge_shortening(u, j, delta) - late;
-  return sooner > 0.0 ? sooner * u.bounds.slope_sum[u.bounds.next_recharge[j] + 1] : 0.0;
+  return sooner > 0.0 ? sooner * u.bounds.at[u.bounds.at[j].next_recharge + 1].slope_sum : 0.0;
 }
 
 double Engine::first_recharge_shortening(const UavSched& u, std::size_t j, double delta) const {
-  const std::size_t k = u.bounds.next_recharge[j];
-  if (k >= u.items.size() || !u.bounds.clean_recharge[k] || !(delta > 0.0)) return 0.0;
+  const std::size_t k = u.bounds.at[j].next_recharge;
+  if (k >= u.items.size() || !u.bounds.at[k].clean_recharge || !(delta > 0.0)) return 0.0;
   // (Unclean ones are in gain_plain already, at their full length.)
   const Item& r = u.items[k];
   const double full = u.uav->battery.capacity;
-  const double shorter = u.bounds.recharge_length[k] -
+  const double shorter = u.bounds.at[k].recharge_length -
                          battery_.recharge_duration(*u.uav, std::min(full, r.charge_start + delta));
   return std::clamp(shorter, 0.0, r.end - r.start);
 }
@@ -187,7 +171,8 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
                     weights_.makespan * std::max(0.0, lb_end - makespan_);
   if (prune_insertions && lb >= best.cost && loses(lb, gain_any(), best.cost)) {
     // Every later position loses too unless one gains more (or holds a moved wait).
-    return p < n && (u.bounds.wait_ahead[p] || !loses(lb, u.bounds.gain_any_max[p], best.cost));
+    return p < n &&
+           (u.bounds.at[p].wait_ahead || !loses(lb, u.bounds.at[p].gain_any_max, best.cost));
   }
   const double j3 = (p == 0 && n > 0 && u.current_priority > 0.0)
                         ? weights_.interruption * u.current_priority
@@ -275,9 +260,9 @@ bool Engine::plain_bound(const UavSched& u, const TaskInfo& info, const Cursor& 
     // Past what the schedule absorbs before an anchored execute, no variant fits (the plain
     // one, without a recharge, is held by the recharges too).
     const double slack = 1e-9 * std::max(1.0, c.time + delay);
-    if (delay > u.bounds.delay_tolerance_any[p] + slack) return false;
-    plain_fits = delay <= u.bounds.delay_tolerance_plain[p] + slack;
-    lb_plain += delay * u.bounds.delay_weight_plain[p];
+    if (delay > u.bounds.at[p].delay_tolerance_any + slack) return false;
+    plain_fits = delay <= u.bounds.at[p].delay_tolerance_plain + slack;
+    lb_plain += delay * u.bounds.at[p].delay_weight_plain;
   }
   // What the rest of the schedule may gain lowers the bound (delay_weights).
   // (Worked out only when the bound reaches the bar: a gain can only weaken it.)
@@ -291,7 +276,8 @@ bool Engine::plain_bound(const UavSched& u, const TaskInfo& info, const Cursor& 
     // (Worked out only when the cost does not already lose.)
     const double spent = battery_.work_energy(*u.uav, work) + home_energy(u, legs.in) +
                          home_energy(u, legs.out) - home_energy(u, legs.old);
-    plain_loses = spent > u.bounds.energy_margin[p] + 1e-9 * std::max(1.0, u.uav->battery.capacity);
+    plain_loses =
+        spent > u.bounds.at[p].energy_margin + 1e-9 * std::max(1.0, u.uav->battery.capacity);
   }
   return true;
 }
@@ -305,7 +291,7 @@ bool Engine::recharged_loses(const UavSched& u, const TaskInfo& info, const Curs
   // after the direct flight), and so do item p and the items the delay reaches from there.
   const double work = info.task->duration - info.done;
   // (At the end of the schedule the bounds may not be filled: see eval_single.)
-  const double recharge = p < u.items.size() ? u.bounds.recharge_before[p]
+  const double recharge = p < u.items.size() ? u.bounds.at[p].recharge_before
                                              : battery_.recharge_duration(*u.uav, c.charge);
   const auto own = [&](double end) {
     return completion_cost(info, end) + weights_.makespan * std::max(0.0, end - makespan_);
@@ -319,14 +305,14 @@ bool Engine::recharged_loses(const UavSched& u, const TaskInfo& info, const Curs
     const double delay =
         std::max(0.0, legs.in + legs.out - legs.old) / u.uav->speed + work + recharge;
     const double slack = 1e-9 * std::max(1.0, c.time + delay);
-    if (delay > u.bounds.delay_tolerance_any[p] + slack) return true;
+    if (delay > u.bounds.at[p].delay_tolerance_any + slack) return true;
     if (past_recharge_missed(u, c, p, legs, delay, slack, shortening)) return true;
-    bound += delay * u.bounds.delay_weight_any[p];
+    bound += delay * u.bounds.at[p].delay_weight_any;
     // The same delay reaches the first recharge ahead when every step up to it passes it on:
     // the recharge's shortening then first makes up for it. What it does not make up for (a
     // clean one shortens by at most first_recharge_shortening) goes on past it, where both
     // timings continue from a full battery: with the plain weights from there on.
-    late = u.bounds.reaches_recharge[p] ? delay : 0.0;
+    late = u.bounds.at[p].reaches_recharge ? delay : 0.0;
   }
   const double margin = 1e-9 * std::max(1.0, std::abs(bar));
   double gain = -1.0;  // (worked out once, when first needed)
@@ -337,11 +323,11 @@ bool Engine::recharged_loses(const UavSched& u, const TaskInfo& info, const Curs
   };
   if (bound_loses()) return true;
   if (!(late > 0.0)) return false;  // (then bounded_at, and u.bounds is that of the schedule)
-  const std::size_t k = u.bounds.next_recharge[p];
-  if (!(k < u.items.size() && u.bounds.clean_recharge[k])) return false;
+  const std::size_t k = u.bounds.at[p].next_recharge;
+  if (!(k < u.items.size() && u.bounds.at[k].clean_recharge)) return false;
   const double residual = late - recharged_shortening(u, c, p, legs.in, shortening);
-  if (!(residual > 0.0) || !(u.bounds.delay_weight_plain[k + 1] > 0.0)) return false;
-  bound += residual * u.bounds.delay_weight_plain[k + 1];
+  if (!(residual > 0.0) || !(u.bounds.at[k + 1].delay_weight_plain > 0.0)) return false;
+  bound += residual * u.bounds.at[k + 1].delay_weight_plain;
   return bound_loses();
 }
 
@@ -361,14 +347,14 @@ bool Engine::past_recharge_missed(const UavSched& u, const Cursor& c, std::size_
   // and holds), the items up to k absorb at most their slack and k itself at most its
   // shortening: the rest reaches the items past k, where both timings continue from a full
   // battery, so the plain tolerance there holds.
-  const std::size_t k = u.bounds.next_recharge[p];
-  if (k >= u.items.size() || u.bounds.delay_tolerance_any[p] < kInf) return false;
-  const double after = u.bounds.delay_tolerance_plain[k + 1];
+  const std::size_t k = u.bounds.at[p].next_recharge;
+  if (k >= u.items.size() || u.bounds.at[p].delay_tolerance_any < kInf) return false;
+  const double after = u.bounds.at[k + 1].delay_tolerance_plain;
   if (!(after < kInf)) return false;
-  const double reaching = delay - u.bounds.slack_to_recharge[p];
+  const double reaching = delay - u.bounds.at[p].slack_to_recharge;
   const Item& r = u.items[k];
   if (reaching - (r.end - r.start) > after + slack) return true;  // (at most its whole length)
-  if (!u.bounds.clean_recharge[k]) return false;
+  if (!u.bounds.at[k].clean_recharge) return false;
   return reaching - recharged_shortening(u, c, p, legs.in, shortening) > after + slack;
 }
 
@@ -379,13 +365,13 @@ bool Engine::variant_fits(const UavSched& u, const Cursor& c, const Cursor& w, s
   // insertion's cost; more than their margin (plus rounding) cannot fit.
   const double spent =
       (c.charge - home_energy(u, legs.old)) - (w.charge - home_energy(u, legs.out));
-  if (spent > u.bounds.energy_margin[p] + 1e-9 * std::max(1.0, u.uav->battery.capacity))
+  if (spent > u.bounds.at[p].energy_margin + 1e-9 * std::max(1.0, u.uav->battery.capacity))
     return false;
   // Time: the delay of item p's earliest start against what the schedule can absorb before
   // an anchored execute (a crew block) would be missed.
   const double delay = (w.time + legs.out / u.uav->speed) - (c.time + legs.old / u.uav->speed);
   const double tolerance =
-      option == 0 ? u.bounds.delay_tolerance_plain[p] : u.bounds.delay_tolerance_any[p];
+      option == 0 ? u.bounds.at[p].delay_tolerance_plain : u.bounds.at[p].delay_tolerance_any;
   return delay <= tolerance + 1e-9 * std::max(1.0, std::abs(w.time));
 }
 
@@ -482,11 +468,12 @@ double Engine::suffix_cost(const UavSched& u, std::size_t p, Cursor w, double co
     // The delay reached here (delay_weights) first makes up for the first recharge's shortening
     // when every step up to it passes it on.
     const double delay = x.end - old.end;
-    const double late = delay > 0.0 && !moved && u.bounds.reaches_recharge[i + 1] ? delay : 0.0;
+    const double late = delay > 0.0 && !moved && u.bounds.at[i + 1].reaches_recharge ? delay : 0.0;
     const auto gain = [&] {
       const double sooner = recharged ? first_recharge() - late : 0.0;
-      return shift * u.bounds.slope_sum[i + 1] + u.bounds.gain_plain[i + 1] +
-             (sooner > 0.0 ? sooner * u.bounds.slope_sum[u.bounds.next_recharge[p] + 1] : 0.0);
+      return shift * u.bounds.at[i + 1].slope_sum + u.bounds.at[i + 1].gain_plain +
+             (sooner > 0.0 ? sooner * u.bounds.at[u.bounds.at[p].next_recharge + 1].slope_sum
+                           : 0.0);
     };
     if (x.kind == StepKind::execute && x.last_piece && !x.anchored) {
       const auto& other = tasks_[static_cast<std::size_t>(x.task)];
@@ -497,8 +484,8 @@ double Engine::suffix_cost(const UavSched& u, std::size_t p, Cursor w, double co
     // Past a recharge of the schedule both timings continue from a full battery.
     // (A moved wait also changes the next flight, so its delay bounds nothing after it.)
     if (prune_insertions && delay > 0.0 && !moved) {
-      const double weight =
-          (recharged ? u.bounds.delay_weight_any : u.bounds.delay_weight_plain)[i + 1];
+      const PositionBound& next = u.bounds.at[i + 1];
+      const double weight = recharged ? next.delay_weight_any : next.delay_weight_plain;
       const double bound = cost + floor + delay * weight - 1e-9 * std::max(1.0, std::abs(bar));
       if (bound >= bar && loses(bound, gain(), bar)) return kInf;
     }
