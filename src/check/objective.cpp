@@ -20,8 +20,12 @@ double weighted_total(const ObjectiveBreakdown& t, const model::ObjectiveWeights
 double fragment_type_cost(const model::Problem& problem, const model::Uav& uav,
                           const model::Task& task, double length) {
   if (task.duration <= 0.0) return 0.0;
-  return problem.scenario.type_costs.cost(uav.type, task.kind) *
-         std::min(1.0, length / task.duration);
+  return fragment_type_cost(problem.scenario.type_costs.cost(uav.type, task.kind), task, length);
+}
+
+double fragment_type_cost(double table_cost, const model::Task& task, double length) {
+  if (task.duration <= 0.0) return 0.0;
+  return table_cost * std::min(1.0, length / task.duration);
 }
 
 ObjectiveBreakdown evaluate(const model::Problem& problem, const model::Plan& plan,

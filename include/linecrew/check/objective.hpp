@@ -40,5 +40,8 @@ double weighted_total(const ObjectiveBreakdown& terms, const model::ObjectiveWei
 /// incremental costs; evaluate() sums it.
 double fragment_type_cost(const model::Problem& problem, const model::Uav& uav,
                           const model::Task& task, double length);
+/// The same with the table's entry for the UAV's type and the task's kind already looked up
+/// (`table_cost`), for callers that ask it for many fragments.
+double fragment_type_cost(double table_cost, const model::Task& task, double length);
 
 }  // namespace linecrew::check

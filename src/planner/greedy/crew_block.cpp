@@ -127,8 +127,7 @@ bool Engine::choose_members(BlockBuild& b, int strategy) {
     const double score =
         strategy == 2 ? -piece_capacity(u, info, 0, u.uav->battery.capacity) * u.uav->speed
                       : (weights_.makespan + weights_.weighted_completion * task.priority) * a +
-                            weights_.type_cost *
-                                check::fragment_type_cost(problem_, *u.uav, task, task.duration) +
+                            weights_.type_cost * type_cost_of(u, task, task.duration) +
                             weights_.travel_distance * dist;
     ranked.emplace_back(score, static_cast<int>(ui), a);
   }
@@ -208,7 +207,7 @@ bool Engine::place_piece(BlockBuild& b, int ui, int k, double at, double offset,
   }
   const auto ks = static_cast<std::size_t>(k);
   b.extra_dist += app->distance;
-  b.type_cost += check::fragment_type_cost(problem_, *u.uav, task, w);
+  b.type_cost += type_cost_of(u, task, w);
   b.cut[ks] = at + w;
   b.reached[ks] = offset + w;
   if (!b.forced.empty()) b.forced[ks] = at + std::min(cap, rem);

@@ -111,6 +111,10 @@ void Engine::index_uavs() {
     u.usable = state && state->available && uav.speed > 0.0;
     // Capabilities are strings: compared once here, not at every candidate.
     for (const auto& name : capability_names_) u.has_capability.push_back(uav.has_capability(name));
+    for (const auto kind :
+         {model::TaskKind::inspect, model::TaskKind::monitor, model::TaskKind::deliver})
+      u.type_cost[static_cast<std::size_t>(kind)] =
+          problem_.scenario.type_costs.cost(uav.type, kind);
     if (state) {
       u.initial.pos = state->position;
       u.initial.time = std::max(state->ready_time, now_);
@@ -161,6 +165,7 @@ Engine::Proposal Engine::propose(int t) {
   // Approaches and arrivals are remembered for one task's proposals only (a bounded cache; see
   // best_approach): between tasks, schedules grow and old entries are rarely asked again.
   memo_slots_ = static_cast<std::size_t>(std::max(1, task.crew_size));
+  capable_task_ = -1;
   arrival_cache_.reset(uavs_.size() * memo_slots_ * 2);
   approach_cache_.reset(uavs_.size() * memo_slots_ * kApproachSets);
   // A task no plan of the model can hold is not worth any construction (fail() says why).

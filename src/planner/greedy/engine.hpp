@@ -28,6 +28,7 @@
 
 #include "../deadline.hpp"
 #include "direct_memo.hpp"
+#include "linecrew/check/objective.hpp"
 #include "linecrew/check/tolerance.hpp"
 #include "linecrew/planner/planner.hpp"
 
@@ -198,6 +199,9 @@ struct UavSched {
   const model::Uav* uav = nullptr;
   const model::UavState* state = nullptr;  // its entry in the fleet state (nullptr: none)
   std::vector<char> has_capability;        // per capability the tasks name (Engine's index)
+  /// The J1 table's entry for the UAV's type, per task kind (looked up once: the table is keyed
+  /// by strings).
+  std::array<double, 3> type_cost{};
   Cursor initial;
   bool usable = true;
   double current_priority = 0.0;  // priority of a floating in-progress continuation (J3)
@@ -368,6 +372,14 @@ class Engine {
   /// The better of the stations nearest to `c` and to the target for a recharge on the way.
   int detour_station(const Cursor& c, int target_station, const model::Vec3& target) const;
   bool capable(const UavSched& u, const TaskInfo& t) const;
+  /// check::fragment_type_cost of a fragment `length` long of `task` done by `u`.
+  static double type_cost_of(const UavSched& u, const model::Task& task, double length) {
+    return check::fragment_type_cost(u.type_cost[static_cast<std::size_t>(task.kind)], task,
+                                     length);
+  }
+  /// The indices of the UAVs capable of task `t`, ascending: the relief searches ask at every
+  /// cut. Worked out again for another task (and by propose(), for each new proposal).
+  const std::vector<int>& capable_uavs(int t);
   bool tool_prefix(const UavSched& u, int carried, int needed, std::vector<Item>& out) const;
   /// The completion terms of `t` ending at `end` (inline, as cursor_before).
   double completion_cost(const TaskInfo& t, double end) const {
@@ -708,7 +720,9 @@ class Engine {
   // Arrivals are asked ~10^6 times per small mission (every relay cut, every capable UAV), often
   // again for an unchanged UAV: a memo per UAV, slot and variant (direct_memo.hpp).
   mutable DirectMemo<EndKey, Arrival> arrival_cache_;
-  std::size_t memo_slots_ = 1;  // the slots of the task whose proposals the memos hold
+  std::size_t memo_slots_ = 1;
+  int capable_task_ = -1;          // the task capable_uavs_ is of (-1: none)
+  std::vector<int> capable_uavs_;  // the slots of the task whose proposals the memos hold
   static constexpr std::size_t kNoMemo = static_cast<std::size_t>(-1);
   /// Where (UAV ui, slot, `way` of `per_slot`) stands in a memo of `size` entries, or kNoMemo.
   std::size_t memo_index(int ui, int slot, std::size_t per_slot, std::size_t way,

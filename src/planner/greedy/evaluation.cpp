@@ -63,6 +63,16 @@ bool Engine::capable(const UavSched& u, const TaskInfo& t) const {
   return u.initial.tool == t.tool || tool_depot_[static_cast<std::size_t>(t.tool)] >= 0;
 }
 
+const std::vector<int>& Engine::capable_uavs(int t) {
+  if (capable_task_ == t) return capable_uavs_;
+  capable_task_ = t;
+  capable_uavs_.clear();
+  const TaskInfo& info = tasks_[static_cast<std::size_t>(t)];
+  for (std::size_t ui = 0; ui < uavs_.size(); ++ui)
+    if (capable(uavs_[ui], info)) capable_uavs_.push_back(static_cast<int>(ui));
+  return capable_uavs_;
+}
+
 void Engine::exclude(const std::set<std::pair<std::string, std::string>>& pairs) {
   // Indices once, so that capable() (asked for every UAV at every cut) compares no strings.
   // Most runs exclude nothing: no id maps for them.

@@ -186,8 +186,7 @@ double Engine::build_rounds(int t, const std::vector<Crew>& crews,
                       crews[c].in_place && placed[c] == 1))
       return kInf;
     for (const int ui : crews[c].uavs)
-      type_cost += check::fragment_type_cost(problem_, *uavs_[static_cast<std::size_t>(ui)].uav,
-                                             task, p.length);
+      type_cost += type_cost_of(uavs_[static_cast<std::size_t>(ui)], task, p.length);
     end = std::max(end, p.start + p.length);
   }
   double distance = 0.0, makespan = makespan_;

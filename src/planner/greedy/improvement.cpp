@@ -85,9 +85,8 @@ bool Engine::try_relocate(std::size_t ui, std::size_t i) {
   const double saved_makespan = makespan_;
   refresh_makespan();
   // Gain of removing it: its own completion and type cost, the shift of later work, travel.
-  const double gain =
-      before - (relocatable_cost(u) + weights_.makespan * makespan_) +
-      weights_.type_cost * check::fragment_type_cost(problem_, *u.uav, *info.task, item.length);
+  const double gain = before - (relocatable_cost(u) + weights_.makespan * makespan_) +
+                      weights_.type_cost * type_cost_of(u, *info.task, item.length);
   // Only strict improvements count, so the bar starts at the gain: pruning does the rest.
   Candidate best;
   best.cost = gain - 1e-6;

@@ -274,7 +274,7 @@ double Engine::build_pieces(int t, int slot, const std::vector<Crew>& crews,
       ex.length = p.length;
       ex.pinned = crews[c].in_place && !any;  // continues the work in progress: stays first
       u.items.edit_from(from).push_back(ex);
-      type_cost += check::fragment_type_cost(problem_, *u.uav, task, p.length);
+      type_cost += type_cost_of(u, task, p.length);
       any = true;
     }
     if (!any) continue;

@@ -37,9 +37,10 @@ bool Engine::run_relays(BlockBuild& b) {
     const int relief = best_relief(b, k, at, offset, leaving, app);
     if (relief < 0) {
       if (b.policy.delta > 0.0 && postpone_cut(b, k, leaving)) continue;
-      for (std::size_t ui = 0; ui < uavs_.size(); ++ui) {
-        if (static_cast<int>(ui) == leaving || !capable(uavs_[ui], info)) continue;
-        const double a = earliest_arrival(uavs_[ui], info, k, true, nullptr);
+      for (const int ui : capable_uavs(b.task)) {
+        if (ui == leaving) continue;
+        const double a =
+            earliest_arrival(uavs_[static_cast<std::size_t>(ui)], info, k, true, nullptr);
         if (std::isfinite(a) && a > at) b.lateness = std::min(b.lateness, a - at);
       }
       return false;
@@ -60,10 +61,10 @@ int Engine::best_relief(const BlockBuild& b, int k, double at, double offset, in
   const double rem = task.duration - offset;
   int best = -1;
   double best_work = 0.0;
-  for (std::size_t ui = 0; ui < uavs_.size(); ++ui) {
-    if (static_cast<int>(ui) == leaving || !capable(uavs_[ui], info)) continue;
+  for (const int ui : capable_uavs(b.task)) {
+    if (ui == leaving) continue;
     // Busy past the cut (working another slot, or away recharging): it cannot be there.
-    const UavSched& u = uavs_[ui];
+    const UavSched& u = uavs_[static_cast<std::size_t>(ui)];
     const Cursor c0 = cursor_before(u, u.items.size());
     if (c0.time > at + kEps) continue;
     // Bounds that cannot lose a winner: no approach beats a full battery's work or the
@@ -76,13 +77,13 @@ int Engine::best_relief(const BlockBuild& b, int k, double at, double offset, in
       if (most <= best_work + 1e-9 && direct - kBoundSlack >= best_app.distance) continue;
     }
     ++nodes;
-    const Approach& app = best_approach(uavs_[ui], b.task, k, at, offset);
+    const Approach& app = best_approach(u, b.task, k, at, offset);
     if (app.items.empty()) continue;
-    const double w = std::min(rem, piece_capacity(uavs_[ui], info, k, app.charge_start));
+    const double w = std::min(rem, piece_capacity(u, info, k, app.charge_start));
     if (!(w > kEps) || (w < task.min_fragment && w < rem)) continue;
     if (w > best_work + 1e-9 ||
         (std::abs(w - best_work) <= 1e-9 && best >= 0 && app.distance < best_app.distance)) {
-      best = static_cast<int>(ui);
+      best = ui;
       best_work = w;
       best_app = app;
     }
@@ -115,10 +116,11 @@ bool Engine::postpone_cut(BlockBuild& b, int k, int leaving) {
   const double limit = std::min(b.forced[ks], at + rest);
   if (!(limit > at + kEps)) return false;
   double next = kInf;  // the earliest a relief can be at the viewpoint after `at`
-  for (std::size_t ui = 0; ui < uavs_.size(); ++ui) {
-    if (static_cast<int>(ui) == leaving || !capable(uavs_[ui], info)) continue;
+  for (const int ui : capable_uavs(b.task)) {
+    if (ui == leaving) continue;
     for (const bool recharge_first : {false, true}) {
-      const double a = earliest_arrival(uavs_[ui], info, k, recharge_first, nullptr);
+      const double a =
+          earliest_arrival(uavs_[static_cast<std::size_t>(ui)], info, k, recharge_first, nullptr);
       if (a > at + 1e-6 && a < next) next = a;
     }
   }
@@ -136,7 +138,7 @@ bool Engine::postpone_cut(BlockBuild& b, int k, int leaving) {
     resimulate(u, u.items.size() - 1);
     return false;
   }
-  b.type_cost += check::fragment_type_cost(problem_, *u.uav, *info.task, extra);
+  b.type_cost += type_cost_of(u, *info.task, extra);
   b.cut[ks] = until;
   b.reached[ks] += extra;
   return true;

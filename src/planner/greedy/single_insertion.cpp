@@ -31,8 +31,7 @@ void Engine::eval_single(int t, int ui, Candidate& best, bool allow_middle) {
   if (!capable(u, info)) return;
   const auto& task = *info.task;
   const double work = task.duration - info.done;
-  const double type_cost =
-      weights_.type_cost * check::fragment_type_cost(problem_, *u.uav, task, work);
+  const double type_cost = weights_.type_cost * type_cost_of(u, task, work);
   const std::size_t n = u.items.size();
   std::size_t first = 0;
   while (first < n && u.items[first].pinned) ++first;
