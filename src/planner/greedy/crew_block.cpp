@@ -115,10 +115,10 @@ bool Engine::choose_members(BlockBuild& b, int strategy) {
   const TaskInfo& info = tasks_[static_cast<std::size_t>(b.task)];
   const auto& task = *info.task;
   const bool charged = strategy != 0;
-  std::vector<std::tuple<double, int, double>> ranked;  // score, uav, arrival
-  for (std::size_t ui = 0; ui < uavs_.size(); ++ui) {
-    const UavSched& u = uavs_[ui];
-    if (!capable(u, info)) continue;
+  auto& ranked = ranked_members_scratch_;  // score, uav, arrival
+  ranked.clear();
+  for (const int ui : capable_uavs(b.task)) {
+    const UavSched& u = uavs_[static_cast<std::size_t>(ui)];
     ++nodes;
     double dist = 0.0;
     const double a = earliest_arrival(u, info, 0, charged, &dist);
@@ -129,7 +129,7 @@ bool Engine::choose_members(BlockBuild& b, int strategy) {
                       : (weights_.makespan + weights_.weighted_completion * task.priority) * a +
                             weights_.type_cost * type_cost_of(u, task, task.duration) +
                             weights_.travel_distance * dist;
-    ranked.emplace_back(score, static_cast<int>(ui), a);
+    ranked.emplace_back(score, ui, a);
   }
   if (static_cast<int>(ranked.size()) < b.slots) return false;
   std::sort(ranked.begin(), ranked.end());

@@ -22,6 +22,7 @@
 #include <limits>
 #include <set>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -720,9 +721,10 @@ class Engine {
   // Arrivals are asked ~10^6 times per small mission (every relay cut, every capable UAV), often
   // again for an unchanged UAV: a memo per UAV, slot and variant (direct_memo.hpp).
   mutable DirectMemo<EndKey, Arrival> arrival_cache_;
-  std::size_t memo_slots_ = 1;
-  int capable_task_ = -1;          // the task capable_uavs_ is of (-1: none)
-  std::vector<int> capable_uavs_;  // the slots of the task whose proposals the memos hold
+  std::size_t memo_slots_ = 1;  // the slots of the task whose proposals the memos hold
+  int capable_task_ = -1;       // the task capable_uavs_ is of (-1: none)
+  std::vector<int> capable_uavs_;
+  std::vector<std::tuple<double, int, double>> ranked_members_scratch_;  // (choose_members)
   static constexpr std::size_t kNoMemo = static_cast<std::size_t>(-1);
   /// Where (UAV ui, slot, `way` of `per_slot`) stands in a memo of `size` entries, or kNoMemo.
   std::size_t memo_index(int ui, int slot, std::size_t per_slot, std::size_t way,
