@@ -200,8 +200,8 @@ struct UavSched {
   const model::Uav* uav = nullptr;
   const model::UavState* state = nullptr;  // its entry in the fleet state (nullptr: none)
   std::vector<char> has_capability;        // per capability the tasks name (Engine's index)
-  /// The J1 table's entry for the UAV's type, per task kind (looked up once: the table is keyed
-  /// by strings).
+  /// The J1 table's entry for the UAV's type, per task kind (inspect, monitor, deliver; looked
+  /// up once: the table is keyed by strings).
   std::array<double, 3> type_cost{};
   Cursor initial;
   bool usable = true;
