@@ -19,7 +19,6 @@ double weighted_total(const ObjectiveBreakdown& t, const model::ObjectiveWeights
 
 double fragment_type_cost(const model::Problem& problem, const model::Uav& uav,
                           const model::Task& task, double length) {
-  if (task.duration <= 0.0) return 0.0;
   return fragment_type_cost(problem.scenario.type_costs.cost(uav.type, task.kind), task, length);
 }
 

@@ -162,8 +162,8 @@ struct PositionBound {
   /// most the sum over those recharges of length x the steepest completion slope of the items
   /// after it (`slope_sum`). The partial-cost bounds subtract it.
   /// An insertion holding a recharge (or a moved wait) may also shorten the first recharge
-  /// ahead: by what the higher arrival charge saves (first_recharge_gain), at most its length
-  /// (gain_any_max: the most of that length bound from a position on, for the break).
+  /// ahead: by what the higher arrival charge saves (first_recharge_shortening), at most its
+  /// length (gain_any_max: the most of that length bound from a position on, for the break).
   double gain_any_max = 0.0;
   double gain_plain = 0.0;
   double slope_sum = 0.0;  // sum of the completion slopes of the items from there
@@ -293,7 +293,8 @@ class Engine {
     double cost = kInf;
     double busy = 0.0;  // how much later the UAV's schedule ends
   };
-  /// Schedule lengths and makespan before a tentative construction (append-only ones).
+  /// Schedule lengths, versions and makespan before a tentative construction (append-only
+  /// ones; see rollback).
   struct Snapshot {
     std::vector<std::size_t> sizes;
     std::vector<std::uint64_t> versions;
@@ -470,9 +471,10 @@ class Engine {
   double rest_gain(const UavSched& u, const Cursor& c, std::size_t p, bool any, double d_in,
                    double late, double& shortening) const;
   /// How much the cost of the items after the first recharge from `j` on may drop when that
-  /// recharge is clean and the UAV arrives there with up to `delta` more charge than before.
-  double first_recharge_gain(const UavSched& u, std::size_t j, double delta, double late) const;
-  /// How much sooner (seconds) that recharge may end, at most its length.
+  /// recharge ends `sooner` seconds earlier (nothing when it does not).
+  double first_recharge_gain(const UavSched& u, std::size_t j, double sooner) const;
+  /// How much sooner (seconds) that recharge may end when it is clean and the UAV arrives there
+  /// with up to `delta` more charge than before, at most its length.
   double first_recharge_shortening(const UavSched& u, std::size_t j, double delta) const;
   /// Whether the lower bound `bound`, less what the rest may gain, reaches `bar`.
   static bool loses(double bound, double gain, double bar) {

@@ -135,7 +135,7 @@ bool Engine::postpone_cut(BlockBuild& b, int k, int leaving) {
   u.items.edit_from(last).back().length += extra;
   if (!resimulate(u, last)) {
     u.items.edit_from(last).back().length -= extra;
-    resimulate(u, u.items.size() - 1);
+    resimulate(u, last);
     return false;
   }
   b.type_cost += type_cost_of(u, *info.task, extra);

@@ -120,18 +120,14 @@ double Engine::rest_gain(const UavSched& u, const Cursor& c, std::size_t p, bool
   if (hovers_in_place(u.items[p])) {
     const double more = (any ? u.uav->battery.capacity - c.charge : 0.0) + home_energy(u, d_in);
     return d_in / u.uav->speed * u.bounds.at[p + 1].slope_sum + u.bounds.at[p + 1].gain_plain +
-           first_recharge_gain(u, p + 1, more, 0.0);
+           first_recharge_gain(u, p + 1, first_recharge_shortening(u, p + 1, more));
   }
   if (!any) return u.bounds.at[p].gain_plain;
-  const double sooner = recharged_shortening(u, c, p, d_in, shortening) - late;
-  const double first =
-      sooner > 0.0 ? sooner * u.bounds.at[u.bounds.at[p].next_recharge + 1].slope_sum : 0.0;
-  return u.bounds.at[p].gain_plain + first;
+  return u.bounds.at[p].gain_plain +
+         first_recharge_gain(u, p, recharged_shortening(u, c, p, d_in, shortening) - late);
 }
 
-double Engine::first_recharge_gain(const UavSched& u, std::size_t j, double delta,
-                                   double late) const {
-  const double sooner = first_recharge_shortening(u, j, delta) - late;
+double Engine::first_recharge_gain(const UavSched& u, std::size_t j, double sooner) const {
   return sooner > 0.0 ? sooner * u.bounds.at[u.bounds.at[j].next_recharge + 1].slope_sum : 0.0;
 }
 
@@ -471,8 +467,7 @@ double Engine::suffix_cost(const UavSched& u, std::size_t p, Cursor w, double co
     const auto gain = [&] {
       const double sooner = recharged ? first_recharge() - late : 0.0;
       return shift * u.bounds.at[i + 1].slope_sum + u.bounds.at[i + 1].gain_plain +
-             (sooner > 0.0 ? sooner * u.bounds.at[u.bounds.at[p].next_recharge + 1].slope_sum
-                           : 0.0);
+             first_recharge_gain(u, p, sooner);
     };
     if (x.kind == StepKind::execute && x.last_piece && !x.anchored) {
       const auto& other = tasks_[static_cast<std::size_t>(x.task)];
