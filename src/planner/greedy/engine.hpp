@@ -259,8 +259,9 @@ class Engine {
   bool leftover_first = false;
   Deadline deadline;  // the whole run's time limit; default: none
   /// Single-insertion pruning (cost and delay bounds, charge margins, early suffix aborts, the
-  /// stop once re-timing is back in the old state). A test hook: false costs every position and
-  /// variant in full, which must give the same plan byte for byte, only slower.
+  /// stop once re-timing is back in the old state) and the relief search's arrival and work
+  /// bounds. A test hook: false costs every position, variant and relief in full, which must
+  /// give the same plan byte for byte, only slower.
   bool prune_insertions = true;
   /// Crew-block approaches and arrivals remembered within one task's proposals
   /// (approach_cache_, arrival_cache_). A test hook: false computes each afresh, which must
@@ -573,6 +574,10 @@ class Engine {
   bool run_relays(BlockBuild& b);
   /// The capable UAV (not `leaving`) that can be at slot k by `at` and work longest there.
   int best_relief(const BlockBuild& b, int k, double at, double offset, int leaving, Approach& app);
+  /// The most charge an approach from `c0` (the UAV's end) can start slot work with at `at`,
+  /// `direct` away: a bound for the relief search.
+  double approach_charge_bound(const UavSched& u, const TaskInfo& info, const Cursor& c0,
+                               double direct, double at) const;
   /// The relieved member flies to recharge at the station nearest its viewpoint.
   void send_to_recharge(BlockBuild& b, int leaving, int k);
   /// A planned cut found no relief: keep the member on until the earliest relief can be there

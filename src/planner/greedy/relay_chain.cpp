@@ -67,14 +67,18 @@ int Engine::best_relief(const BlockBuild& b, int k, double at, double offset, in
     const UavSched& u = uavs_[static_cast<std::size_t>(ui)];
     const Cursor c0 = cursor_before(u, u.items.size());
     if (c0.time > at + kEps) continue;
-    // Bounds that cannot lose a winner: no approach beats a full battery's work or the
-    // straight flight's distance and arrival (a small slack covers rounding of sums of legs).
+    // Bounds that cannot lose a winner: no approach beats the straight flight's distance and
+    // arrival (a small slack covers rounding of sums of legs), nor the work of the most charge
+    // it can bring (approach_charge_bound): a UAV that could not work a piece is not costed.
     const double direct = model::distance(c0.pos, task.slot_position(k));
-    if (c0.time + direct / u.uav->speed > at + kEps + kBoundSlack) continue;
-    if (best >= 0) {
-      const double most = std::min(rem, piece_capacity(u, info, k, u.uav->battery.capacity));
-      if (most < best_work - 1e-9) continue;
-      if (most <= best_work + 1e-9 && direct - kBoundSlack >= best_app.distance) continue;
+    if (prune_insertions) {
+      if (c0.time + direct / u.uav->speed > at + kEps + kBoundSlack) continue;
+      const double most =
+          std::min(rem, piece_capacity(u, info, k, approach_charge_bound(u, info, c0, direct, at)));
+      if (!(most > kEps) || (most < task.min_fragment && most < rem)) continue;
+      if (best >= 0 && most < best_work - 1e-9) continue;
+      if (best >= 0 && most <= best_work + 1e-9 && direct - kBoundSlack >= best_app.distance)
+        continue;
     }
     ++nodes;
     const Approach& app = best_approach(u, b.task, k, at, offset);
@@ -89,6 +93,19 @@ int Engine::best_relief(const BlockBuild& b, int k, double at, double offset, in
     }
   }
   return best;
+}
+
+double Engine::approach_charge_bound(const UavSched& u, const TaskInfo& info, const Cursor& c0,
+                                     double direct, double at) const {
+  const model::Uav& v = *u.uav;
+  if (info.tool >= 0) return v.battery.capacity;  // (a tool detour is not bounded here)
+  // A recharge on the way ends no sooner than the straight flight plus a recharge from the
+  // charge held now (never shorter from a lower charge); without one, every approach flies at
+  // least the straight distance (flight energy monotone and subadditive in distance).
+  const double flight = direct / v.speed;
+  if (c0.time + flight + battery_.recharge_duration(v, c0.charge) <= at + kEps + kBoundSlack)
+    return v.battery.capacity;
+  return std::min(v.battery.capacity, c0.charge - battery_.travel_energy(v, flight) + 1e-9);
 }
 
 void Engine::send_to_recharge(BlockBuild& b, int leaving, int k) {
