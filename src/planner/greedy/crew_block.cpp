@@ -54,6 +54,8 @@ bool Engine::try_block_strategies(BlockBuild& b, const Snapshot& snap, Proposal&
   for (int s = 0; s < strategies; ++s) {
     double delay = 0.0;
     for (int attempt = 0; attempt < kDelayAttempts; ++attempt) {
+      // (Later attempts start later still: they lose too.)
+      if (block_loses(b, delay, snap.makespan, best)) break;
       const double cost = build_block(b, s, delay, snap.makespan);
       if (std::isfinite(cost)) {
         keep_if_better(snap, b.task, cost, best);
@@ -65,6 +67,27 @@ bool Engine::try_block_strategies(BlockBuild& b, const Snapshot& snap, Proposal&
     }
   }
   return prompt;
+}
+
+bool Engine::block_loses(const BlockBuild& b, double delay, double saved_makespan,
+                         const Proposal& best) const {
+  if (!prune_insertions) return false;
+  double bar = proposal_bar_;
+  if (best.valid()) bar = std::min(bar, best.cost);
+  if (!std::isfinite(bar)) return false;
+  // Whatever its members, travel and types, a block started at `start` ends when every slot
+  // has worked the rest, and pays at least its shortfall, that completion and the makespan
+  // up to it (the other terms are never negative).
+  const TaskInfo& info = tasks_[static_cast<std::size_t>(b.task)];
+  const auto& task = *info.task;
+  const double rest = task.duration - info.done;
+  const double start = b.continuation ? now_ : std::max(now_, task.arrival_time) + delay;
+  const double end = start + rest;
+  const double lower = weights_.crew_shortfall * task.priority * (task.crew_size - b.slots) * rest +
+                       completion_cost(info, end) +
+                       weights_.makespan * std::max(0.0, end - saved_makespan);
+  // Strictly worse, beyond better()'s tie, and beyond rounding of the sums.
+  return lower > bar + 1e-9 * std::max(1.0, std::abs(bar)) + 1e-6;
 }
 
 double Engine::build_block(BlockBuild& b, int strategy, double delay, double saved_makespan) {

@@ -170,8 +170,10 @@ Engine::Proposal Engine::propose(int t) {
   approach_cache_.reset(uavs_.size() * memo_slots_ * kApproachSets);
   // A task no plan of the model can hold is not worth any construction (fail() says why).
   if (!impossibility(info).empty()) return best;
+  proposal_bar_ = kInf;
   const auto consider = [&](Proposal p) {
     if (better(p, best)) best = std::move(p);
+    if (best.valid()) proposal_bar_ = best.cost;
   };
   // One piece needs one visit long enough (a cheap bound spares the insertion search).
   const bool one_piece =

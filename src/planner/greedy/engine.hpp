@@ -259,9 +259,10 @@ class Engine {
   bool leftover_first = false;
   Deadline deadline;  // the whole run's time limit; default: none
   /// Single-insertion pruning (cost and delay bounds, charge margins, early suffix aborts, the
-  /// stop once re-timing is back in the old state) and the relief search's arrival and work
-  /// bounds. A test hook: false costs every position, variant and relief in full, which must
-  /// give the same plan byte for byte, only slower.
+  /// stop once re-timing is back in the old state), the relief search's arrival and work
+  /// bounds and the crew blocks' lower bound (block_loses). A test hook: false costs every
+  /// position, variant, relief and block in full, which must give the same plan byte for byte,
+  /// only slower.
   bool prune_insertions = true;
   /// Crew-block approaches and arrivals remembered within one task's proposals
   /// (approach_cache_, arrival_cache_). A test hook: false computes each afresh, which must
@@ -541,6 +542,10 @@ class Engine {
   /// succeeded at the task's earliest start (no delay).
   bool try_block_strategies(BlockBuild& b, const Snapshot& snap, Proposal& best);
   double build_block(BlockBuild& b, int strategy, double delay, double saved_makespan);
+  /// True when a block started `delay` late cannot beat `best` nor the best proposal of the
+  /// task so far (proposal_bar_): a lower bound on build_block's cost plus the interruptions.
+  bool block_loses(const BlockBuild& b, double delay, double saved_makespan,
+                   const Proposal& best) const;
   bool choose_continuing_members(BlockBuild& b);
   bool choose_members(BlockBuild& b, int strategy);
   bool place_first_pieces(BlockBuild& b);
@@ -732,6 +737,9 @@ class Engine {
   int capable_task_ = -1;       // the task capable_uavs_ is of (-1: none)
   std::vector<int> capable_uavs_;
   std::vector<std::tuple<double, int, double>> ranked_members_scratch_;  // (choose_members)
+  // The cost of propose()'s best proposal so far (block_loses; crew blocks are only proposed
+  // from propose(), which resets it).
+  double proposal_bar_ = kInf;
   static constexpr std::size_t kNoMemo = static_cast<std::size_t>(-1);
   /// Where (UAV ui, slot, `way` of `per_slot`) stands in a memo of `size` entries, or kNoMemo.
   std::size_t memo_index(int ui, int slot, std::size_t per_slot, std::size_t way,
