@@ -224,7 +224,10 @@ bool Engine::place_piece(BlockBuild& b, int ui, int k, double at, double offset,
   items.insert(items.end(), app->items.begin(), app->items.end());
   items.back().length = w;
   items.back().pinned = b.continuation && offset == info.done;
-  if (!resimulate(u, from)) {
+  // The approach was timed from this same end (best_approach is a function of it), so only
+  // the work, now `w` long, needs timing again.
+  Cursor c = cursor_before(u, items.size() - 1);
+  if (!advance(u, c, items.back())) {
     u.items.edit_from(from).resize(from);
     return false;
   }
