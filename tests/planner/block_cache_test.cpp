@@ -6,6 +6,7 @@
 // missed something an approach depends on shows here as a plan that differs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -25,9 +26,11 @@ struct Outcome {
 };
 
 /// Construction then improvement on the engine (no time limit), serialised.
-Outcome run(const model::Problem& problem, const PlannerOptions& options, bool cache) {
+Outcome run(const model::Problem& problem, const PlannerOptions& options, bool cache,
+            bool remember_blocks = true) {
   greedy::Engine engine(problem, options);
   engine.cache_approaches = cache;
+  engine.remember_blocks = remember_blocks;
   engine.seed_state();
   engine.plan_queue();
   engine.improve();
@@ -72,6 +75,38 @@ TEST(GreedyBlockCache, SamePlanAsComputingEveryApproachOnTheLongFamily) {
 
 TEST(GreedyBlockCache, SamePlanAsComputingEveryApproachOnTheStandardFamily) {
   EXPECT_EQ(compare(ScenarioFamily::standard, {{10, 50}}, 4), 8);
+}
+
+// A block of the same members and start as one built before in the same search is not built
+// again: the same plan, from fewer nodes (on the long family some blocks do repeat).
+TEST(GreedyBlockCache, SamePlanAsBuildingEveryRepeatedBlock) {
+  int compared = 0;
+  std::uint64_t spared = 0;
+  for (const auto family : {ScenarioFamily::long_work, ScenarioFamily::standard}) {
+    for (const auto& [uavs, tasks] : std::vector<std::pair<int, int>>{{6, 24}, {10, 50}}) {
+      for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+        const auto problem =
+            testing::generated_problem(family, uavs, tasks, seed, seed % 2 == 0 ? 600.0 : 0.0);
+        for (const bool makespan_only : {false, true}) {
+          PlannerOptions options;
+          if (makespan_only) options.weights = model::ObjectiveWeights::makespan_only();
+          const Outcome remembered = run(problem, options, true, true);
+          const Outcome rebuilt = run(problem, options, true, false);
+          const std::string what = std::to_string(uavs) + "x" + std::to_string(tasks) + " seed " +
+                                   std::to_string(seed) +
+                                   (makespan_only ? " makespan" : " default");
+          EXPECT_TRUE(remembered.plan == rebuilt.plan)
+              << what << ": plans differ from byte "
+              << first_difference(remembered.plan, rebuilt.plan);
+          EXPECT_LE(remembered.nodes, rebuilt.nodes) << what;
+          spared += rebuilt.nodes - std::min(rebuilt.nodes, remembered.nodes);
+          ++compared;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(compared, 32);
+  EXPECT_GT(spared, 0U);  // the memo was used
 }
 
 }  // namespace

@@ -51,6 +51,7 @@ bool Engine::try_block_strategies(BlockBuild& b, const Snapshot& snap, Proposal&
   // endurance first. When only a late relay is missing, the block is delayed (members wait).
   const int strategies = b.continuation ? 1 : 3;
   bool prompt = false;
+  built_blocks_.clear();
   for (int s = 0; s < strategies; ++s) {
     double delay = 0.0;
     for (int attempt = 0; attempt < kDelayAttempts; ++attempt) {
@@ -58,7 +59,8 @@ bool Engine::try_block_strategies(BlockBuild& b, const Snapshot& snap, Proposal&
       if (block_loses(b, delay, snap.makespan, best)) break;
       const double cost = build_block(b, s, delay, snap.makespan);
       if (std::isfinite(cost)) {
-        keep_if_better(snap, b.task, cost, best);
+        // (A repeated block was offered to keep_if_better when first built.)
+        if (!b.repeated) keep_if_better(snap, b.task, cost, best);
         prompt = prompt || delay == 0.0;
       }
       rollback(snap);
@@ -97,7 +99,32 @@ double Engine::build_block(BlockBuild& b, int strategy, double delay, double sav
   b.member.assign(static_cast<std::size_t>(b.slots), -1);
   b.start = std::max(now_, task.arrival_time) + delay;
   b.extra_dist = 0.0;
+  b.repeated = false;
   if (b.continuation ? !choose_continuing_members(b) : !choose_members(b, strategy)) return kInf;
+  // The rest depends only on the members and the start (the state is rolled back between
+  // builds): strategies and delays often choose the same ones, which build the same block.
+  if (remember_blocks) {
+    for (const BuiltBlock& seen : built_blocks_) {
+      if (seen.start == b.start && seen.member == b.member) {
+        b.repeated = true;
+        b.lateness = seen.lateness;
+        return seen.cost;
+      }
+    }
+  }
+  const std::size_t record = built_blocks_.size();
+  if (remember_blocks) built_blocks_.push_back({b.member, b.start, kInf, kInf});
+  const double cost = build_chosen_block(b, saved_makespan);
+  if (remember_blocks) {
+    built_blocks_[record].cost = cost;
+    built_blocks_[record].lateness = b.lateness;
+  }
+  return cost;
+}
+
+double Engine::build_chosen_block(BlockBuild& b, double saved_makespan) {
+  const TaskInfo& info = tasks_[static_cast<std::size_t>(b.task)];
+  const auto& task = *info.task;
   b.cut.assign(static_cast<std::size_t>(b.slots), b.start);
   b.reached.assign(static_cast<std::size_t>(b.slots), info.done);
   b.type_cost = 0.0;

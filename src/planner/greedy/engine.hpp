@@ -268,6 +268,10 @@ class Engine {
   /// (approach_cache_, arrival_cache_). A test hook: false computes each afresh, which must
   /// give the same plan byte for byte.
   bool cache_approaches = true;
+  /// A crew block of the same members and start as one built before in the same search
+  /// (strategies and delays) is not built again (built_blocks_). A test hook: false builds
+  /// each, which must give the same plan byte for byte (with more nodes).
+  bool remember_blocks = true;
 
  private:
   struct TaskInfo {
@@ -535,6 +539,7 @@ class Engine {
     double extra_dist = 0.0;
     double type_cost = 0.0;
     double lateness = kInf;  // how much later the block must start for a relay to make it
+    bool repeated = false;   // the members and start of a block built before (built_blocks_)
   };
   /// The cheapest block of `slots` members (strategies, delays, cut policies).
   Proposal propose_block(int task, int slots, bool continuation);
@@ -542,6 +547,16 @@ class Engine {
   /// succeeded at the task's earliest start (no delay).
   bool try_block_strategies(BlockBuild& b, const Snapshot& snap, Proposal& best);
   double build_block(BlockBuild& b, int strategy, double delay, double saved_makespan);
+  /// build_block once the members and the start are chosen.
+  double build_chosen_block(BlockBuild& b, double saved_makespan);
+  /// A block built in the current try_block_strategies: what it cost, how late its relief was.
+  struct BuiltBlock {
+    std::vector<int> member;
+    double start;
+    double cost;
+    double lateness;
+  };
+  std::vector<BuiltBlock> built_blocks_;
   /// True when a block started `delay` late cannot beat `best` nor the best proposal of the
   /// task so far (proposal_bar_): a lower bound on build_block's cost plus the interruptions.
   bool block_loses(const BlockBuild& b, double delay, double saved_makespan,
