@@ -100,7 +100,7 @@ double Engine::build_block(BlockBuild& b, int strategy, double delay, double sav
   b.start = std::max(now_, task.arrival_time) + delay;
   b.extra_dist = 0.0;
   b.repeated = false;
-  if (b.continuation ? !choose_continuing_members(b) : !choose_members(b, strategy)) return kInf;
+  if (b.continuation ? !choose_continuing_members(b) : !chosen_members(b, strategy)) return kInf;
   // The rest depends only on the members and the start (the state is rolled back between
   // builds): strategies and delays often choose the same ones, which build the same block.
   if (remember_blocks) {
@@ -158,6 +158,27 @@ bool Engine::choose_continuing_members(BlockBuild& b) {
   for (int m : b.member) {
     if (m < 0) return false;
   }
+  return true;
+}
+
+bool Engine::chosen_members(BlockBuild& b, int strategy) {
+  if (!remember_blocks) return choose_members(b, strategy);
+  // The ranking depends on the strategy and the state only, and every build of this search
+  // starts from the same state: the members are the same at every delay and spacing, and the
+  // start is the later of the one asked and their latest arrival.
+  BlockBuild::Chosen& chosen = b.chosen[static_cast<std::size_t>(strategy)];
+  if (!chosen.known) {
+    const double asked = b.start;
+    b.start = -kInf;
+    chosen.ok = choose_members(b, strategy);
+    chosen.member = b.member;
+    chosen.latest_arrival = b.start;
+    chosen.known = true;
+    b.start = asked;
+  }
+  if (!chosen.ok) return false;
+  b.member = chosen.member;
+  b.start = std::max(b.start, chosen.latest_arrival);
   return true;
 }
 

@@ -269,8 +269,9 @@ class Engine {
   /// give the same plan byte for byte.
   bool cache_approaches = true;
   /// A crew block of the same members and start as one built before in the same search
-  /// (strategies and delays) is not built again (built_blocks_). A test hook: false builds
-  /// each, which must give the same plan byte for byte (with more nodes).
+  /// (strategies and delays) is not built again (built_blocks_), and each strategy's members
+  /// are ranked once per search (chosen_members). A test hook: false builds and ranks each
+  /// time, which must give the same plan byte for byte (with more nodes).
   bool remember_blocks = true;
 
  private:
@@ -540,6 +541,14 @@ class Engine {
     double type_cost = 0.0;
     double lateness = kInf;  // how much later the block must start for a relay to make it
     bool repeated = false;   // the members and start of a block built before (built_blocks_)
+    /// choose_members' answer per strategy, kept for the whole search (chosen_members).
+    struct Chosen {
+      bool known = false;
+      bool ok = false;
+      std::vector<int> member;
+      double latest_arrival = 0.0;
+    };
+    std::array<Chosen, 3> chosen;
   };
   /// The cheapest block of `slots` members (strategies, delays, cut policies).
   Proposal propose_block(int task, int slots, bool continuation);
@@ -563,6 +572,8 @@ class Engine {
                    const Proposal& best) const;
   bool choose_continuing_members(BlockBuild& b);
   bool choose_members(BlockBuild& b, int strategy);
+  /// choose_members, asked once per strategy and search (remember_blocks).
+  bool chosen_members(BlockBuild& b, int strategy);
   bool place_first_pieces(BlockBuild& b);
   /// Appends an anchored piece for `ui` at slot k from `at` of at most `stint` seconds (0: no
   /// limit but the battery); false when it cannot work at all.
