@@ -1,6 +1,8 @@
 // Shared plumbing of the subcommands (see common.hpp).
 #include "common.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -161,6 +163,21 @@ CLI::Validator whole_number_in(double lo, double hi) {
         return std::string();
       },
       range, "whole");
+}
+
+CLI::Validator decimal() {
+  return CLI::Validator(
+      [](std::string& text) {
+        // [+-]0...0d...: keep the sign and one digit at least.
+        const std::size_t sign = !text.empty() && (text[0] == '+' || text[0] == '-') ? 1 : 0;
+        std::size_t zeros = 0;
+        while (sign + zeros + 1 < text.size() && text[sign + zeros] == '0') ++zeros;
+        const bool digits = std::all_of(text.begin() + static_cast<std::ptrdiff_t>(sign),
+                                        text.end(), [](char c) { return c >= '0' && c <= '9'; });
+        if (zeros > 0 && digits) text.erase(sign, zeros);
+        return std::string();
+      },
+      "", "decimal");
 }
 
 }  // namespace linecrew::cli

@@ -83,6 +83,10 @@ CLI::Validator non_negative();
 CLI::Validator number_in(double lo, double hi);
 /// A whole number in [lo, hi] (for counts and limits).
 CLI::Validator whole_number_in(double lo, double hi);
+/// For every integer option, as a transform (it must run before the checks): the number is
+/// read in decimal as written. CLI11 alone reads a leading 0 as octal ("010" gave 8 UAVs,
+/// and "--width 01046" passed a check of [40, 1000] as 550), so leading zeros are dropped.
+CLI::Validator decimal();
 /// Longest duration an option may name, seconds (the loaders' time bound, docs/model.md).
 inline constexpr double kMaxOptionSeconds = 1e9;
 

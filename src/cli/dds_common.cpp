@@ -31,6 +31,7 @@ bool stop_requested() {
 
 void add_node_options(CLI::App& command, NodeOptions& options) {
   command.add_option("--domain", options.domain, "DDS domain id (0-232); nodes talk within one")
+      ->transform(decimal())
       ->check(CLI::Range(0, 232))
       ->capture_default_str();
   command

@@ -58,6 +58,7 @@ void add_gantt_command(CLI::App& app, int& exit_code) {
   cmd->add_option("-o,--output", options->output, "output file (default: standard output)");
   cmd->add_flag("--text", options->text, "plain-text Gantt for terminals instead of SVG");
   cmd->add_option("--width", options->width, "columns of the text Gantt")
+      ->transform(decimal())
       ->check(CLI::Range(40, 1000))
       ->capture_default_str();
   cmd->callback([options, &exit_code] { exit_code = run_gantt(*options); });

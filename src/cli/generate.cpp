@@ -21,10 +21,13 @@ void add_generate_command(CLI::App& app, int& exit_code) {
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("generate", "Write a random scenario (same seed, same file)");
-  cmd->add_option("--uavs", args->options.uavs, "number of UAVs")->check(whole_number_in(1, 10000));
+  cmd->add_option("--uavs", args->options.uavs, "number of UAVs")
+      ->transform(decimal())
+      ->check(whole_number_in(1, 10000));
   cmd->add_option("--tasks", args->options.tasks, "number of lowered tasks")
+      ->transform(decimal())
       ->check(whole_number_in(1, 1000000));
-  cmd->add_option("--seed", args->options.seed, "random seed");
+  cmd->add_option("--seed", args->options.seed, "random seed")->transform(decimal());
   cmd->add_option("--arrival-spread", args->options.arrival_spread,
                   "actions arrive in [0, S] seconds")
       ->check(number_in(0.0, kMaxOptionSeconds));

@@ -134,6 +134,7 @@ void add_plan_command(CLI::App& app, int& exit_code) {
       ->check(number_in(0.0, 1e6));
   cmd->add_option("--node-limit", args->node_limit,
                   "exact: stop after this many search nodes (0: none)")
+      ->transform(decimal())
       ->check(whole_number_in(0, 1e15));
   cmd->add_flag("--no-improve", args->no_improve, "greedy: skip the local-search improvement pass");
   cmd->add_option("-o,--output", args->output,

@@ -137,6 +137,7 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
       "add a seeded random fault timeline (sim::generate_faults: a battery drop, a short and a "
       "long drop-out, a task failure, a new inspect action) to --events");
   cmd->add_option("--seed", args->seed, "seed of --random-faults (same seed, same faults)")
+      ->transform(decimal())
       ->needs(faults)
       ->capture_default_str();
   cmd->add_option("--fault-horizon", args->fault_horizon,

@@ -55,6 +55,7 @@ void add_view_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--max-points", options->max_points,
                   "most position and charge points kept over all UAVs; above it the "
                   "simplification tolerances double until the data fits")
+      ->transform(decimal())
       ->check(CLI::Range(std::size_t{1000}, std::size_t{100000000}))
       ->capture_default_str();
   cmd->callback([options, &exit_code] { exit_code = run_view(*options); });

@@ -274,6 +274,20 @@ TEST_F(ReliabilityCli, StepAndTimeLimitOptionsAreValidated) {
   EXPECT_EQ(run("plan " + kTwoUavs + " --time-limit inf"), 2);
 }
 
+// Integer options are read in decimal as written: CLI11 alone read a leading 0 as octal, so
+// "--uavs 010" made 8 UAVs and "--width 01046" passed the [40, 1000] check as 550 (found by
+// fuzz_cli).
+TEST_F(ReliabilityCli, IntegerOptionsWithLeadingZerosAreDecimal) {
+  ASSERT_EQ(run("generate --uavs 010 --tasks 003"), 0) << err;
+  const nlohmann::json scenario = nlohmann::json::parse(out);
+  EXPECT_EQ(scenario["uavs"].size(), 10U);
+  EXPECT_EQ(run("gantt " + kTwoUavs + " " + kTwoUavsPlan + " --text --width 01046"), 2);
+  EXPECT_NE(err.find("--width"), std::string::npos) << err;
+  EXPECT_EQ(run("gantt " + kTwoUavs + " " + kTwoUavsPlan + " --text --width 0100"), 0) << err;
+  EXPECT_EQ(run("generate --uavs -01 --tasks 3"), 2);
+  EXPECT_EQ(run("generate --uavs 0 --tasks 3"), 2);
+}
+
 // --trace-level compact drops beacon lines and unchanged state lines; the run is the same.
 TEST_F(ReliabilityCli, TraceLevelChoosesTheTraceAndNothingElse) {
   const int full_exit = run("simulate " + kTwoUavs + " --summary -o " + file("full.jsonl"));
