@@ -82,22 +82,22 @@ bool Engine::block_loses(const BlockBuild& b, double delay, double saved_makespa
   // up to it (the other terms are never negative).
   const TaskInfo& info = tasks_[static_cast<std::size_t>(b.task)];
   const auto& task = *info.task;
-  const double rest = task.duration - info.done;
-  const double start = b.continuation ? now_ : std::max(now_, task.arrival_time) + delay;
-  const double end = start + rest;
-  const double lower = weights_.crew_shortfall * task.priority * (task.crew_size - b.slots) * rest +
-                       completion_cost(info, end) +
+  const double end = block_start(b, delay) + (task.duration - info.done);
+  const double lower = shortfall_cost(info, b.slots) + completion_cost(info, end) +
                        weights_.makespan * std::max(0.0, end - saved_makespan);
   // Strictly worse, beyond better()'s tie, and beyond rounding of the sums.
   return lower > bar + 1e-9 * std::max(1.0, std::abs(bar)) + 1e-6;
 }
 
+double Engine::block_start(const BlockBuild& b, double delay) const {
+  if (b.continuation) return now_;
+  return std::max(now_, tasks_[static_cast<std::size_t>(b.task)].task->arrival_time) + delay;
+}
+
 double Engine::build_block(BlockBuild& b, int strategy, double delay, double saved_makespan) {
-  const TaskInfo& info = tasks_[static_cast<std::size_t>(b.task)];
-  const auto& task = *info.task;
   b.lateness = kInf;
   b.member.assign(static_cast<std::size_t>(b.slots), -1);
-  b.start = std::max(now_, task.arrival_time) + delay;
+  b.start = block_start(b, delay);
   b.extra_dist = 0.0;
   b.repeated = false;
   if (b.continuation ? !choose_continuing_members(b) : !chosen_members(b, strategy)) return kInf;
@@ -136,11 +136,9 @@ double Engine::build_chosen_block(BlockBuild& b, double saved_makespan) {
     end = std::max(end, b.cut[static_cast<std::size_t>(j)]);
   }
   refresh_makespan();
-  const double shortfall = weights_.crew_shortfall * task.priority * (task.crew_size - b.slots) *
-                           (task.duration - info.done);
   return weights_.type_cost * b.type_cost + completion_cost(info, end) +
          weights_.travel_distance * b.extra_dist +
-         weights_.makespan * (makespan_ - saved_makespan) + shortfall;
+         weights_.makespan * (makespan_ - saved_makespan) + shortfall_cost(info, b.slots);
 }
 
 bool Engine::choose_continuing_members(BlockBuild& b) {

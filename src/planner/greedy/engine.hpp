@@ -570,6 +570,9 @@ class Engine {
   /// task so far (proposal_bar_): a lower bound on build_block's cost plus the interruptions.
   bool block_loses(const BlockBuild& b, double delay, double saved_makespan,
                    const Proposal& best) const;
+  /// The start a block asks for when started `delay` late (a continuation starts now); its
+  /// members' arrivals may make it later.
+  double block_start(const BlockBuild& b, double delay) const;
   bool choose_continuing_members(BlockBuild& b);
   bool choose_members(BlockBuild& b, int strategy);
   /// choose_members, asked once per strategy and search (remember_blocks).
