@@ -193,6 +193,10 @@ struct InsertionBounds {
   std::uint64_t version = 0;
   bool valid = false;
   std::vector<PositionBound> at;
+  /// Per position: the least work whose delay alone surely misses an anchored execute ahead
+  /// (Engine::misses_anchor without its rounding slack; +inf: none). A scan reads it first,
+  /// side by side, and asks misses_anchor only past it.
+  std::vector<double> anchor_work;
 };
 
 /// One UAV's schedule.
@@ -444,6 +448,9 @@ class Engine {
   /// The delay and energy bounds at position `p` (cursor `c`) on top of the cost bound `lb`:
   /// false when no variant can fit the time; `plain_loses` when the plain one (no recharge)
   /// cannot fit or beat `bar`.
+  /// Whether every variant at position `p` (the UAV there at `time`) surely misses an
+  /// anchored execute ahead, from the delay of `work` alone (no distance is needed).
+  bool misses_anchor(const UavSched& u, std::size_t p, double time, double work) const;
   bool plain_bound(const UavSched& u, const TaskInfo& info, const Cursor& c, std::size_t p,
                    double lb, const Legs& legs, double bar, bool& plain_loses) const;
   /// Whether no variant holding a recharge at position `p` can fit or beat `bar`: the

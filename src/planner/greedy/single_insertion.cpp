@@ -35,8 +35,18 @@ void Engine::eval_single(int t, int ui, Candidate& best, bool allow_middle) {
   const std::size_t n = u.items.size();
   std::size_t first = 0;
   while (first < n && u.items[first].pinned) ++first;
-  if (allow_middle) delay_weights(u, first);
-  for (std::size_t p = allow_middle ? first : n; p <= n; ++p) {
+  if (!allow_middle) {
+    eval_single_at(t, ui, n, type_cost, best);
+    return;
+  }
+  delay_weights(u, first);
+  const std::vector<double>& anchor_work = u.bounds.anchor_work;
+  for (std::size_t p = first; p <= n; ++p) {
+    // (Skipping a position skips its break test too: the next one it reaches breaks as well,
+    // since its bound is no lower and the gain bound from there no higher.)
+    if (prune_insertions && work > anchor_work[p] &&
+        misses_anchor(u, p, p == 0 ? u.initial.time : u.items[p - 1].end, work))
+      continue;
     if (!eval_single_at(t, ui, p, type_cost, best)) break;
   }
 }
@@ -106,6 +116,22 @@ void Engine::delay_weights(UavSched& u, std::size_t first) {
     b.energy_margin = recharge ? x.margin : std::min(x.margin, after.energy_margin);
     b.delay_weight_plain = x.delay_weight + after.delay_weight_plain;
     if (!recharge) b.delay_weight_any = x.delay_weight + after.delay_weight_any;
+  }
+  // The least work misses_anchor cuts at each position: the first tolerance, or the plain one
+  // with either tolerance of a variant holding a recharge.
+  std::vector<double>& anchor_work = u.bounds.anchor_work;
+  anchor_work.assign(n + 1, kInf);
+  for (std::size_t j = first; j < n; ++j) {
+    if (hovers_in_place(u.items[j])) continue;
+    const PositionBound& b = at[j];
+    double recharged = b.delay_tolerance_any - b.recharge_before;
+    const std::size_t k = b.next_recharge;
+    if (k < n && !(b.delay_tolerance_any < kInf)) {
+      const Item& r = u.items[k];
+      recharged = std::min(recharged, at[k + 1].delay_tolerance_plain + b.slack_to_recharge +
+                                          (r.end - r.start) - b.recharge_before);
+    }
+    anchor_work[j] = std::min(b.delay_tolerance_any, std::max(b.delay_tolerance_plain, recharged));
   }
 }
 
@@ -240,6 +266,28 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
     }
   }
   return true;
+}
+
+bool Engine::misses_anchor(const UavSched& u, std::size_t p, double time, double work) const {
+  if (!bounded_at(u, p)) return false;
+  // Every variant delays item p by at least the work, and one holding a recharge also by the
+  // recharge from the charge at p: the tolerance checks of plain_bound, recharged_loses and
+  // past_recharge_missed with the detour taken as 0 (they cut at least what this cuts; twice
+  // their rounding slack keeps it so).
+  const PositionBound& at = u.bounds.at[p];
+  // (Their slack grows with the delay by a billionth of it; it is taken at the least delay.)
+  const auto beyond = [&](double excess, double tolerance, double delay) {
+    return excess > tolerance + 2e-9 * std::max(1.0, time + delay);
+  };
+  if (beyond(work, at.delay_tolerance_any, work)) return true;
+  if (!beyond(work, at.delay_tolerance_plain, work)) return false;
+  const double recharged = work + at.recharge_before;
+  if (beyond(recharged, at.delay_tolerance_any, recharged)) return true;
+  const std::size_t k = at.next_recharge;
+  if (k >= u.items.size() || at.delay_tolerance_any < kInf) return false;
+  const Item& r = u.items[k];
+  return beyond(recharged - at.slack_to_recharge - (r.end - r.start),
+                u.bounds.at[k + 1].delay_tolerance_plain, recharged);
 }
 
 bool Engine::plain_bound(const UavSched& u, const TaskInfo& info, const Cursor& c, std::size_t p,
