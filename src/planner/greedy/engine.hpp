@@ -445,12 +445,12 @@ class Engine {
   static bool bounded_at(const UavSched& u, std::size_t p) {
     return p < u.items.size() && !hovers_in_place(u.items[p]);
   }
-  /// The delay and energy bounds at position `p` (cursor `c`) on top of the cost bound `lb`:
-  /// false when no variant can fit the time; `plain_loses` when the plain one (no recharge)
-  /// cannot fit or beat `bar`.
   /// Whether every variant at position `p` (the UAV there at `time`) surely misses an
   /// anchored execute ahead, from the delay of `work` alone (no distance is needed).
   bool misses_anchor(const UavSched& u, std::size_t p, double time, double work) const;
+  /// The delay and energy bounds at position `p` (cursor `c`) on top of the cost bound `lb`:
+  /// false when no variant can fit the time; `plain_loses` when the plain one (no recharge)
+  /// cannot fit or beat `bar`.
   bool plain_bound(const UavSched& u, const TaskInfo& info, const Cursor& c, std::size_t p,
                    double lb, const Legs& legs, double bar, bool& plain_loses) const;
   /// Whether no variant holding a recharge at position `p` can fit or beat `bar`: the
