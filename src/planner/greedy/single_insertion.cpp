@@ -183,14 +183,19 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
   double shortening = -1.0;  // (recharged_shortening's memo)
   // (Worked out only when a bound reaches the bar: it can only weaken a bound.)
   double gain = -1.0;
-  const auto gain_any = [&] {
+  // Without a moved wait ahead that gain is at most gain_any_max: a loss with it needs no
+  // exact gain (and no battery model).
+  const double most_gain = p < n && !u.bounds.at[p].wait_ahead ? u.bounds.at[p].gain_any_max : -1;
+  const auto bound_loses = [&](double bound) {
+    if (!prune_insertions || bound < best.cost) return false;
+    if (most_gain >= 0.0 && loses(bound, most_gain, best.cost)) return true;
     if (gain < 0.0) gain = rest_gain(u, c, p, true, d_in, 0.0, shortening);
-    return gain;
+    return loses(bound, gain, best.cost);
   };
   const double lb_end = std::max(c.time, task.arrival_time) + work;
   const double lb = type_cost + completion_cost(info, lb_end) +
                     weights_.makespan * std::max(0.0, lb_end - makespan_);
-  if (prune_insertions && lb >= best.cost && loses(lb, gain_any(), best.cost)) {
+  if (bound_loses(lb)) {
     // Every later position loses too unless one gains more (or holds a moved wait).
     return p < n &&
            (u.bounds.at[p].wait_ahead || !loses(lb, u.bounds.at[p].gain_any_max, best.cost));
@@ -211,7 +216,7 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
   const double lb2 = type_cost + j3 + completion_cost(info, lb_end2) +
                      weights_.makespan * std::max(0.0, lb_end2 - makespan_) +
                      weights_.travel_distance * detour;
-  if (prune_insertions && lb2 >= best.cost && loses(lb2, gain_any(), best.cost)) return true;
+  if (bound_loses(lb2)) return true;
   const Legs legs{d_in, d_out, d_old};
   bool plain_loses = false;
   // Whether every variant holding a recharge is known to lose (worked out when first needed).
@@ -310,10 +315,12 @@ bool Engine::plain_bound(const UavSched& u, const TaskInfo& info, const Cursor& 
   // What the rest of the schedule may gain lowers the bound (delay_weights).
   // (Worked out only when the bound reaches the bar: a gain can only weaken it.)
   const double margin = 1e-9 * std::max(1.0, std::abs(bar));
-  double unused = -1.0;  // (no recharge: rest_gain needs no shortening)
-  plain_loses = !plain_fits ||
-                (lb_plain - margin >= bar &&
-                 loses(lb_plain - margin, rest_gain(u, c, p, false, legs.in, 0.0, unused), bar));
+  const auto gain = [&] {
+    if (bounded_at(u, p)) return u.bounds.at[p].gain_plain;  // (rest_gain's, read here)
+    double unused = -1.0;  // (no recharge: rest_gain needs no shortening)
+    return rest_gain(u, c, p, false, legs.in, 0.0, unused);
+  };
+  plain_loses = !plain_fits || (lb_plain - margin >= bar && loses(lb_plain - margin, gain(), bar));
   if (!plain_loses && bounded_at(u, p)) {
     // The plain variant spends at least the work and the detour's flight more before item p.
     // (Worked out only when the cost does not already lose.)
