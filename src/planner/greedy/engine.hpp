@@ -197,6 +197,9 @@ struct InsertionBounds {
   /// (Engine::misses_anchor without its rounding slack; +inf: none). A scan reads it first,
   /// side by side, and asks misses_anchor only past it.
   std::vector<double> anchor_work;
+  /// Per position: the direct flight it replaces (from the place before to the item there),
+  /// as eval_single_at measures it.
+  std::vector<double> old_leg;
 };
 
 /// One UAV's schedule.
@@ -497,7 +500,10 @@ class Engine {
   }
   /// Evaluates the insertion variants at position `p` of `u`'s schedule into `best`; false when
   /// the position's lower bound already loses (later positions only cost more).
-  bool eval_single_at(int task, int ui, std::size_t p, double type_cost, Candidate& best);
+  /// `flight_in`: in, the flight from the place before `p` to the task if known (else < 0);
+  /// out, the flight from the task to item p when measured (the next position's flight in).
+  bool eval_single_at(int task, int ui, std::size_t p, double type_cost, Candidate& best,
+                      double& flight_in);
   /// Builds the items of insertion variant `option` from cursor `c`; false: not applicable;
   /// `stop` is set when no further variant can apply.
   bool single_variant(const UavSched& u, const TaskInfo& info, const Cursor& c, int option,

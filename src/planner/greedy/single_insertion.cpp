@@ -35,8 +35,9 @@ void Engine::eval_single(int t, int ui, Candidate& best, bool allow_middle) {
   const std::size_t n = u.items.size();
   std::size_t first = 0;
   while (first < n && u.items[first].pinned) ++first;
+  double flight = -1.0;  // (into the next position's task place, when known)
   if (!allow_middle) {
-    eval_single_at(t, ui, n, type_cost, best);
+    eval_single_at(t, ui, n, type_cost, best, flight);
     return;
   }
   delay_weights(u, first);
@@ -45,9 +46,11 @@ void Engine::eval_single(int t, int ui, Candidate& best, bool allow_middle) {
     // (Skipping a position skips its break test too: the next one it reaches breaks as well,
     // since its bound is no lower and the gain bound from there no higher.)
     if (prune_insertions && work > anchor_work[p] &&
-        misses_anchor(u, p, p == 0 ? u.initial.time : u.items[p - 1].end, work))
+        misses_anchor(u, p, p == 0 ? u.initial.time : u.items[p - 1].end, work)) {
+      flight = -1.0;
       continue;
-    if (!eval_single_at(t, ui, p, type_cost, best)) break;
+    }
+    if (!eval_single_at(t, ui, p, type_cost, best, flight)) break;
   }
 }
 
@@ -121,7 +124,10 @@ void Engine::delay_weights(UavSched& u, std::size_t first) {
   // with either tolerance of a variant holding a recharge.
   std::vector<double>& anchor_work = u.bounds.anchor_work;
   anchor_work.assign(n + 1, kInf);
+  std::vector<double>& old_leg = u.bounds.old_leg;
+  old_leg.assign(n + 1, 0.0);
   for (std::size_t j = first; j < n; ++j) {
+    old_leg[j] = model::distance(cursor_before(u, j).pos, u.items[j].place);
     if (hovers_in_place(u.items[j])) continue;
     const PositionBound& b = at[j];
     double recharged = b.delay_tolerance_any - b.recharge_before;
@@ -168,7 +174,8 @@ double Engine::first_recharge_shortening(const UavSched& u, std::size_t j, doubl
   return std::clamp(shorter, 0.0, r.end - r.start);
 }
 
-bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Candidate& best) {
+bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Candidate& best,
+                            double& flight_in) {
   const UavSched& u = uavs_[static_cast<std::size_t>(ui)];
   const TaskInfo& info = tasks_[static_cast<std::size_t>(t)];
   const auto& task = *info.task;
@@ -179,7 +186,10 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
   // Lower bound without travel, less what the rest of the schedule may gain (rest_gain). The
   // bound grows with p (item end times never decrease) and the gain from a later position is
   // at most gain_any_max (unless a moved wait lies ahead), so a loss there may end the scan.
-  const double d_in = model::distance(c.pos, place);
+  // (The flight out of the task at the position before is the same one, reversed: the same
+  // number.)
+  const double d_in = flight_in >= 0.0 ? flight_in : model::distance(c.pos, place);
+  flight_in = -1.0;
   double shortening = -1.0;  // (recharged_shortening's memo)
   // (Worked out only when a bound reaches the bar: it can only weaken a bound.)
   double gain = -1.0;
@@ -205,7 +215,9 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
                         : 0.0;
   // Tighter bound with the direct detour (a recharge on the way only lengthens it).
   const double d_out = p < n ? model::distance(place, u.items[p].place) : 0.0;
-  const double d_old = p < n ? model::distance(c.pos, u.items[p].place) : 0.0;
+  flight_in = p < n ? d_out : -1.0;
+  // (Only the end is asked without the records: see eval_single.)
+  const double d_old = p < n ? u.bounds.old_leg[p] : 0.0;
   double detour = d_in + d_out - d_old;
   if (p < n && hovers_in_place(u.items[p])) {
     // A moved wait hovers at the task, so the flight it replaces is the one after it.
