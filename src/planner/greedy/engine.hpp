@@ -449,7 +449,8 @@ class Engine {
     return p < u.items.size() && !hovers_in_place(u.items[p]);
   }
   /// Whether every variant at position `p` (the UAV there at `time`) surely misses an
-  /// anchored execute ahead, from the delay of `work` alone (no distance is needed).
+  /// anchored execute ahead, from the delay of `work` alone (no distance is needed). Only
+  /// where bounded_at holds (a finite anchor_work).
   bool misses_anchor(const UavSched& u, std::size_t p, double time, double work) const;
   /// The delay and energy bounds at position `p` (cursor `c`) on top of the cost bound `lb`:
   /// false when no variant can fit the time; `plain_loses` when the plain one (no recharge)

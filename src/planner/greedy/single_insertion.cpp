@@ -286,7 +286,7 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
 }
 
 bool Engine::misses_anchor(const UavSched& u, std::size_t p, double time, double work) const {
-  if (!bounded_at(u, p)) return false;
+  // (Asked only where anchor_work is finite: bounded_at holds there.)
   // Every variant delays item p by at least the work, and one holding a recharge also by the
   // recharge from the charge at p: the tolerance checks of plain_bound, recharged_loses and
   // past_recharge_missed with the detour taken as 0 (they cut at least what this cuts; twice
