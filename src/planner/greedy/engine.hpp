@@ -194,9 +194,13 @@ struct InsertionBounds {
   bool valid = false;
   std::vector<PositionBound> at;
   /// Per position: the least work whose delay alone surely misses an anchored execute ahead
-  /// (Engine::misses_anchor without its rounding slack; +inf: none). A scan reads it first,
-  /// side by side, and asks misses_anchor only past it.
-  std::vector<double> anchor_work;
+  /// (Engine::misses_anchor without its rounding slack; +inf: none), and when the UAV is free
+  /// there. A scan reads them first, side by side, and asks misses_anchor only past it.
+  struct AnchorTest {
+    double least_work = kInf;
+    double time = 0.0;
+  };
+  std::vector<AnchorTest> anchor;
   /// Per position: the direct flight it replaces (from the place before to the item there),
   /// as eval_single_at measures it.
   std::vector<double> old_leg;
@@ -450,7 +454,7 @@ class Engine {
   }
   /// Whether every variant at position `p` (the UAV there at `time`) surely misses an
   /// anchored execute ahead, from the delay of `work` alone (no distance is needed). Only
-  /// where bounded_at holds (a finite anchor_work).
+  /// where bounded_at holds (a finite InsertionBounds::AnchorTest::least_work).
   bool misses_anchor(const UavSched& u, std::size_t p, double time, double work) const;
   /// The delay and energy bounds at position `p` (cursor `c`) on top of the cost bound `lb`:
   /// false when no variant can fit the time; `plain_loses` when the plain one (no recharge)

@@ -41,12 +41,12 @@ void Engine::eval_single(int t, int ui, Candidate& best, bool allow_middle) {
     return;
   }
   delay_weights(u, first);
-  const std::vector<double>& anchor_work = u.bounds.anchor_work;
+  const std::vector<InsertionBounds::AnchorTest>& anchor = u.bounds.anchor;
   for (std::size_t p = first; p <= n; ++p) {
     // (Skipping a position skips its break test too: the next one it reaches breaks as well,
     // since its bound is no lower and the gain bound from there no higher.)
-    if (prune_insertions && work > anchor_work[p] &&
-        misses_anchor(u, p, p == 0 ? u.initial.time : u.items[p - 1].end, work)) {
+    if (prune_insertions && work > anchor[p].least_work &&
+        misses_anchor(u, p, anchor[p].time, work)) {
       flight = -1.0;
       continue;
     }
@@ -122,8 +122,8 @@ void Engine::delay_weights(UavSched& u, std::size_t first) {
   }
   // The least work misses_anchor cuts at each position: the first tolerance, or the plain one
   // with either tolerance of a variant holding a recharge.
-  std::vector<double>& anchor_work = u.bounds.anchor_work;
-  anchor_work.assign(n + 1, kInf);
+  std::vector<InsertionBounds::AnchorTest>& anchor = u.bounds.anchor;
+  anchor.assign(n + 1, {});
   std::vector<double>& old_leg = u.bounds.old_leg;
   old_leg.assign(n + 1, 0.0);
   for (std::size_t j = first; j < n; ++j) {
@@ -137,7 +137,9 @@ void Engine::delay_weights(UavSched& u, std::size_t first) {
       recharged = std::min(recharged, at[k + 1].delay_tolerance_plain + b.slack_to_recharge +
                                           (r.end - r.start) - b.recharge_before);
     }
-    anchor_work[j] = std::min(b.delay_tolerance_any, std::max(b.delay_tolerance_plain, recharged));
+    anchor[j].least_work =
+        std::min(b.delay_tolerance_any, std::max(b.delay_tolerance_plain, recharged));
+    anchor[j].time = j == 0 ? u.initial.time : u.items[j - 1].end;
   }
 }
 
@@ -286,7 +288,7 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
 }
 
 bool Engine::misses_anchor(const UavSched& u, std::size_t p, double time, double work) const {
-  // (Asked only where anchor_work is finite: bounded_at holds there.)
+  // (Asked only where the anchor test's least work is finite: bounded_at holds there.)
   // Every variant delays item p by at least the work, and one holding a recharge also by the
   // recharge from the charge at p: the tolerance checks of plain_bound, recharged_loses and
   // past_recharge_missed with the detour taken as 0 (they cut at least what this cuts; twice
