@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -143,7 +144,7 @@ void SequenceWithMemory::halt() {
 // Reactive ------------------------------------------------------------------------------------
 namespace {
 template <Status Continue, Status Stop>
-Status reactive_tick(std::vector<TreeNode*>& children, ReactiveRule rule) {
+Status reactive_tick(std::span<TreeNode* const> children, ReactiveRule rule) {
   const std::size_t n = children.size();
   bool all_skipped = true;
   for (std::size_t i = 0; i < n; ++i) {

@@ -276,21 +276,27 @@ NodeArenaScope::~NodeArenaScope() {
 }
 }  // namespace detail
 
-void* TreeNode::operator new(std::size_t size) {
-  using detail::NodeHeader;
-  const std::size_t total = sizeof(NodeHeader) + size;
-  detail::NodeArena* arena = detail::current_arena;
+void* detail::allocate_node_memory(std::size_t bytes) {
+  const std::size_t total = sizeof(NodeHeader) + bytes;
+  NodeArena* arena = current_arena;
   void* block = arena != nullptr ? arena->allocate(total) : ::operator new(total);
   auto* header = ::new (block) NodeHeader{arena};
   return header + 1;
 }
 
-void TreeNode::operator delete(void* pointer, std::size_t /*size*/) noexcept {
+void detail::release_node_memory(void* pointer) noexcept {
   if (pointer == nullptr) return;
-  using detail::NodeHeader;
   NodeHeader* header = static_cast<NodeHeader*>(pointer) - 1;
   // Arena memory is released with its arena (after all its nodes).
   if (header->arena == nullptr) ::operator delete(header);  // unsized: see node.hpp
+}
+
+void* TreeNode::operator new(std::size_t size) {
+  return detail::allocate_node_memory(size);
+}
+
+void TreeNode::operator delete(void* pointer, std::size_t /*size*/) noexcept {
+  detail::release_node_memory(pointer);
 }
 
 void* TreeNode::operator new(std::size_t size, const std::nothrow_t&) noexcept {
@@ -302,9 +308,7 @@ void* TreeNode::operator new(std::size_t size, const std::nothrow_t&) noexcept {
 }
 
 void TreeNode::operator delete(void* pointer, const std::nothrow_t&) noexcept {
-  if (pointer == nullptr) return;
-  detail::NodeHeader* header = static_cast<detail::NodeHeader*>(pointer) - 1;
-  if (header->arena == nullptr) ::operator delete(header);
+  detail::release_node_memory(pointer);
 }
 
 // ---------------------------------------------------------------------------------------------

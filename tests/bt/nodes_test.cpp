@@ -201,6 +201,27 @@ TEST(NodeMemory, FactoryPlacesATreesNodesConsecutivelyInPreOrder) {
   EXPECT_EQ(trees[2].root(), nullptr);
 }
 
+TEST(NodeMemory, AControlsChildListFollowsTheNode) {
+  bt::Factory factory;
+  // Small enough for the first arena chunk.
+  bt::Tree tree = factory.create_tree_from_text(
+      bt_test::wrap("<Sequence><AlwaysSuccess/><Fallback><AlwaysFailure/><AlwaysSuccess/></"
+                    "Fallback></Sequence>"));
+  int lists = 0;
+  for (const auto& node : tree.nodes()) {
+    const auto kids = node->children();
+    if (node->kind() != bt::NodeKind::Control || kids.empty()) continue;
+    const auto at = reinterpret_cast<std::uintptr_t>(node.get());
+    const auto list = reinterpret_cast<std::uintptr_t>(kids.data());
+    // After the node, before its first child.
+    EXPECT_GT(list, at);
+    EXPECT_LT(list, reinterpret_cast<std::uintptr_t>(kids.front()));
+    ++lists;
+  }
+  EXPECT_EQ(lists, 2);
+  EXPECT_EQ(tree.tick_once(), bt::Status::Success);
+}
+
 namespace {
 struct PlainAction : bt::TreeNode {
   using TreeNode::TreeNode;

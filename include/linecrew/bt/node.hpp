@@ -23,6 +23,38 @@ namespace linecrew::bt {
 class Observer;
 struct NodeConditions;
 
+namespace detail {
+/// Memory for a node or one of its buffers: from the arena of the tree a Factory is building
+/// on this thread (then next to the memory allocated just before), else from the global heap.
+/// Aligned to __STDCPP_DEFAULT_NEW_ALIGNMENT__.
+void* allocate_node_memory(std::size_t bytes);
+/// Gives back memory from allocate_node_memory() (arena memory goes with its arena).
+void release_node_memory(void* pointer) noexcept;
+
+/// Allocator of a node's own buffers (a control's children): the Factory fills them right
+/// after it built the node, so they share the node's cache lines instead of lying elsewhere.
+template <class T>
+struct NodeAllocator {
+  using value_type = T;
+  NodeAllocator() noexcept = default;
+  /// Rebinding copy (stateless).
+  template <class U>
+  NodeAllocator(const NodeAllocator<U>& /*other*/) noexcept {}  // NOLINT: implicit, as std's
+  /// Room for n objects (not constructed).
+  T* allocate(std::size_t n) {
+    static_assert(alignof(T) <= __STDCPP_DEFAULT_NEW_ALIGNMENT__);
+    return static_cast<T*>(allocate_node_memory(n * sizeof(T)));
+  }
+  /// Releases allocate()'s memory.
+  void deallocate(T* pointer, std::size_t /*n*/) noexcept { release_node_memory(pointer); }
+  /// All instances are interchangeable.
+  template <class U>
+  bool operator==(const NodeAllocator<U>& /*other*/) const noexcept {
+    return true;
+  }
+};
+}  // namespace detail
+
 /// What a node is, as in BT.CPP's NodeType.
 enum class NodeKind : std::uint8_t { Action, Condition, Control, Decorator, SubTree };
 /// "Action", "Condition", "Control", "Decorator" or "SubTree".

@@ -36,7 +36,8 @@ class ControlNode : public TreeNode {
     for (std::size_t i = first; i < children_.size(); ++i) children_[i]->halt_node();
   }
 
-  std::vector<TreeNode*> children_;
+  /// In the tree's node memory, next to this node when the Factory builds it.
+  std::vector<TreeNode*, detail::NodeAllocator<TreeNode*>> children_;
 };
 
 }  // namespace linecrew::bt
