@@ -248,42 +248,67 @@ void MissionContext::publish() {
   // unchanged key keeps its stored value, see put(); its sequence still counts the write).
   const Sensors& s = sensors();
   const QueuedStep* step = current();
-  // The string keys are what they were at the last publish while their basis is the same
-  // (most ticks): then they are not computed and compared again.
+  // Most ticks have the basis of the last publish: then the keys it determines are not
+  // computed and compared again.
   const PublishBasis basis{step, queue.plan_version, queue.steps.size(), refuge};
-  const bool same = basis_ == basis;
-  const std::string& tool = current_tool();
-  if (!same) {
+  if (basis_ == basis) {
+    publish_same(step, s.position);
+  } else {
     basis_ = basis;
-    basis_depot_ = depot_of(tool);
+    basis_depot_ = depot_of(current_tool());
+    publish_changed(step, s.position);
   }
+  put_once(slots_.drop_tool, keys::drop_tool, std::string());
+  put_once(slots_.drop_depot, keys::drop_depot, s.position);
+}
+
+void MissionContext::publish_changed(const QueuedStep* step, const model::Vec3& position) {
   const model::Vec3& home = refuge ? refuge->second : config.home_position;
   const std::string& home_station = refuge ? refuge->first : config.home_station;
   const bool recharge = step && step->step.kind == model::StepKind::recharge;
-  const auto put_string = [&](Published<std::string>& slot, const char* key,
-                              const std::string& value) {
-    if (same) {
-      put_again(slot, key);
-    } else {
-      put(slot, key, value);
-    }
-  };
-  put(home_, keys::home, home);
-  put_string(home_station_, keys::home_station, home_station);
-  put(place_, keys::place, step ? step->place : s.position);
-  put(step_start_, keys::step_start, step ? step->step.start : now);
-  put(step_end_, keys::step_end, step ? step->step.end : now);
-  put(step_length_, keys::step_length, step ? step->step.length : 0.0);
-  put_string(task_tool_, keys::task_tool, tool);
-  put_string(worker_, keys::worker, step && step->task ? step->task->worker : kNoString);
-  put_string(station_, keys::station, step ? step->step.station : kNoString);
+  PublishedSlots& k = slots_;
+  PublishedValues& v = last_;
+  put(k.home, v.home, keys::home, home);
+  put(k.home_station, v.home_station, keys::home_station, home_station);
+  put(k.place, v.place, keys::place, step ? step->place : position);
+  put(k.step_start, keys::step_start, step ? step->step.start : now);
+  put(k.step_end, keys::step_end, step ? step->step.end : now);
+  put(k.step_length, keys::step_length, step ? step->step.length : 0.0);
+  put(k.task_tool, v.task_tool, keys::task_tool, current_tool());
+  put(k.worker, v.worker, keys::worker, step && step->task ? step->task->worker : kNoString);
+  put(k.station, v.station, keys::station, step ? step->step.station : kNoString);
   // Unknown depot: act where the UAV is (the controller reports a failure if it cannot).
-  put(tool_depot_, keys::tool_depot, basis_depot_.value_or(s.position));
-  put(charging_spot_, keys::charging_spot, recharge ? step->place : home);
-  put_string(charging_station_, keys::charging_station,
-             recharge ? step->step.station : home_station);
-  put_once(drop_tool_, keys::drop_tool, std::string());
-  put_once(drop_depot_, keys::drop_depot, s.position);
+  put(k.tool_depot, v.tool_depot, keys::tool_depot, basis_depot_.value_or(position));
+  put(k.charging_spot, v.charging_spot, keys::charging_spot, recharge ? step->place : home);
+  put(k.charging_station, v.charging_station, keys::charging_station,
+      recharge ? step->step.station : home_station);
+}
+
+void MissionContext::publish_same(const QueuedStep* step, const model::Vec3& position) {
+  // The same values as publish_changed() writes: home, the strings, charging_spot and (with a
+  // step, or a known depot) place and tool_depot follow from the basis alone.
+  PublishedSlots& k = slots_;
+  PublishedValues& v = last_;
+  put_again(k.home, v.home, keys::home);
+  put_again(k.home_station, v.home_station, keys::home_station);
+  if (step) {
+    put_again(k.place, v.place, keys::place);
+  } else {
+    put(k.place, v.place, keys::place, position);
+  }
+  put(k.step_start, keys::step_start, step ? step->step.start : now);
+  put(k.step_end, keys::step_end, step ? step->step.end : now);
+  put(k.step_length, keys::step_length, step ? step->step.length : 0.0);
+  put_again(k.task_tool, v.task_tool, keys::task_tool);
+  put_again(k.worker, v.worker, keys::worker);
+  put_again(k.station, v.station, keys::station);
+  if (basis_depot_) {
+    put_again(k.tool_depot, v.tool_depot, keys::tool_depot);
+  } else {
+    put(k.tool_depot, v.tool_depot, keys::tool_depot, position);
+  }
+  put_again(k.charging_spot, v.charging_spot, keys::charging_spot);
+  put_again(k.charging_station, v.charging_station, keys::charging_station);
 }
 
 void MissionContext::start(const bt::TreeNode* owner, const Command& command) {

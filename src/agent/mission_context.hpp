@@ -197,30 +197,23 @@ class MissionContext {
   std::optional<double> run_from_;
 
  private:
-  /// One key publish() writes: its entry (kept instead of a lookup per tick; a plain pointer:
-  /// the root blackboard never drops an entry, and `blackboard` outlives these slots) and the
-  /// entry's sequence right after our last write. While that sequence is the entry's, the
-  /// entry holds exactly our last write.
+  /// One key publish() writes and keeps its last value of: its entry (kept instead of a lookup
+  /// per tick; a plain pointer: the root blackboard never drops an entry, and `blackboard`
+  /// outlives these slots) and the entry's sequence right after our last write. While that
+  /// sequence is the entry's, the entry holds exactly our last write.
   struct PublishedEntry {
     bt::Blackboard::Entry* entry = nullptr;
     std::uint64_t sequence = 0;  ///< entry->sequence after our last write
   };
-  /// A key whose value std::any keeps on the heap (Vec3, string): our last write is kept here
-  /// too, next to the other keys, so an unchanged key costs a compare on agent-local memory
-  /// plus the entry's counter instead of a visit to the value's own allocation.
-  template <class T>
-  struct Published : PublishedEntry {
-    T value{};
-  };
   /// Writes `value` to `key` as a write of the blackboard does (value, then sequence + 1), but
-  /// leaves the stored value alone when it is bit-identical to our last write and nobody
-  /// wrote the entry since (its sequence is still ours). The sequence is bumped either way,
-  /// so watchers (WasEntryUpdated, SkipUnlessUpdated) still see a write every publish.
+  /// leaves the stored value alone when it is bit-identical to our last write (`last`) and
+  /// nobody wrote the entry since (its sequence is still ours). The sequence is bumped either
+  /// way, so watchers (WasEntryUpdated, SkipUnlessUpdated) still see a write every publish.
   template <class T>
-  void put(Published<T>& slot, const char* key, const std::type_identity_t<T>& value) {
-    if (!claim(slot, key) || !same_bits(slot.value, value)) {
+  void put(PublishedEntry& slot, T& last, const char* key, const std::type_identity_t<T>& value) {
+    if (!claim(slot, key) || !same_bits(last, value)) {
       bt::detail::write_any(slot.entry->value, value);
-      slot.value = value;
+      last = value;
     }
     slot.sequence = ++slot.entry->sequence;
   }
@@ -232,11 +225,12 @@ class MissionContext {
     if (stored == nullptr || !same_bits(*stored, value)) bt::detail::write_any(slot->value, value);
     ++slot->sequence;
   }
-  /// A string key whose value is known to equal our last write (same PublishBasis): only the
+  /// A key whose value is known to equal our last write `last` (same PublishBasis): only the
   /// sequence moves, unless something else wrote the entry since (then our value is written
-  /// again, as put() would).
-  void put_again(Published<std::string>& slot, const char* key) {
-    if (!claim(slot, key)) bt::detail::write_any(slot.entry->value, slot.value);
+  /// again, as put() would). `last` is not read otherwise.
+  template <class T>
+  void put_again(PublishedEntry& slot, const T& last, const char* key) {
+    if (!claim(slot, key)) bt::detail::write_any(slot.entry->value, last);
     slot.sequence = ++slot.entry->sequence;
   }
   /// Finds the entry on first use; true when it still holds our last write.
@@ -265,9 +259,10 @@ class MissionContext {
   }
   static bool same_bits(const std::string& a, const std::string& b) noexcept { return a == b; }
 
-  /// What publish()'s string keys and the depot of task_tool are computed from, besides the
-  /// constant configuration: the queue (a new one always has a newer plan version or no
-  /// steps: steps are never changed in place), the current step and the refuge.
+  /// What publish()'s string keys, the depot of task_tool and the Vec3 keys not taken from the
+  /// position are computed from, besides the constant configuration: the queue (a new one
+  /// always has a newer plan version or no steps: steps are never changed in place), the
+  /// current step and the refuge.
   struct PublishBasis {
     const QueuedStep* step = nullptr;
     std::uint64_t plan_version = 0;
@@ -275,26 +270,40 @@ class MissionContext {
     const StationPlace* refuge = nullptr;
     bool operator==(const PublishBasis&) const = default;
   };
+  /// publish() with a new basis: every value worked out and compared with our last write.
+  void publish_changed(const QueuedStep* step, const model::Vec3& position);
+  /// publish() under the basis of the last one: only the keys taken from the position or the
+  /// time are compared; the others' sequences move (their values are our last writes).
+  void publish_same(const QueuedStep* step, const model::Vec3& position);
+
   /// The basis of the last publish() (nothing before the first one).
   std::optional<PublishBasis> basis_;
   /// depot_of(current_tool()) at basis_.
   std::optional<model::Vec3> basis_depot_;
 
-  // In publish()'s order, which is also the order the keys are created in.
-  Published<model::Vec3> home_;
-  Published<std::string> home_station_;
-  Published<model::Vec3> place_;
-  bt::Blackboard::Entry* step_start_ = nullptr;
-  bt::Blackboard::Entry* step_end_ = nullptr;
-  bt::Blackboard::Entry* step_length_ = nullptr;
-  Published<std::string> task_tool_;
-  Published<std::string> worker_;
-  Published<std::string> station_;
-  Published<model::Vec3> tool_depot_;
-  Published<model::Vec3> charging_spot_;
-  Published<std::string> charging_station_;
-  bt::Blackboard::Entry* drop_tool_ = nullptr;
-  bt::Blackboard::Entry* drop_depot_ = nullptr;
+  /// What publish() touches on every call, side by side (a few cache lines per UAV): the
+  /// entries and our sequences, in publish()'s order, which is also the order the keys are
+  /// created in. The last values (`last_`) are read only when they may have changed.
+  struct PublishedSlots {
+    PublishedEntry home, home_station, place;
+    bt::Blackboard::Entry* step_start = nullptr;
+    bt::Blackboard::Entry* step_end = nullptr;
+    bt::Blackboard::Entry* step_length = nullptr;
+    PublishedEntry task_tool, worker, station, tool_depot, charging_spot, charging_station;
+    bt::Blackboard::Entry* drop_tool = nullptr;
+    bt::Blackboard::Entry* drop_depot = nullptr;
+  };
+  PublishedSlots slots_;
+  /// Our last write of each key publish() keeps a copy of (Vec3 and string values live in
+  /// their own allocations: an unchanged one is compared here, not there).
+  struct PublishedValues {
+    model::Vec3 home = model::Vec3::Zero();
+    model::Vec3 place = model::Vec3::Zero();
+    model::Vec3 tool_depot = model::Vec3::Zero();
+    model::Vec3 charging_spot = model::Vec3::Zero();
+    std::string home_station, task_tool, worker, station, charging_station;
+  };
+  PublishedValues last_;
 };
 
 /// Registers every mission leaf type in `factory`, bound to `ctx`.
