@@ -41,7 +41,7 @@ Status Sequence::run() {
     } else if (s == Status::Running) {
       return Status::Running;
     } else if (s == Status::Failure) {
-      reset_children();
+      reset_children_to(index_);  // the later children were not ticked since the last reset
       index_ = 0;
       return Status::Failure;
     } else {  // SKIPPED (execute_tick() rejects IDLE)
@@ -62,8 +62,10 @@ Status AsyncSequence::tick() {
 }
 
 void Sequence::halt() {
+  // Children after index_ have not been ticked since the last reset: IDLE already.
+  const std::size_t last = index_;
   index_ = 0;
-  ControlNode::halt();
+  reset_children_to(last);
 }
 
 // Fallback ------------------------------------------------------------------------------------
@@ -83,7 +85,7 @@ Status Fallback::run() {
     } else if (s == Status::Running) {
       return Status::Running;
     } else if (s == Status::Success) {
-      reset_children();
+      reset_children_to(index_);  // the later children were not ticked since the last reset
       index_ = 0;
       return Status::Success;
     } else {
@@ -104,8 +106,10 @@ Status AsyncFallback::tick() {
 }
 
 void Fallback::halt() {
+  // Children after index_ have not been ticked since the last reset: IDLE already.
+  const std::size_t last = index_;
   index_ = 0;
-  ControlNode::halt();
+  reset_children_to(last);
 }
 
 // SequenceWithMemory --------------------------------------------------------------------------
@@ -143,24 +147,36 @@ void SequenceWithMemory::halt() {
 
 // Reactive ------------------------------------------------------------------------------------
 namespace {
+// `touched`: children after it have not been ticked since they were last halted, so they are
+// IDLE and need no halt (it only saves reading them). Raised before a child is ticked, lowered
+// only once the halts are done, so an exception leaves it on the safe side.
 template <Status Continue, Status Stop>
-Status reactive_tick(std::span<TreeNode* const> children, ReactiveRule rule) {
+Status reactive_tick(std::span<TreeNode* const> children, ReactiveRule rule,
+                     std::uint32_t& touched) {
   const std::size_t n = children.size();
+  const auto halt_up_to_touched = [&](std::size_t except) {
+    const std::size_t end = std::min<std::size_t>(touched + std::size_t{1}, n);
+    for (std::size_t j = 0; j < end; ++j) {
+      if (j != except) children[j]->halt_node();
+    }
+  };
   bool all_skipped = true;
   for (std::size_t i = 0; i < n; ++i) {
+    if (i > touched) touched = static_cast<std::uint32_t>(i);
     const Status s = children[i]->execute_tick();
     if (s == Status::Running) {
       if (rule == ReactiveRule::V4) {
-        for (std::size_t j = 0; j < n; ++j) {
-          if (j != i) children[j]->halt_node();
-        }
+        halt_up_to_touched(i);
       } else {
-        for (std::size_t j = i + 1; j < n; ++j) children[j]->halt_node();
+        const std::size_t end = std::min<std::size_t>(touched + std::size_t{1}, n);
+        for (std::size_t j = i + 1; j < end; ++j) children[j]->halt_node();
       }
+      touched = static_cast<std::uint32_t>(i);  // V3: the earlier ones keep their status
       return Status::Running;
     }
     if (s == Stop) {
-      for (TreeNode* c : children) c->halt_node();
+      halt_up_to_touched(n);
+      touched = 0;
       return Stop;
     }
     if (s == Continue) {
@@ -169,7 +185,8 @@ Status reactive_tick(std::span<TreeNode* const> children, ReactiveRule rule) {
       children[i]->halt_node();
     }
   }
-  for (TreeNode* c : children) c->halt_node();
+  halt_up_to_touched(n);
+  touched = 0;
   return all_skipped ? Status::Skipped : Continue;
 }
 }  // namespace
@@ -179,11 +196,12 @@ ReactiveSequence::ReactiveSequence(NodeConfig config)
 
 Status ReactiveSequence::tick() {
   set_status(Status::Running);
-  return reactive_tick<Status::Success, Status::Failure>(children_, rule_);
+  return reactive_tick<Status::Success, Status::Failure>(children_, rule_, touched_);
 }
 
 void ReactiveSequence::halt() {
-  ControlNode::halt();
+  reset_children_to(touched_);
+  touched_ = 0;
 }
 
 ReactiveFallback::ReactiveFallback(NodeConfig config)
@@ -191,11 +209,12 @@ ReactiveFallback::ReactiveFallback(NodeConfig config)
 
 Status ReactiveFallback::tick() {
   set_status(Status::Running);
-  return reactive_tick<Status::Failure, Status::Success>(children_, rule_);
+  return reactive_tick<Status::Failure, Status::Success>(children_, rule_, touched_);
 }
 
 void ReactiveFallback::halt() {
-  ControlNode::halt();
+  reset_children_to(touched_);
+  touched_ = 0;
 }
 
 // Parallel ------------------------------------------------------------------------------------

@@ -1,6 +1,7 @@
 #pragma once
 /// \file Base class of control nodes (one or more children).
 
+#include <algorithm>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -28,6 +29,13 @@ class ControlNode : public TreeNode {
   /// (Not noexcept: a halt may run scripts, e.g. `_onHalted` or a TryCatch catch child.)
   void reset_children() {
     for (TreeNode* child : children_) child->halt_node();
+  }
+  /// halt_node() on children 0..last (clamped to the last child): for a control that knows
+  /// the later ones have not been ticked since they were last halted (they are IDLE, and
+  /// halting them again would change nothing, but would read every one of them).
+  void reset_children_to(std::size_t last) {
+    const std::size_t end = std::min(last + 1, children_.size());
+    for (std::size_t i = 0; i < end; ++i) children_[i]->halt_node();
   }
   /// halt_node() on child i.
   void halt_child(std::size_t i) { children_[i]->halt_node(); }

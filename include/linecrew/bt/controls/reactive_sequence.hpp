@@ -1,6 +1,8 @@
 #pragma once
 /// \file ReactiveSequence control node.
 
+#include <cstdint>
+
 #include "linecrew/bt/controls/control_node.hpp"
 
 namespace linecrew::bt {
@@ -19,6 +21,8 @@ class ReactiveSequence final : public ControlNode {
 
  private:
   ReactiveRule rule_;
+  /// Children after this one have not been ticked since they were last halted (IDLE).
+  std::uint32_t touched_ = 0;
 };
 
 }  // namespace linecrew::bt
