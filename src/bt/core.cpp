@@ -313,12 +313,12 @@ void TreeNode::operator delete(void* pointer, const std::nothrow_t&) noexcept {
 
 // ---------------------------------------------------------------------------------------------
 TreeNode::TreeNode(NodeConfig config)
-    : name_(std::move(config.name)),
-      type_id_(std::move(config.type_id)),
-      blackboard_(std::move(config.blackboard)),
-      ports_(std::move(config.ports)),
-      line_(config.line) {
-  if (name_.empty()) name_ = type_id_;
+    : info_(std::make_unique<detail::NodeInfo>()), ports_(std::move(config.ports)) {
+  info_->name = std::move(config.name);
+  info_->type_id = std::move(config.type_id);
+  info_->blackboard = std::move(config.blackboard);
+  info_->line = config.line;
+  if (info_->name.empty()) info_->name = info_->type_id;
 }
 
 TreeNode::~TreeNode() = default;
@@ -404,15 +404,15 @@ const PortBinding* TreeNode::port(std::string_view port_name) const noexcept {
 }
 
 void TreeNode::notify(Status next) noexcept {
-  ctx_->observer->on_status_change(StatusChange{ctx_->tick, this, path_, name_, status_, next});
+  ctx_->observer->on_status_change(StatusChange{ctx_->tick, this, path(), name(), status_, next});
 }
 
 void TreeNode::throw_idle_returned() const {
-  throw std::logic_error("node '" + path_ + "' (" + type_id_ + ") returned IDLE from tick()");
+  throw std::logic_error("node '" + path() + "' (" + type_id() + ") returned IDLE from tick()");
 }
 
 void TreeNode::throw_missing_input(std::string_view port_name) const {
-  throw std::runtime_error("node '" + path_ + "' (" + type_id_ + "): input port '" +
+  throw std::runtime_error("node '" + path() + "' (" + type_id() + "): input port '" +
                            std::string(port_name) + "' has no usable value");
 }
 

@@ -19,12 +19,12 @@ void Tree::assign_paths(TreeNode& node) {
   for (std::size_t i = 0; i < kids.size(); ++i) {
     TreeNode& child = *kids[i];
     // (appends instead of operator+: GCC 12 emits a false -Wrestrict for the latter)
-    child.path_.assign(node.path_);
-    child.path_.push_back('/');
-    child.path_.append(child.name());
+    child.info_->path.assign(node.info_->path);
+    child.info_->path.push_back('/');
+    child.info_->path.append(child.name());
     if (counts[child.name()] > 1) {
-      child.path_.push_back('#');
-      child.path_.append(std::to_string(i));
+      child.info_->path.push_back('#');
+      child.info_->path.append(std::to_string(i));
     }
     assign_paths(child);
   }
@@ -39,13 +39,13 @@ Tree::Tree(std::string id, std::vector<std::unique_ptr<TreeNode>> nodes,
   std::uint32_t uid = 0;
   for (auto& node : nodes_) {
     node->ctx_ = ctx_.get();
-    node->uid_ = uid++;
+    node->info_->uid = uid++;
   }
   if (!nodes_.empty()) {
     TreeNode& root = *nodes_.front();
-    root.path_.assign(id_);
-    root.path_.push_back('/');
-    root.path_.append(root.name());
+    root.info_->path.assign(id_);
+    root.info_->path.push_back('/');
+    root.info_->path.append(root.name());
     assign_paths(*nodes_.front());
   }
 }

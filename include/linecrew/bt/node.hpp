@@ -64,6 +64,20 @@ std::string_view to_string(NodeKind kind) noexcept;
 /// V4 (default): every other child; V3 (seed-system compatibility): only the later ones.
 enum class ReactiveRule : std::uint8_t { V4, V3 };
 
+namespace detail {
+/// A node's identity and scope: read for paths, messages, observers and ports at load time,
+/// not by a tick, so it lives in its own allocation (the node's tick state then fills fewer
+/// cache lines).
+struct NodeInfo {
+  std::string name;
+  std::string type_id;
+  std::string path;
+  Blackboard::Ptr blackboard;
+  std::uint32_t uid = 0;
+  int line = 0;
+};
+}  // namespace detail
+
 /// Per-tree state shared by all its nodes (owned by Tree; stable address).
 struct TreeContext {
   Observer* observer = nullptr;
@@ -179,19 +193,19 @@ class TreeNode {
   const NodeConditions* conditions() const noexcept { return conditions_.get(); }
 
   Status status() const noexcept { return status_; }
-  const std::string& name() const noexcept { return name_; }
-  const std::string& type_id() const noexcept { return type_id_; }
+  const std::string& name() const noexcept { return info_->name; }
+  const std::string& type_id() const noexcept { return info_->type_id; }
   /// Path from the tree, e.g. "MainTree/Sequence/GoTo" (set when the node joins a Tree).
-  const std::string& path() const noexcept { return path_; }
+  const std::string& path() const noexcept { return info_->path; }
   /// Pre-order index in the tree (set when the node joins a Tree).
-  std::uint32_t uid() const noexcept { return uid_; }
+  std::uint32_t uid() const noexcept { return info_->uid; }
   /// XML line of the element (0 for nodes built in code).
-  int line() const noexcept { return line_; }
+  int line() const noexcept { return info_->line; }
   virtual NodeKind kind() const = 0;
   /// Children in tick order (empty for leaves).
   virtual std::span<TreeNode* const> children() const { return {}; }
 
-  const Blackboard::Ptr& blackboard() const noexcept { return blackboard_; }
+  const Blackboard::Ptr& blackboard() const noexcept { return info_->blackboard; }
   const std::vector<PortBinding>& ports() const noexcept { return ports_; }
   /// The binding of a port by name (null when the type declares no such port).
   const PortBinding* port(std::string_view name) const noexcept;
@@ -249,16 +263,12 @@ class TreeNode {
   [[noreturn]] void throw_idle_returned() const;
   [[noreturn]] void throw_missing_input(std::string_view port_name) const;
 
+  // What a tick reads first, then the rest (derived classes' fields follow).
   Status status_ = Status::Idle;
   TreeContext* ctx_ = nullptr;
   std::unique_ptr<NodeConditions> conditions_;
-  std::string name_;
-  std::string type_id_;
-  std::string path_;
-  Blackboard::Ptr blackboard_;
+  std::unique_ptr<detail::NodeInfo> info_;
   std::vector<PortBinding> ports_;
-  std::uint32_t uid_ = 0;
-  int line_ = 0;
 };
 
 }  // namespace linecrew::bt
