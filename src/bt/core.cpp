@@ -312,8 +312,10 @@ void TreeNode::operator delete(void* pointer, const std::nothrow_t&) noexcept {
 }
 
 // ---------------------------------------------------------------------------------------------
-TreeNode::TreeNode(NodeConfig config)
-    : info_(std::make_unique<detail::NodeInfo>()), ports_(std::move(config.ports)) {
+TreeNode::TreeNode(NodeConfig config) : info_(std::make_unique<detail::NodeInfo>()) {
+  info_->ports = std::move(config.ports);
+  port_data_ = info_->ports.data();
+  port_count_ = static_cast<std::uint32_t>(info_->ports.size());
   info_->name = std::move(config.name);
   info_->type_id = std::move(config.type_id);
   info_->blackboard = std::move(config.blackboard);
@@ -324,7 +326,8 @@ TreeNode::TreeNode(NodeConfig config)
 TreeNode::~TreeNode() = default;
 
 void TreeNode::set_conditions(std::unique_ptr<NodeConditions> conditions) noexcept {
-  conditions_ = std::move(conditions);
+  info_->conditions = std::move(conditions);
+  has_conditions_ = info_->conditions != nullptr;
 }
 
 namespace {
@@ -347,7 +350,7 @@ void run_script(const TreeNode& node, const char* attribute, std::optional<Scrip
 }  // namespace
 
 Status TreeNode::execute_tick_with_conditions() {
-  NodeConditions& c = *conditions_;
+  NodeConditions& c = *info_->conditions;
   std::optional<Status> pre;
   // As BT.CPP: _failureIf, _successIf, _skipIf and _while are checked (in this order, the
   // first that applies wins) only when the node starts; a RUNNING node checks only _while.
@@ -381,7 +384,7 @@ Status TreeNode::execute_tick_with_conditions() {
 }
 
 void TreeNode::run_on_halted() {
-  run_script(*this, "_onHalted", conditions_->on_halted);
+  run_script(*this, "_onHalted", info_->conditions->on_halted);
 }
 
 std::optional<Script>* NodeConditions::slot(std::string_view attribute) noexcept {
@@ -397,7 +400,7 @@ std::optional<Script>* NodeConditions::slot(std::string_view attribute) noexcept
 }
 
 const PortBinding* TreeNode::port(std::string_view port_name) const noexcept {
-  for (const PortBinding& b : ports_) {
+  for (const PortBinding& b : info_->ports) {
     if (b.name == port_name) return &b;
   }
   return nullptr;

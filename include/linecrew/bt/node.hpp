@@ -64,20 +64,6 @@ std::string_view to_string(NodeKind kind) noexcept;
 /// V4 (default): every other child; V3 (seed-system compatibility): only the later ones.
 enum class ReactiveRule : std::uint8_t { V4, V3 };
 
-namespace detail {
-/// A node's identity and scope: read for paths, messages, observers and ports at load time,
-/// not by a tick, so it lives in its own allocation (the node's tick state then fills fewer
-/// cache lines).
-struct NodeInfo {
-  std::string name;
-  std::string type_id;
-  std::string path;
-  Blackboard::Ptr blackboard;
-  std::uint32_t uid = 0;
-  int line = 0;
-};
-}  // namespace detail
-
 /// Per-tree state shared by all its nodes (owned by Tree; stable address).
 struct TreeContext {
   Observer* observer = nullptr;
@@ -118,6 +104,22 @@ struct PortBinding {
     return std::nullopt;
   }
 };
+
+namespace detail {
+/// A node's identity, scope, ports and scripts: read for paths, messages and observers, and
+/// through pointers the node keeps, not as a whole by a tick, so it lives in its own
+/// allocation (the node's tick state then fills fewer cache lines).
+struct NodeInfo {
+  std::string name;
+  std::string type_id;
+  std::string path;
+  Blackboard::Ptr blackboard;
+  std::vector<PortBinding> ports;  ///< never resized after construction (nodes point into it)
+  std::unique_ptr<NodeConditions> conditions;
+  std::uint32_t uid = 0;
+  int line = 0;
+};
+}  // namespace detail
 
 /// Everything a node builder receives.
 struct NodeConfig {
@@ -166,7 +168,7 @@ class TreeNode {
   /// (normally IDLE), as in BT.CPP 4.x.
   /// Pre/post-condition scripts (NodeConditions) run around tick() when the node has any.
   Status execute_tick() {
-    if (conditions_ != nullptr) [[unlikely]]
+    if (has_conditions_) [[unlikely]]
       return execute_tick_with_conditions();
     const Status result = tick();
     // One test for the two results that are not recorded: IDLE (0, an error) and SKIPPED (4).
@@ -182,7 +184,7 @@ class TreeNode {
   void halt_node() {
     if (status_ == Status::Running) {
       halt();
-      if (conditions_ != nullptr) [[unlikely]]
+      if (has_conditions_) [[unlikely]]
         run_on_halted();
     }
     set_status(Status::Idle);
@@ -190,7 +192,7 @@ class TreeNode {
   /// Attaches pre/post-condition scripts (done by the Factory; null removes them).
   void set_conditions(std::unique_ptr<NodeConditions> conditions) noexcept;
   /// The attached scripts, or null.
-  const NodeConditions* conditions() const noexcept { return conditions_.get(); }
+  const NodeConditions* conditions() const noexcept { return info_->conditions.get(); }
 
   Status status() const noexcept { return status_; }
   const std::string& name() const noexcept { return info_->name; }
@@ -206,7 +208,7 @@ class TreeNode {
   virtual std::span<TreeNode* const> children() const { return {}; }
 
   const Blackboard::Ptr& blackboard() const noexcept { return info_->blackboard; }
-  const std::vector<PortBinding>& ports() const noexcept { return ports_; }
+  const std::vector<PortBinding>& ports() const noexcept { return info_->ports; }
   /// The binding of a port by name (null when the type declares no such port).
   const PortBinding* port(std::string_view name) const noexcept;
 
@@ -219,7 +221,7 @@ class TreeNode {
   /// Reads an input port by its index in the type's PortsList (no string compare).
   template <class T>
   std::optional<T> get_input(std::size_t index) const {
-    return index < ports_.size() ? ports_[index].read<T>() : std::nullopt;
+    return index < port_count_ ? port_data_[index].read<T>() : std::nullopt;
   }
   /// Reads a required input or throws std::runtime_error naming the node and port.
   template <class T>
@@ -265,10 +267,11 @@ class TreeNode {
 
   // What a tick reads first, then the rest (derived classes' fields follow).
   Status status_ = Status::Idle;
+  bool has_conditions_ = false;  ///< info_->conditions is set
+  std::uint32_t port_count_ = 0;
   TreeContext* ctx_ = nullptr;
-  std::unique_ptr<NodeConditions> conditions_;
   std::unique_ptr<detail::NodeInfo> info_;
-  std::vector<PortBinding> ports_;
+  const PortBinding* port_data_ = nullptr;  ///< info_->ports.data()
 };
 
 }  // namespace linecrew::bt
