@@ -407,7 +407,8 @@ const PortBinding* TreeNode::port(std::string_view port_name) const noexcept {
 }
 
 void TreeNode::notify(Status next) noexcept {
-  ctx_->observer->on_status_change(StatusChange{ctx_->tick, this, path(), name(), status_, next});
+  const TreeContext& ctx = *info_->context;
+  ctx.observer->on_status_change(StatusChange{ctx.tick, this, path(), name(), status_, next});
 }
 
 void TreeNode::throw_idle_returned() const {

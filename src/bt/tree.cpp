@@ -38,7 +38,7 @@ Tree::Tree(std::string id, std::vector<std::unique_ptr<TreeNode>> nodes,
       blackboards_(std::move(blackboards)) {
   std::uint32_t uid = 0;
   for (auto& node : nodes_) {
-    node->ctx_ = ctx_.get();
+    node->info_->context = ctx_.get();
     node->info_->uid = uid++;
   }
   if (!nodes_.empty()) {
@@ -108,6 +108,8 @@ TreeNode* Tree::find(std::string_view path) const noexcept {
 
 void Tree::set_observer(Observer* observer) noexcept {
   ctx_->observer = observer;
+  // Each node tests its own flag on a status change, not the context (another cache line).
+  for (auto& node : nodes_) node->observed_ = observer != nullptr;
 }
 Clock& Tree::clock() noexcept {
   return ctx_->clock;

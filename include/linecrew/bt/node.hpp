@@ -22,6 +22,7 @@ namespace linecrew::bt {
 
 class Observer;
 struct NodeConditions;
+struct TreeContext;
 
 namespace detail {
 /// Memory for a node or one of its buffers: from the arena of the tree a Factory is building
@@ -116,6 +117,7 @@ struct NodeInfo {
   Blackboard::Ptr blackboard;
   std::vector<PortBinding> ports;  ///< never resized after construction (nodes point into it)
   std::unique_ptr<NodeConditions> conditions;
+  TreeContext* context = nullptr;  ///< the tree's (set when the node joins a Tree)
   std::uint32_t uid = 0;
   int line = 0;
 };
@@ -240,9 +242,11 @@ class TreeNode {
   }
 
   /// Injected time of the tree, in seconds.
-  double now() const { return ctx_ != nullptr ? ctx_->clock.now() : 0.0; }
+  double now() const { return info_->context != nullptr ? info_->context->clock.now() : 0.0; }
   /// Number of the current root tick (1 for the first tick_once()).
-  std::uint64_t tick_number() const noexcept { return ctx_ != nullptr ? ctx_->tick : 0; }
+  std::uint64_t tick_number() const noexcept {
+    return info_->context != nullptr ? info_->context->tick : 0;
+  }
 
  protected:
   /// The node's behaviour; must not return IDLE.
@@ -252,7 +256,8 @@ class TreeNode {
   /// Records a status change (notifies the observer, if any).
   void set_status(Status next) noexcept {
     if (next != status_) {
-      if (ctx_ != nullptr && ctx_->observer != nullptr) notify(next);
+      if (observed_) [[unlikely]]
+        notify(next);
       status_ = next;
     }
   }
@@ -268,8 +273,8 @@ class TreeNode {
   // What a tick reads first, then the rest (derived classes' fields follow).
   Status status_ = Status::Idle;
   bool has_conditions_ = false;  ///< info_->conditions is set
+  bool observed_ = false;        ///< the tree has an observer (Tree::set_observer)
   std::uint32_t port_count_ = 0;
-  TreeContext* ctx_ = nullptr;
   std::unique_ptr<detail::NodeInfo> info_;
   const PortBinding* port_data_ = nullptr;  ///< info_->ports.data()
 };
