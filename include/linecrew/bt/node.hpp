@@ -37,6 +37,7 @@ void release_node_memory(void* pointer) noexcept;
 template <class T>
 struct NodeAllocator {
   using value_type = T;
+  /// Stateless: every instance allocates the same way.
   NodeAllocator() noexcept = default;
   /// Rebinding copy (stateless).
   template <class U>
