@@ -276,21 +276,27 @@ NodeArenaScope::~NodeArenaScope() {
 }
 }  // namespace detail
 
-void* TreeNode::operator new(std::size_t size) {
-  using detail::NodeHeader;
-  const std::size_t total = sizeof(NodeHeader) + size;
-  detail::NodeArena* arena = detail::current_arena;
+void* detail::allocate_node_memory(std::size_t bytes) {
+  const std::size_t total = sizeof(NodeHeader) + bytes;
+  NodeArena* arena = current_arena;
   void* block = arena != nullptr ? arena->allocate(total) : ::operator new(total);
   auto* header = ::new (block) NodeHeader{arena};
   return header + 1;
 }
 
-void TreeNode::operator delete(void* pointer, std::size_t /*size*/) noexcept {
+void detail::release_node_memory(void* pointer) noexcept {
   if (pointer == nullptr) return;
-  using detail::NodeHeader;
   NodeHeader* header = static_cast<NodeHeader*>(pointer) - 1;
   // Arena memory is released with its arena (after all its nodes).
   if (header->arena == nullptr) ::operator delete(header);  // unsized: see node.hpp
+}
+
+void* TreeNode::operator new(std::size_t size) {
+  return detail::allocate_node_memory(size);
+}
+
+void TreeNode::operator delete(void* pointer, std::size_t /*size*/) noexcept {
+  detail::release_node_memory(pointer);
 }
 
 void* TreeNode::operator new(std::size_t size, const std::nothrow_t&) noexcept {
@@ -302,25 +308,26 @@ void* TreeNode::operator new(std::size_t size, const std::nothrow_t&) noexcept {
 }
 
 void TreeNode::operator delete(void* pointer, const std::nothrow_t&) noexcept {
-  if (pointer == nullptr) return;
-  detail::NodeHeader* header = static_cast<detail::NodeHeader*>(pointer) - 1;
-  if (header->arena == nullptr) ::operator delete(header);
+  detail::release_node_memory(pointer);
 }
 
 // ---------------------------------------------------------------------------------------------
-TreeNode::TreeNode(NodeConfig config)
-    : name_(std::move(config.name)),
-      type_id_(std::move(config.type_id)),
-      blackboard_(std::move(config.blackboard)),
-      ports_(std::move(config.ports)),
-      line_(config.line) {
-  if (name_.empty()) name_ = type_id_;
+TreeNode::TreeNode(NodeConfig config) : info_(std::make_unique<detail::NodeInfo>()) {
+  info_->ports = std::move(config.ports);
+  port_data_ = info_->ports.data();
+  port_count_ = static_cast<std::uint32_t>(info_->ports.size());
+  info_->name = std::move(config.name);
+  info_->type_id = std::move(config.type_id);
+  info_->blackboard = std::move(config.blackboard);
+  info_->line = config.line;
+  if (info_->name.empty()) info_->name = info_->type_id;
 }
 
 TreeNode::~TreeNode() = default;
 
 void TreeNode::set_conditions(std::unique_ptr<NodeConditions> conditions) noexcept {
-  conditions_ = std::move(conditions);
+  info_->conditions = std::move(conditions);
+  has_conditions_ = info_->conditions != nullptr;
 }
 
 namespace {
@@ -343,7 +350,7 @@ void run_script(const TreeNode& node, const char* attribute, std::optional<Scrip
 }  // namespace
 
 Status TreeNode::execute_tick_with_conditions() {
-  NodeConditions& c = *conditions_;
+  NodeConditions& c = *info_->conditions;
   std::optional<Status> pre;
   // As BT.CPP: _failureIf, _successIf, _skipIf and _while are checked (in this order, the
   // first that applies wins) only when the node starts; a RUNNING node checks only _while.
@@ -377,7 +384,7 @@ Status TreeNode::execute_tick_with_conditions() {
 }
 
 void TreeNode::run_on_halted() {
-  run_script(*this, "_onHalted", conditions_->on_halted);
+  run_script(*this, "_onHalted", info_->conditions->on_halted);
 }
 
 std::optional<Script>* NodeConditions::slot(std::string_view attribute) noexcept {
@@ -393,22 +400,23 @@ std::optional<Script>* NodeConditions::slot(std::string_view attribute) noexcept
 }
 
 const PortBinding* TreeNode::port(std::string_view port_name) const noexcept {
-  for (const PortBinding& b : ports_) {
+  for (const PortBinding& b : info_->ports) {
     if (b.name == port_name) return &b;
   }
   return nullptr;
 }
 
 void TreeNode::notify(Status next) noexcept {
-  ctx_->observer->on_status_change(StatusChange{ctx_->tick, this, path_, name_, status_, next});
+  const TreeContext& ctx = *info_->context;
+  ctx.observer->on_status_change(StatusChange{ctx.tick, this, path(), name(), status_, next});
 }
 
 void TreeNode::throw_idle_returned() const {
-  throw std::logic_error("node '" + path_ + "' (" + type_id_ + ") returned IDLE from tick()");
+  throw std::logic_error("node '" + path() + "' (" + type_id() + ") returned IDLE from tick()");
 }
 
 void TreeNode::throw_missing_input(std::string_view port_name) const {
-  throw std::runtime_error("node '" + path_ + "' (" + type_id_ + "): input port '" +
+  throw std::runtime_error("node '" + path() + "' (" + type_id() + "): input port '" +
                            std::string(port_name) + "' has no usable value");
 }
 

@@ -22,6 +22,40 @@ namespace linecrew::bt {
 
 class Observer;
 struct NodeConditions;
+struct TreeContext;
+
+namespace detail {
+/// Memory for a node or one of its buffers: from the arena of the tree a Factory is building
+/// on this thread (then next to the memory allocated just before), else from the global heap.
+/// Aligned to __STDCPP_DEFAULT_NEW_ALIGNMENT__.
+void* allocate_node_memory(std::size_t bytes);
+/// Gives back memory from allocate_node_memory() (arena memory goes with its arena).
+void release_node_memory(void* pointer) noexcept;
+
+/// Allocator of a node's own buffers (a control's children): the Factory fills them right
+/// after it built the node, so they share the node's cache lines instead of lying elsewhere.
+template <class T>
+struct NodeAllocator {
+  using value_type = T;
+  /// Stateless: every instance allocates the same way.
+  NodeAllocator() noexcept = default;
+  /// Rebinding copy (stateless).
+  template <class U>
+  NodeAllocator(const NodeAllocator<U>& /*other*/) noexcept {}  // NOLINT: implicit, as std's
+  /// Room for n objects (not constructed).
+  T* allocate(std::size_t n) {
+    static_assert(alignof(T) <= __STDCPP_DEFAULT_NEW_ALIGNMENT__);
+    return static_cast<T*>(allocate_node_memory(n * sizeof(T)));
+  }
+  /// Releases allocate()'s memory.
+  void deallocate(T* pointer, std::size_t /*n*/) noexcept { release_node_memory(pointer); }
+  /// All instances are interchangeable.
+  template <class U>
+  bool operator==(const NodeAllocator<U>& /*other*/) const noexcept {
+    return true;
+  }
+};
+}  // namespace detail
 
 /// What a node is, as in BT.CPP's NodeType.
 enum class NodeKind : std::uint8_t { Action, Condition, Control, Decorator, SubTree };
@@ -73,6 +107,23 @@ struct PortBinding {
   }
 };
 
+namespace detail {
+/// A node's identity, scope, ports and scripts: read for paths, messages and observers, and
+/// through pointers the node keeps, not as a whole by a tick, so it lives in its own
+/// allocation (the node's tick state then fills fewer cache lines).
+struct NodeInfo {
+  std::string name;
+  std::string type_id;
+  std::string path;
+  Blackboard::Ptr blackboard;
+  std::vector<PortBinding> ports;  ///< never resized after construction (nodes point into it)
+  std::unique_ptr<NodeConditions> conditions;
+  TreeContext* context = nullptr;  ///< the tree's (set when the node joins a Tree)
+  std::uint32_t uid = 0;
+  int line = 0;
+};
+}  // namespace detail
+
 /// Everything a node builder receives.
 struct NodeConfig {
   std::string name;     ///< instance name (XML `name`, default: the type ID)
@@ -120,7 +171,7 @@ class TreeNode {
   /// (normally IDLE), as in BT.CPP 4.x.
   /// Pre/post-condition scripts (NodeConditions) run around tick() when the node has any.
   Status execute_tick() {
-    if (conditions_ != nullptr) [[unlikely]]
+    if (has_conditions_) [[unlikely]]
       return execute_tick_with_conditions();
     const Status result = tick();
     // One test for the two results that are not recorded: IDLE (0, an error) and SKIPPED (4).
@@ -136,7 +187,7 @@ class TreeNode {
   void halt_node() {
     if (status_ == Status::Running) {
       halt();
-      if (conditions_ != nullptr) [[unlikely]]
+      if (has_conditions_) [[unlikely]]
         run_on_halted();
     }
     set_status(Status::Idle);
@@ -144,23 +195,23 @@ class TreeNode {
   /// Attaches pre/post-condition scripts (done by the Factory; null removes them).
   void set_conditions(std::unique_ptr<NodeConditions> conditions) noexcept;
   /// The attached scripts, or null.
-  const NodeConditions* conditions() const noexcept { return conditions_.get(); }
+  const NodeConditions* conditions() const noexcept { return info_->conditions.get(); }
 
   Status status() const noexcept { return status_; }
-  const std::string& name() const noexcept { return name_; }
-  const std::string& type_id() const noexcept { return type_id_; }
+  const std::string& name() const noexcept { return info_->name; }
+  const std::string& type_id() const noexcept { return info_->type_id; }
   /// Path from the tree, e.g. "MainTree/Sequence/GoTo" (set when the node joins a Tree).
-  const std::string& path() const noexcept { return path_; }
+  const std::string& path() const noexcept { return info_->path; }
   /// Pre-order index in the tree (set when the node joins a Tree).
-  std::uint32_t uid() const noexcept { return uid_; }
+  std::uint32_t uid() const noexcept { return info_->uid; }
   /// XML line of the element (0 for nodes built in code).
-  int line() const noexcept { return line_; }
+  int line() const noexcept { return info_->line; }
   virtual NodeKind kind() const = 0;
   /// Children in tick order (empty for leaves).
   virtual std::span<TreeNode* const> children() const { return {}; }
 
-  const Blackboard::Ptr& blackboard() const noexcept { return blackboard_; }
-  const std::vector<PortBinding>& ports() const noexcept { return ports_; }
+  const Blackboard::Ptr& blackboard() const noexcept { return info_->blackboard; }
+  const std::vector<PortBinding>& ports() const noexcept { return info_->ports; }
   /// The binding of a port by name (null when the type declares no such port).
   const PortBinding* port(std::string_view name) const noexcept;
 
@@ -173,7 +224,7 @@ class TreeNode {
   /// Reads an input port by its index in the type's PortsList (no string compare).
   template <class T>
   std::optional<T> get_input(std::size_t index) const {
-    return index < ports_.size() ? ports_[index].read<T>() : std::nullopt;
+    return index < port_count_ ? port_data_[index].read<T>() : std::nullopt;
   }
   /// Reads a required input or throws std::runtime_error naming the node and port.
   template <class T>
@@ -192,9 +243,11 @@ class TreeNode {
   }
 
   /// Injected time of the tree, in seconds.
-  double now() const { return ctx_ != nullptr ? ctx_->clock.now() : 0.0; }
+  double now() const { return info_->context != nullptr ? info_->context->clock.now() : 0.0; }
   /// Number of the current root tick (1 for the first tick_once()).
-  std::uint64_t tick_number() const noexcept { return ctx_ != nullptr ? ctx_->tick : 0; }
+  std::uint64_t tick_number() const noexcept {
+    return info_->context != nullptr ? info_->context->tick : 0;
+  }
 
  protected:
   /// The node's behaviour; must not return IDLE.
@@ -204,7 +257,8 @@ class TreeNode {
   /// Records a status change (notifies the observer, if any).
   void set_status(Status next) noexcept {
     if (next != status_) {
-      if (ctx_ != nullptr && ctx_->observer != nullptr) notify(next);
+      if (observed_) [[unlikely]]
+        notify(next);
       status_ = next;
     }
   }
@@ -217,16 +271,13 @@ class TreeNode {
   [[noreturn]] void throw_idle_returned() const;
   [[noreturn]] void throw_missing_input(std::string_view port_name) const;
 
+  // What a tick reads first, then the rest (derived classes' fields follow).
   Status status_ = Status::Idle;
-  TreeContext* ctx_ = nullptr;
-  std::unique_ptr<NodeConditions> conditions_;
-  std::string name_;
-  std::string type_id_;
-  std::string path_;
-  Blackboard::Ptr blackboard_;
-  std::vector<PortBinding> ports_;
-  std::uint32_t uid_ = 0;
-  int line_ = 0;
+  bool has_conditions_ = false;  ///< info_->conditions is set
+  bool observed_ = false;        ///< the tree has an observer (Tree::set_observer)
+  std::uint32_t port_count_ = 0;
+  std::unique_ptr<detail::NodeInfo> info_;
+  const PortBinding* port_data_ = nullptr;  ///< info_->ports.data()
 };
 
 }  // namespace linecrew::bt

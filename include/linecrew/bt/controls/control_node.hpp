@@ -1,6 +1,7 @@
 #pragma once
 /// \file Base class of control nodes (one or more children).
 
+#include <algorithm>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -29,6 +30,13 @@ class ControlNode : public TreeNode {
   void reset_children() {
     for (TreeNode* child : children_) child->halt_node();
   }
+  /// halt_node() on children 0..last (clamped to the last child): for a control that knows
+  /// the later ones have not been ticked since they were last halted (they are IDLE, and
+  /// halting them again would change nothing, but would read every one of them).
+  void reset_children_to(std::size_t last) {
+    const std::size_t end = std::min(last + 1, children_.size());
+    for (std::size_t i = 0; i < end; ++i) children_[i]->halt_node();
+  }
   /// halt_node() on child i.
   void halt_child(std::size_t i) { children_[i]->halt_node(); }
   /// halt_node() on children first..end.
@@ -36,7 +44,8 @@ class ControlNode : public TreeNode {
     for (std::size_t i = first; i < children_.size(); ++i) children_[i]->halt_node();
   }
 
-  std::vector<TreeNode*> children_;
+  /// In the tree's node memory, next to this node when the Factory builds it.
+  std::vector<TreeNode*, detail::NodeAllocator<TreeNode*>> children_;
 };
 
 }  // namespace linecrew::bt
