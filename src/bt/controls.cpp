@@ -155,10 +155,7 @@ Status reactive_tick(std::span<TreeNode* const> children, ReactiveRule rule,
                      std::uint32_t& touched) {
   const std::size_t n = children.size();
   const auto halt_up_to_touched = [&](std::size_t except) {
-    const std::size_t end = std::min<std::size_t>(touched + std::size_t{1}, n);
-    for (std::size_t j = 0; j < end; ++j) {
-      if (j != except) children[j]->halt_node();
-    }
+    ControlNode::halt_range(children, 0, touched, except);
   };
   bool all_skipped = true;
   for (std::size_t i = 0; i < n; ++i) {
@@ -168,8 +165,7 @@ Status reactive_tick(std::span<TreeNode* const> children, ReactiveRule rule,
       if (rule == ReactiveRule::V4) {
         halt_up_to_touched(i);
       } else {
-        const std::size_t end = std::min<std::size_t>(touched + std::size_t{1}, n);
-        for (std::size_t j = i + 1; j < end; ++j) children[j]->halt_node();
+        ControlNode::halt_range(children, i + 1, touched);
       }
       touched = static_cast<std::uint32_t>(i);  // V3: the earlier ones keep their status
       return Status::Running;

@@ -127,7 +127,8 @@ void Engine::delay_weights(UavSched& u, std::size_t first) {
   std::vector<double>& old_leg = u.bounds.old_leg;
   old_leg.assign(n + 1, 0.0);
   for (std::size_t j = first; j < n; ++j) {
-    old_leg[j] = model::distance(cursor_before(u, j).pos, u.items[j].place);
+    const Cursor before = cursor_before(u, j);
+    old_leg[j] = model::distance(before.pos, u.items[j].place);
     if (hovers_in_place(u.items[j])) continue;
     const PositionBound& b = at[j];
     double recharged = b.delay_tolerance_any - b.recharge_before;
@@ -139,7 +140,7 @@ void Engine::delay_weights(UavSched& u, std::size_t first) {
     }
     anchor[j].least_work =
         std::min(b.delay_tolerance_any, std::max(b.delay_tolerance_plain, recharged));
-    anchor[j].time = j == 0 ? u.initial.time : u.items[j - 1].end;
+    anchor[j].time = before.time;
   }
 }
 

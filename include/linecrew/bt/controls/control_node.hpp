@@ -22,6 +22,20 @@ class ControlNode : public TreeNode {
   void reserve_children(std::size_t n) { children_.reserve(n); }
   std::size_t children_count() const noexcept { return children_.size(); }
 
+  /// halt_node() on children[first..last] (last clamped to the last child), skipping child
+  /// `except`: the one loop behind every partial halt (public for the
+  /// reactive controls' shared tick, which works on a span).
+  static void halt_range(std::span<TreeNode* const> children, std::size_t first, std::size_t last,
+                         std::size_t except = kNoChild) {
+    if (children.empty()) return;
+    const std::size_t end = std::min(last, children.size() - 1) + 1;
+    for (std::size_t i = first; i < end; ++i) {
+      if (i != except) children[i]->halt_node();
+    }
+  }
+  /// No child: the default `except` of halt_range.
+  static constexpr std::size_t kNoChild = static_cast<std::size_t>(-1);
+
  protected:
   /// Halts (RUNNING) or resets (finished) every child, first to last.
   void halt() override { reset_children(); }
@@ -33,16 +47,11 @@ class ControlNode : public TreeNode {
   /// halt_node() on children 0..last (clamped to the last child): for a control that knows
   /// the later ones have not been ticked since they were last halted (they are IDLE, and
   /// halting them again would change nothing, but would read every one of them).
-  void reset_children_to(std::size_t last) {
-    const std::size_t end = std::min(last + 1, children_.size());
-    for (std::size_t i = 0; i < end; ++i) children_[i]->halt_node();
-  }
+  void reset_children_to(std::size_t last) { halt_range(children_, 0, last); }
   /// halt_node() on child i.
   void halt_child(std::size_t i) { children_[i]->halt_node(); }
   /// halt_node() on children first..end.
-  void halt_children_from(std::size_t first) {
-    for (std::size_t i = first; i < children_.size(); ++i) children_[i]->halt_node();
-  }
+  void halt_children_from(std::size_t first) { halt_range(children_, first, kNoChild); }
 
   /// In the tree's node memory, next to this node when the Factory builds it.
   std::vector<TreeNode*, detail::NodeAllocator<TreeNode*>> children_;
