@@ -363,6 +363,16 @@ class Engine {
   /// advance() for an item whose place, nearest station and `home` are already derived (the
   /// same item re-timed later in its schedule): the time and battery arithmetic only.
   bool advance_located(const UavSched& u, Cursor& c, Item& it) const;
+  /// When an item started at `start` with `charge_start` ends, and with what charge.
+  struct ItemEnd {
+    double time = 0.0;
+    double charge = 0.0;
+  };
+  ItemEnd item_end(const model::Uav& v, const Item& it, double start, double charge_start) const;
+  /// advance_located's bookkeeping once item `it` is timed (`d`: the flight to it, `earliest`:
+  /// when it could start, `hover`: the leg's hovering): its slack, delay weight, hover and
+  /// cumulative fields, and the cursor moved past it.
+  void pass_item(Cursor& c, Item& it, double d, double earliest, double hover) const;
   /// Place, nearest-station distance and nearest station of an item done from `c`.
   bool locate(const Cursor& c, Item& it, double& home) const;
   /// Start of an item reached `earliest`; false when it breaks an anchor or a tool rule.
@@ -439,6 +449,9 @@ class Engine {
   /// Fills the delay weights, tolerances and energy margins of `u.bounds` from `first` on
   /// (unless they are still those of `u`'s schedule as it is).
   void delay_weights(UavSched& u, std::size_t first);
+  /// delay_weights' last part: each position's InsertionBounds::AnchorTest and old leg, from
+  /// its bounds (filled from `first` on).
+  void anchor_tests(UavSched& u, std::size_t first);
   /// Distances of an insertion at a position: in (to the task), out (task to the next item),
   /// old (the direct flight it replaces).
   struct Legs {
@@ -509,6 +522,20 @@ class Engine {
   /// out, the flight from the task to item p when measured (the next position's flight in).
   bool eval_single_at(int task, int ui, std::size_t p, double type_cost, Candidate& best,
                       double& flight_in);
+  /// What eval_single_at's bounds leave of a position for cost_single_variants.
+  struct PositionOpen {
+    double fixed_cost = 0.0;   // type and interruption cost
+    double travel_cost = 0.0;  // of the direct detour
+    Legs legs;
+    double bound = 0.0;  // the cost bound with the direct flight in (recharged_loses' lb)
+    bool plain_loses = false;
+    bool recharged_known = false;  // whether recharged_loses was asked already
+    double shortening = -1.0;      // recharged_shortening's memo
+  };
+  /// Builds and costs the variants of a single insertion at position `p` (cursor `c`) that
+  /// `open` leaves, into `best`.
+  void cost_single_variants(int task, int ui, std::size_t p, const Cursor& c, PositionOpen& open,
+                            Candidate& best);
   /// Builds the items of insertion variant `option` from cursor `c`; false: not applicable;
   /// `stop` is set when no further variant can apply.
   bool single_variant(const UavSched& u, const TaskInfo& info, const Cursor& c, int option,
@@ -709,6 +736,9 @@ class Engine {
   void out_of_time(int task);
   /// A proof that no plan of the model can hold the task (reason out_of_range), or empty.
   std::string impossibility(const TaskInfo& info) const;
+  /// impossibility()'s quick way out: `crew` capable UAVs can each do all of the (tool-less)
+  /// work in one visit from a full battery at the nearest station.
+  bool whole_visits_suffice(const TaskInfo& info, double work, int crew) const;
   /// The most work any capable UAV can do in one visit at slot 0 of the task (an upper bound:
   /// from a full battery at the nearest station or from its state, straight there, no hover).
   double longest_visit(const TaskInfo& info) const;

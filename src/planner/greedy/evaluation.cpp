@@ -200,28 +200,9 @@ bool Engine::advance_located(const UavSched& u, Cursor& c, Item& it) const {
   // The derived timeline's own rule (landed UAVs leave just in time, airborne ones hover).
   const check::Leg leg = check::leg_over(v, d, c.time, c.charge, c.landed, start, battery_);
   const double charge_start = leg.charge_at_start;
-  double end = start;
-  double charge_end = charge_start;
-  switch (it.kind) {
-    case StepKind::execute:
-      end = start + it.length;
-      charge_end = charge_start - battery_.work_energy(v, it.length);
-      break;
-    case StepKind::recharge:
-      end = start + battery_.recharge_duration(v, charge_start);
-      charge_end = v.battery.capacity;
-      break;
-    case StepKind::pick_tool:
-    case StepKind::drop_tool:
-      end = start + problem_.scenario.tool_handling_time;
-      charge_end = charge_start - battery_.hover_energy(v, end - start);
-      break;
-    case StepKind::wait:
-      end = std::max(start, it.wait_end);
-      charge_end =
-          it.station >= 0 ? charge_start : charge_start - battery_.hover_energy(v, end - start);
-      break;
-  }
+  const ItemEnd ends = item_end(v, it, start, charge_start);
+  const double end = ends.time;
+  const double charge_end = ends.charge;
   const double reserve = v.battery.reserve;
   if (it.kind == StepKind::recharge) {
     const double lowest = std::min(leg.charge_at_arrival, charge_start);
@@ -242,6 +223,34 @@ bool Engine::advance_located(const UavSched& u, Cursor& c, Item& it) const {
   it.end = end;
   it.charge_start = charge_start;
   it.charge_end = charge_end;
+  pass_item(c, it, d, earliest, leg.hover);
+  return true;
+}
+
+Engine::ItemEnd Engine::item_end(const model::Uav& v, const Item& it, double start,
+                                 double charge_start) const {
+  switch (it.kind) {
+    case StepKind::execute:
+      return {start + it.length, charge_start - battery_.work_energy(v, it.length)};
+    case StepKind::recharge:
+      return {start + battery_.recharge_duration(v, charge_start), v.battery.capacity};
+    case StepKind::pick_tool:
+    case StepKind::drop_tool: {
+      const double end = start + problem_.scenario.tool_handling_time;
+      return {end, charge_start - battery_.hover_energy(v, end - start)};
+    }
+    case StepKind::wait: {
+      const double end = std::max(start, it.wait_end);
+      return {end, it.station >= 0 ? charge_start
+                                   : charge_start - battery_.hover_energy(v, end - start)};
+    }
+  }
+  return {start, charge_start};
+}
+
+void Engine::pass_item(Cursor& c, Item& it, double d, double earliest, double hover) const {
+  const double start = it.start;
+  const double end = it.end;
   const bool floating = it.kind != StepKind::execute || !it.anchored;
   if (!floating) {
     it.slack = it.anchor + kEps - earliest;
@@ -249,8 +258,8 @@ bool Engine::advance_located(const UavSched& u, Cursor& c, Item& it) const {
     it.slack = (it.kind == StepKind::wait ? end : start) - earliest;
   }
   const bool on_ground = c.landed && d <= check::kTolerance;
-  it.hovers = (leg.hover > 0.0 && !on_ground) ||
-              (it.kind == StepKind::wait && it.station < 0 && end > start);
+  it.hovers =
+      (hover > 0.0 && !on_ground) || (it.kind == StepKind::wait && it.station < 0 && end > start);
   it.passes_delay = floating && start == earliest && (it.kind != StepKind::wait || end == start);
   it.delay_weight =
       it.kind == StepKind::execute && it.last_piece && !it.anchored
@@ -274,10 +283,9 @@ bool Engine::advance_located(const UavSched& u, Cursor& c, Item& it) const {
   c.pos = it.place;
   c.near_station = it.near_station;
   c.time = end;
-  c.charge = charge_end;
+  c.charge = it.charge_end;
   c.landed = it.landed_after;
   if (it.kind == StepKind::recharge) c.emergency = false;
-  return true;
 }
 
 bool Engine::resimulate(UavSched& u, std::size_t from) {

@@ -120,6 +120,12 @@ void Engine::delay_weights(UavSched& u, std::size_t first) {
     b.delay_weight_plain = x.delay_weight + after.delay_weight_plain;
     if (!recharge) b.delay_weight_any = x.delay_weight + after.delay_weight_any;
   }
+  anchor_tests(u, first);
+}
+
+void Engine::anchor_tests(UavSched& u, std::size_t first) {
+  const std::size_t n = u.items.size();
+  const std::vector<PositionBound>& at = u.bounds.at;
   // The least work misses_anchor cuts at each position: the first tolerance, or the plain one
   // with either tolerance of a variant holding a recharge.
   std::vector<InsertionBounds::AnchorTest>& anchor = u.bounds.anchor;
@@ -243,6 +249,19 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
       recharged_known = true;
     }
   }
+  PositionOpen open{
+      type_cost + j3, weights_.travel_distance * detour, legs, lb2, plain_loses, recharged_known,
+      shortening};
+  cost_single_variants(t, ui, p, c, open, best);
+  return true;
+}
+
+void Engine::cost_single_variants(int t, int ui, std::size_t p, const Cursor& c, PositionOpen& open,
+                                  Candidate& best) {
+  const UavSched& u = uavs_[static_cast<std::size_t>(ui)];
+  const TaskInfo& info = tasks_[static_cast<std::size_t>(t)];
+  const double work = info.task->duration - info.done;
+  const std::size_t n = u.items.size();
   Item ex;
   ex.kind = StepKind::execute;
   ex.task = t;
@@ -255,10 +274,10 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
   // of all.
   const int options = info.tool >= 0 && c.tool != info.tool ? 4 : 2;
   std::vector<Item>& ins = insertion_scratch_;
-  for (int option = plain_loses ? 1 : 0; option < options; ++option) {
-    if (option == 1 && !recharged_known) {
-      recharged_known = true;
-      if (recharged_loses(u, info, c, p, lb2, legs, best.cost, shortening)) break;
+  for (int option = open.plain_loses ? 1 : 0; option < options; ++option) {
+    if (option == 1 && !open.recharged_known) {
+      open.recharged_known = true;
+      if (recharged_loses(u, info, c, p, open.bound, open.legs, best.cost, open.shortening)) break;
     }
     ++nodes;
     bool stop = false;
@@ -270,11 +289,10 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
     bool ok = true;
     for (auto& x : ins) ok = ok && advance(u, w, x);
     if (!ok) continue;
-    if (prune_insertions && p < n && !variant_fits(u, c, w, p, option, legs)) continue;
-    const double own = type_cost + j3 + completion_cost(info, ins.back().end);
+    if (prune_insertions && p < n && !variant_fits(u, c, w, p, option, open.legs)) continue;
+    const double own = open.fixed_cost + completion_cost(info, ins.back().end);
     double end = 0.0;
-    const double cost =
-        suffix_cost(u, p, w, own, weights_.travel_distance * detour, best.cost, option != 0, end);
+    const double cost = suffix_cost(u, p, w, own, open.travel_cost, best.cost, option != 0, end);
     if (!(cost < kInf)) continue;
     if (cost < best.cost - 1e-12) {
       best.cost = cost;
@@ -285,7 +303,6 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
       if (option == 0) break;
     }
   }
-  return true;
 }
 
 bool Engine::misses_anchor(const UavSched& u, std::size_t p, double time, double work) const {

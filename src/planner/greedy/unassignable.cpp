@@ -47,119 +47,9 @@ double window_work(const Reach& r, double window) {
   return std::max(0.0, best);
 }
 
-}  // namespace
-
-void Engine::fail(int t) {
-  TaskInfo& info = tasks_[static_cast<std::size_t>(t)];
-  const auto& task = *info.task;
-  ++failures_;
-  int capable_count = 0;
-  bool tool_reachable = info.tool < 0 || tool_depot_[static_cast<std::size_t>(info.tool)] >= 0;
-  for (const auto& u : uavs_) {
-    const model::UavState* s = u.state;
-    if (!s || !s->available || !u.uav->has_capability(task.capability)) continue;
-    ++capable_count;
-    if (info.tool >= 0 && u.initial.tool == info.tool) tool_reachable = true;
-  }
-  Unplaced out{t, model::UnassignableReason::other, ""};
-  if (banned.count(task.id)) {
-    out.detail = "removed by the planner's feasibility safety net";
-  } else if (capable_count == 0) {
-    out.reason = model::UnassignableReason::no_capable_uav;
-    out.detail = "no available UAV has capability \"" + task.capability + "\"";
-  } else if (!tool_reachable) {
-    out.reason = model::UnassignableReason::tool_missing;
-    out.detail = "no depot keeps tool \"" + *task.tool + "\" and no capable UAV carries it";
-  } else if (task.hard_crew && capable_count < task.crew_size) {
-    out.reason = model::UnassignableReason::crew_unavailable;
-    out.detail = "crew of " + std::to_string(task.crew_size) + " but only " +
-                 std::to_string(capable_count) + " capable UAV(s)";
-  } else if (std::string proof = impossibility(info); !proof.empty()) {
-    out.reason = model::UnassignableReason::out_of_range;
-    out.detail = std::move(proof);
-  } else {
-    out.detail = tried(info);
-  }
-  unplaced_.push_back(std::move(out));
-}
-
-void Engine::out_of_time(int t) {
-  ++failures_;
-  // Formatted once: after the limit, thousands of tasks may get the same words.
-  if (time_limit_detail_.empty()) {
-    time_limit_detail_ = "construction stopped by the time limit of " + num(deadline.limit()) +
-                         " s before this task was tried";
-  }
-  unplaced_.push_back({t, model::UnassignableReason::time_limit, time_limit_detail_});
-}
-
-std::string Engine::impossibility(const TaskInfo& info) const {
-  const auto& task = *info.task;
-  const double work = task.duration - info.done;
-  const int crew = task.hard_crew ? std::max(1, task.crew_size) : 1;
-  // Quick way out for the common case: `crew` capable UAVs that can each do all of it in one
-  // visit from a full battery at the nearest station (and carry or fetch its tool) prove
-  // nothing is impossible.
-  if (info.tool < 0 && !stations_.empty()) {
-    int whole = 0;
-    for (const auto& u : uavs_) {
-      if (!u.state || !u.state->available || !u.uav->has_capability(task.capability)) continue;
-      const model::Uav& v = *u.uav;
-      const double spare =
-          v.battery.capacity - v.battery.reserve - 2.0 * home_energy(u, info.home_dist[0]);
-      if (task.viewpoints.empty() && spare > 0.0 && battery_.work_seconds_for(v, spare) >= work)
-        ++whole;
-      if (whole >= crew) return "";
-    }
-  }
-  std::vector<Reach> reach;
-  int fetchers = 0;  // capable UAVs that carry the tool or can fetch it and land
-  for (const auto& u : uavs_) {
-    const model::UavState* s = u.state;
-    if (!s || !s->available || !u.uav->has_capability(task.capability)) continue;
-    const model::Uav& v = *u.uav;
-    // Without stations nothing recharges and nothing must be kept to land (docs/model.md).
-    const bool landable = !stations_.empty();
-    const auto flight = [&](double d) { return landable ? home_energy(u, d) : 0.0; };
-    Reach r;
-    r.uav = &v;
-    const bool stranded = u.initial.emergency;
-    for (int k = 0; k < std::max(1, task.crew_size); ++k) {
-      const double home = info.home_dist[static_cast<std::size_t>(k)];
-      const model::Vec3& p = task.slot_position(k);
-      const double full =
-          landable ? v.battery.capacity - v.battery.reserve - 2.0 * flight(home) : -kInf;
-      const double now = stranded ? -kInf
-                                  : s->charge - v.battery.reserve -
-                                        flight(model::distance(s->position, p)) - flight(home);
-      const auto seconds = [&](double energy) {
-        return energy > 0.0 ? battery_.work_seconds_for(v, energy) : 0.0;
-      };
-      r.full = std::max(r.full, seconds(full));
-      r.visit = std::max({r.visit, seconds(full), seconds(now)});
-      const double fly = home / v.speed;
-      r.away = k == 0 ? 2.0 * fly : std::min(r.away, 2.0 * fly);
-      r.flight = k == 0 ? fly : std::min(r.flight, fly);
-    }
-    r.away = landable ? r.away + battery_.recharge_duration(v, v.battery.capacity) : kInf;
-    if (info.tool < 0 || u.initial.tool == info.tool) {
-      ++fetchers;
-    } else if (tool_depot_[static_cast<std::size_t>(info.tool)] >= 0) {
-      const auto depot = static_cast<std::size_t>(tool_depot_[static_cast<std::size_t>(info.tool)]);
-      const double hover = battery_.hover_energy(v, problem_.scenario.tool_handling_time);
-      const double at_depot = std::max(
-          stranded ? -kInf : s->charge - flight(model::distance(s->position, depot_pos_[depot])),
-          v.battery.capacity - flight(depot_home_[depot]));
-      if (at_depot - hover - v.battery.reserve - flight(depot_home_[depot]) >= -kEps) ++fetchers;
-    }
-    reach.push_back(r);
-  }
-  // propose() asks before fail() has ruled out these cases: say so rather than read past them.
-  if (reach.empty()) return "no available UAV has capability \"" + task.capability + "\"";
-  if (fetchers == 0) {
-    return "no capable UAV carries tool \"" + *task.tool +
-           "\" or can fetch it at its depot and still land above reserve";
-  }
+/// impossibility()'s proof from the reach of every capable UAV (`reach`, sorted here): ""
+/// when the bounds allow the task, else why not, with the numbers.
+std::string verdict(const model::Task& task, double work, int crew, std::vector<Reach>& reach) {
   std::sort(reach.begin(), reach.end(),
             [](const Reach& a, const Reach& b) { return a.visit > b.visit; });
   const Reach& best = reach.front();
@@ -208,6 +98,126 @@ std::string Engine::impossibility(const TaskInfo& info) const {
          std::to_string(reach.size()) + " capable UAV(s) can work at most " + num(most) +
          " s in any " + num(work) + " s (one visit at most " + num(best.visit) + " s, at least " +
          num(away) + " s away to recharge between visits)" + visit_why();
+}
+
+}  // namespace
+
+void Engine::fail(int t) {
+  TaskInfo& info = tasks_[static_cast<std::size_t>(t)];
+  const auto& task = *info.task;
+  ++failures_;
+  int capable_count = 0;
+  bool tool_reachable = info.tool < 0 || tool_depot_[static_cast<std::size_t>(info.tool)] >= 0;
+  for (const auto& u : uavs_) {
+    const model::UavState* s = u.state;
+    if (!s || !s->available || !u.uav->has_capability(task.capability)) continue;
+    ++capable_count;
+    if (info.tool >= 0 && u.initial.tool == info.tool) tool_reachable = true;
+  }
+  Unplaced out{t, model::UnassignableReason::other, ""};
+  if (banned.count(task.id)) {
+    out.detail = "removed by the planner's feasibility safety net";
+  } else if (capable_count == 0) {
+    out.reason = model::UnassignableReason::no_capable_uav;
+    out.detail = "no available UAV has capability \"" + task.capability + "\"";
+  } else if (!tool_reachable) {
+    out.reason = model::UnassignableReason::tool_missing;
+    out.detail = "no depot keeps tool \"" + *task.tool + "\" and no capable UAV carries it";
+  } else if (task.hard_crew && capable_count < task.crew_size) {
+    out.reason = model::UnassignableReason::crew_unavailable;
+    out.detail = "crew of " + std::to_string(task.crew_size) + " but only " +
+                 std::to_string(capable_count) + " capable UAV(s)";
+  } else if (std::string proof = impossibility(info); !proof.empty()) {
+    out.reason = model::UnassignableReason::out_of_range;
+    out.detail = std::move(proof);
+  } else {
+    out.detail = tried(info);
+  }
+  unplaced_.push_back(std::move(out));
+}
+
+void Engine::out_of_time(int t) {
+  ++failures_;
+  // Formatted once: after the limit, thousands of tasks may get the same words.
+  if (time_limit_detail_.empty()) {
+    time_limit_detail_ = "construction stopped by the time limit of " + num(deadline.limit()) +
+                         " s before this task was tried";
+  }
+  unplaced_.push_back({t, model::UnassignableReason::time_limit, time_limit_detail_});
+}
+
+bool Engine::whole_visits_suffice(const TaskInfo& info, double work, int crew) const {
+  const auto& task = *info.task;
+  // The common case: `crew` capable UAVs that can each do all of it in one visit from a full
+  // battery at the nearest station prove nothing is impossible.
+  if (info.tool >= 0 || stations_.empty()) return false;
+  int whole = 0;
+  for (const auto& u : uavs_) {
+    if (!u.state || !u.state->available || !u.uav->has_capability(task.capability)) continue;
+    const model::Uav& v = *u.uav;
+    const double spare =
+        v.battery.capacity - v.battery.reserve - 2.0 * home_energy(u, info.home_dist[0]);
+    if (task.viewpoints.empty() && spare > 0.0 && battery_.work_seconds_for(v, spare) >= work)
+      ++whole;
+    if (whole >= crew) return true;
+  }
+  return false;
+}
+
+std::string Engine::impossibility(const TaskInfo& info) const {
+  const auto& task = *info.task;
+  const double work = task.duration - info.done;
+  const int crew = task.hard_crew ? std::max(1, task.crew_size) : 1;
+  if (whole_visits_suffice(info, work, crew)) return "";
+  std::vector<Reach> reach;
+  int fetchers = 0;  // capable UAVs that carry the tool or can fetch it and land
+  for (const auto& u : uavs_) {
+    const model::UavState* s = u.state;
+    if (!s || !s->available || !u.uav->has_capability(task.capability)) continue;
+    const model::Uav& v = *u.uav;
+    // Without stations nothing recharges and nothing must be kept to land (docs/model.md).
+    const bool landable = !stations_.empty();
+    const auto flight = [&](double d) { return landable ? home_energy(u, d) : 0.0; };
+    Reach r;
+    r.uav = &v;
+    const bool stranded = u.initial.emergency;
+    for (int k = 0; k < std::max(1, task.crew_size); ++k) {
+      const double home = info.home_dist[static_cast<std::size_t>(k)];
+      const model::Vec3& p = task.slot_position(k);
+      const double full =
+          landable ? v.battery.capacity - v.battery.reserve - 2.0 * flight(home) : -kInf;
+      const double now = stranded ? -kInf
+                                  : s->charge - v.battery.reserve -
+                                        flight(model::distance(s->position, p)) - flight(home);
+      const auto seconds = [&](double energy) {
+        return energy > 0.0 ? battery_.work_seconds_for(v, energy) : 0.0;
+      };
+      r.full = std::max(r.full, seconds(full));
+      r.visit = std::max({r.visit, seconds(full), seconds(now)});
+      const double fly = home / v.speed;
+      r.away = k == 0 ? 2.0 * fly : std::min(r.away, 2.0 * fly);
+      r.flight = k == 0 ? fly : std::min(r.flight, fly);
+    }
+    r.away = landable ? r.away + battery_.recharge_duration(v, v.battery.capacity) : kInf;
+    if (info.tool < 0 || u.initial.tool == info.tool) {
+      ++fetchers;
+    } else if (tool_depot_[static_cast<std::size_t>(info.tool)] >= 0) {
+      const auto depot = static_cast<std::size_t>(tool_depot_[static_cast<std::size_t>(info.tool)]);
+      const double hover = battery_.hover_energy(v, problem_.scenario.tool_handling_time);
+      const double at_depot = std::max(
+          stranded ? -kInf : s->charge - flight(model::distance(s->position, depot_pos_[depot])),
+          v.battery.capacity - flight(depot_home_[depot]));
+      if (at_depot - hover - v.battery.reserve - flight(depot_home_[depot]) >= -kEps) ++fetchers;
+    }
+    reach.push_back(r);
+  }
+  // propose() asks before fail() has ruled out these cases: say so rather than read past them.
+  if (reach.empty()) return "no available UAV has capability \"" + task.capability + "\"";
+  if (fetchers == 0) {
+    return "no capable UAV carries tool \"" + *task.tool +
+           "\" or can fetch it at its depot and still land above reserve";
+  }
+  return verdict(task, work, crew, reach);
 }
 
 double Engine::longest_visit(const TaskInfo& info) const {
