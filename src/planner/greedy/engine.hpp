@@ -184,6 +184,9 @@ struct PositionBound {
   /// changes the next flight: a later position may gain more, so no break there).
   bool wait_ahead = false;
   bool clean_recharge = false;  // a recharge with no hovering since the last
+  /// The item there hovers in place (Engine::hovers_in_place), kept here so that a scan need
+  /// not read the item's first cache line for it.
+  bool in_place = false;
 };
 
 /// Per position of one UAV's schedule (n + 1 of them, the last for the end): what single
@@ -462,8 +465,9 @@ class Engine {
   /// Whether the delay bounds hold at position `p`: not at the end, nor before an airborne
   /// wait (it hovers where the UAV will be, so it moves with the insertion: the flights after
   /// it change).
+  /// (Read from the bounds: asked only in a scan, where they are those of the schedule.)
   static bool bounded_at(const UavSched& u, std::size_t p) {
-    return p < u.items.size() && !hovers_in_place(u.items[p]);
+    return p < u.items.size() && !u.bounds.at[p].in_place;
   }
   /// Whether every variant at position `p` (the UAV there at `time`) surely misses an
   /// anchored execute ahead, from the delay of `work` alone (no distance is needed). Only

@@ -101,7 +101,8 @@ void Engine::delay_weights(UavSched& u, std::size_t first) {
     b.next_recharge = recharge ? j : after.next_recharge;
     b.reaches_recharge = x.passes_delay && (recharge || after.reaches_recharge);
     b.gain_any_max = std::max(b.gain_plain + first_clean_drop, after.gain_any_max);
-    b.wait_ahead = after.wait_ahead || hovers_in_place(x);
+    b.in_place = hovers_in_place(x);
+    b.wait_ahead = after.wait_ahead || b.in_place;
     b.slack_to_recharge = recharge ? 0.0 : x.slack + after.slack_to_recharge;
     b.recharge_before =
         battery_.recharge_duration(*u.uav, j == 0 ? u.initial.charge : u.items[j - 1].charge_end);
@@ -135,7 +136,7 @@ void Engine::anchor_tests(UavSched& u, std::size_t first) {
   for (std::size_t j = first; j < n; ++j) {
     const Cursor before = cursor_before(u, j);
     old_leg[j] = model::distance(before.pos, u.items[j].place);
-    if (hovers_in_place(u.items[j])) continue;
+    if (at[j].in_place) continue;
     const PositionBound& b = at[j];
     double recharged = b.delay_tolerance_any - b.recharge_before;
     const std::size_t k = b.next_recharge;
@@ -228,7 +229,7 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
   // (Only the end is asked without the records: see eval_single.)
   const double d_old = p < n ? u.bounds.old_leg[p] : 0.0;
   double detour = d_in + d_out - d_old;
-  if (p < n && hovers_in_place(u.items[p])) {
+  if (p < n && u.bounds.at[p].in_place) {
     // A moved wait hovers at the task, so the flight it replaces is the one after it.
     const model::Vec3* next = p + 1 < n ? &u.items[p + 1].place : nullptr;
     detour = next ? d_in + model::distance(place, *next) - model::distance(c.pos, *next) : d_in;
