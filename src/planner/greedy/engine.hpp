@@ -484,6 +484,12 @@ class Engine {
   /// `shortening`: recharged_shortening's memo for this position.
   bool recharged_loses(const UavSched& u, const TaskInfo& info, const Cursor& c, std::size_t p,
                        double lb, const Legs& legs, double bar, double& shortening) const;
+  /// recharged_loses' two cost tests with the rest's gain and the residual past the next
+  /// recharge bounded without the battery model (a sufficient condition for either): whether
+  /// the cost bound `bound` (the delay `late` reaching that recharge) surely loses to `bar`.
+  /// Only where bounded_at holds.
+  bool cost_surely_loses(const UavSched& u, std::size_t p, double bound, double late,
+                         double bar) const;
   /// Whether a delay of `delay` at position `p` from a variant holding a recharge surely
   /// misses an anchored execute past the next recharge of the schedule (`slack`: rounding).
   /// `shortening`: recharged_shortening's memo.

@@ -389,13 +389,15 @@ bool Engine::recharged_loses(const UavSched& u, const TaskInfo& info, const Curs
         std::max(0.0, legs.in + legs.out - legs.old) / u.uav->speed + work + recharge;
     const double slack = 1e-9 * std::max(1.0, c.time + delay);
     if (delay > u.bounds.at[p].delay_tolerance_any + slack) return true;
-    if (past_recharge_missed(u, c, p, legs, delay, slack, shortening)) return true;
-    bound += delay * u.bounds.at[p].delay_weight_any;
     // The same delay reaches the first recharge ahead when every step up to it passes it on:
     // the recharge's shortening then first makes up for it. What it does not make up for (a
     // clean one shortens by at most first_recharge_shortening) goes on past it, where both
     // timings continue from a full battery: with the plain weights from there on.
     late = u.bounds.at[p].reaches_recharge ? delay : 0.0;
+    if (cost_surely_loses(u, p, bound + delay * u.bounds.at[p].delay_weight_any, late, bar))
+      return true;
+    if (past_recharge_missed(u, c, p, legs, delay, slack, shortening)) return true;
+    bound += delay * u.bounds.at[p].delay_weight_any;
   }
   const double margin = 1e-9 * std::max(1.0, std::abs(bar));
   double gain = -1.0;  // (worked out once, when first needed)
@@ -412,6 +414,27 @@ bool Engine::recharged_loses(const UavSched& u, const TaskInfo& info, const Curs
   if (!(residual > 0.0) || !(u.bounds.at[k + 1].delay_weight_plain > 0.0)) return false;
   bound += residual * u.bounds.at[k + 1].delay_weight_plain;
   return bound_loses();
+}
+
+bool Engine::cost_surely_loses(const UavSched& u, std::size_t p, double bound, double late,
+                               double bar) const {
+  // The cost tests below without the battery model: the next recharge k ends sooner by at
+  // most its length from the charge it starts with (a recharge takes no negative time), so
+  // the gain is at most this one's and the residual past k at least this one's.
+  const PositionBound& at = u.bounds.at[p];
+  const std::size_t k = at.next_recharge;
+  const bool clean = k < u.items.size() && u.bounds.at[k].clean_recharge;
+  const double most_sooner = clean ? u.bounds.at[k].recharge_length : 0.0;
+  const double most_gain =
+      at.gain_plain +
+      (most_sooner > late ? (most_sooner - late) * u.bounds.at[k + 1].slope_sum : 0.0);
+  const double margin = 1e-9 * std::max(1.0, std::abs(bar));
+  if (bound - margin >= bar && loses(bound - margin, most_gain, bar)) return true;
+  const double least_residual = late - most_sooner;
+  if (!clean || !(least_residual > 0.0) || !(u.bounds.at[k + 1].delay_weight_plain > 0.0))
+    return false;
+  const double more = bound + least_residual * u.bounds.at[k + 1].delay_weight_plain;
+  return more - margin >= bar && loses(more - margin, most_gain, bar);
 }
 
 double Engine::recharged_shortening(const UavSched& u, const Cursor& c, std::size_t p, double d_in,
