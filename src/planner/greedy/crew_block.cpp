@@ -54,7 +54,16 @@ bool Engine::try_block_strategies(BlockBuild& b, const Snapshot& snap, Proposal&
   built_blocks_.clear();
   for (int s = 0; s < strategies; ++s) {
     double delay = 0.0;
-    for (int attempt = 0; attempt < kDelayAttempts; ++attempt) {
+    bool last_resort = false;
+    for (int attempt = 0;; ++attempt) {
+      if (attempt == kDelayAttempts) {
+        // The small steps did not reach a start every relief makes (in a long mission each
+        // step may meet another UAV just late): one try once every capable UAV is free.
+        const double all_free = capable_free_time(b.task) - block_start(b, 0.0);
+        if (!(all_free > delay)) break;
+        delay = all_free;
+        last_resort = true;
+      }
       // (Later attempts start later still: they lose too.)
       if (block_loses(b, delay, snap.makespan, best)) break;
       const double cost = build_block(b, s, delay, snap.makespan);
@@ -64,11 +73,20 @@ bool Engine::try_block_strategies(BlockBuild& b, const Snapshot& snap, Proposal&
         prompt = prompt || delay == 0.0;
       }
       rollback(snap);
-      if (std::isfinite(cost) || b.continuation || !std::isfinite(b.lateness)) break;
+      if (std::isfinite(cost) || b.continuation || !std::isfinite(b.lateness) || last_resort) break;
       delay += b.lateness + 1e-3;
     }
   }
   return prompt;
+}
+
+double Engine::capable_free_time(int t) {
+  double latest = now_;
+  for (const int ui : capable_uavs(t)) {
+    const UavSched& u = uavs_[static_cast<std::size_t>(ui)];
+    latest = std::max(latest, u.items.empty() ? u.initial.time : u.items.back().end);
+  }
+  return latest;
 }
 
 bool Engine::block_loses(const BlockBuild& b, double delay, double saved_makespan,

@@ -621,6 +621,8 @@ class Engine {
     double lateness;
   };
   std::vector<BuiltBlock> built_blocks_;
+  /// When every UAV capable of task `t` has finished its schedule (and not before now).
+  double capable_free_time(int t);
   /// True when a block started `delay` late cannot beat `best` nor the best proposal of the
   /// task so far (proposal_bar_): a lower bound on build_block's cost plus the interruptions.
   bool block_loses(const BlockBuild& b, double delay, double saved_makespan,

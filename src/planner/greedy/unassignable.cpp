@@ -47,6 +47,97 @@ double window_work(const Reach& r, double window) {
   return std::max(0.0, best);
 }
 
+/// Most work of a UAV in a window of `window` s with exactly `trips` recharge trips.
+double trips_work(const Reach& r, double window, int trips) {
+  return std::max(0.0, std::min(window - trips * r.away, r.visit + trips * r.full));
+}
+
+/// The search behind turns_verdict: whether some order of recharge trips fits (true as well when
+/// the search gives up: then nothing is proved).
+class TurnsSearch {
+ public:
+  TurnsSearch(const std::vector<Reach>& reach, double work, int crew)
+      : reach_(reach),
+        work_(work),
+        need_(crew * work - kEps),
+        load_(reach.size(), 0.0),
+        trips_(reach.size(), 0) {}
+  bool fits() { return extend(0.0); }
+  long orders() const { return nodes_; }
+
+ private:
+  static constexpr long kNodeLimit = 200000;
+  double bound(std::size_t i) const { return trips_[i] == 0 ? reach_[i].visit : reach_[i].full; }
+  bool extend(double track) {
+    if (++nodes_ > kNodeLimit) return true;
+    double total = 0.0;
+    for (std::size_t i = 0; i < reach_.size(); ++i)
+      total += trips_work(reach_[i], work_, trips_[i]);
+    if (total >= need_) return true;
+    for (std::size_t i = 0; i < reach_.size(); ++i) {
+      const double away = reach_[i].away;
+      if (!(track + away <= work_ + kEps) || same_as_earlier(i)) continue;
+      bool others_fit = true;  // every other UAV still within one battery since its last trip
+      for (std::size_t j = 0; j < reach_.size() && others_fit; ++j)
+        others_fit = j == i || load_[j] + away <= bound(j) + kEps;
+      if (!others_fit) continue;
+      const std::vector<double> saved = load_;
+      for (std::size_t j = 0; j < reach_.size(); ++j) load_[j] = j == i ? 0.0 : load_[j] + away;
+      ++trips_[i];
+      const bool found = extend(track + away);
+      --trips_[i];
+      load_ = saved;
+      if (found) return true;
+    }
+    return false;
+  }
+  /// Interchangeable UAVs (same bounds, same state) need only the first of them tried.
+  bool same_as_earlier(std::size_t i) const {
+    for (std::size_t k = 0; k < i; ++k) {
+      const Reach& a = reach_[k];
+      const Reach& b = reach_[i];
+      if (a.visit == b.visit && a.full == b.full && a.away == b.away && load_[k] == load_[i] &&
+          trips_[k] == trips_[i])
+        return true;
+    }
+    return false;
+  }
+  const std::vector<Reach>& reach_;
+  double work_;
+  double need_;
+  std::vector<double> load_;  // others' time away since each UAV's own last trip (or the start)
+  std::vector<int> trips_;    // recharge trips so far, per UAV
+  long nodes_ = 0;
+};
+
+/// A relay's proof when there is one capable UAV more than the crew: "" when this argument
+/// allows the task. All but one UAV work at every instant of the block, so the UAVs off the
+/// work (recharging, idle or not yet there) take turns, and the recharge trips made within the
+/// block (each at least the UAV's `away`) follow one another in some order. Between two trips
+/// of a UAV (and before its first, and after its last) it works at most one battery's worth
+/// (`full`; `visit` before the first), and the others' trips there are disjoint from its own
+/// time off the work: so they add up to at most that bound. With trips in hand, each UAV works
+/// at most trips_work. The search tries every order (interchangeable UAVs once), and proves the
+/// task impossible when none lets the crew work crew × work.
+std::string turns_verdict(double work, int crew, const std::vector<Reach>& reach) {
+  if (reach.size() != static_cast<std::size_t>(crew) + 1) return "";
+  TurnsSearch search(reach, work, crew);
+  if (search.fits()) return "";
+  double away = kInf;
+  double full = 0.0;
+  for (const auto& r : reach) {
+    away = std::min(away, r.away);
+    full = std::max(full, r.full);
+  }
+  return "a crew of " + std::to_string(crew) + " on a relay of " + num(work) +
+         " s leaves one of the " + std::to_string(reach.size()) +
+         " capable UAV(s) off the work at a time, so their recharge trips (each at least " +
+         num(away) + " s away) take turns; no order of them (" + std::to_string(search.orders()) +
+         " tried) keeps every UAV within one battery between its trips (first visit at most " +
+         num(reach.front().visit) + " s of work, later ones " + num(full) +
+         " s) while the crew works " + std::to_string(crew) + " x " + num(work) + " s";
+}
+
 /// impossibility()'s proof from the reach of every capable UAV (`reach`, sorted here): ""
 /// when the bounds allow the task, else why not, with the numbers.
 std::string verdict(const model::Task& task, double work, int crew, std::vector<Reach>& reach) {
@@ -92,7 +183,7 @@ std::string verdict(const model::Task& task, double work, int crew, std::vector<
     most += window_work(r, work);
     away = std::min(away, r.away);
   }
-  if (most >= crew * work - kEps) return "";
+  if (most >= crew * work - kEps) return turns_verdict(work, crew, reach);
   return "a crew of " + std::to_string(crew) + " must work " + std::to_string(crew) + " x " +
          num(work) + " s within the " + num(work) + " s of the relay; the " +
          std::to_string(reach.size()) + " capable UAV(s) can work at most " + num(most) +

@@ -1,0 +1,84 @@
+// Relays with one capable UAV more than the crew (issue 12): the proof that their recharge trips
+// cannot take turns (unassignable.cpp, turns_verdict), checked on the smallest instance of the
+// long property run it decides and on the same instance with a slightly larger battery, where
+// it must not fire and the greedy places the task; and the last start a relay block tries (once
+// every capable UAV is free), on an instance whose relay the small delay steps never reached.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "linecrew/check/validator.hpp"
+#include "linecrew/planner/generator.hpp"
+#include "linecrew/planner/greedy_planner.hpp"
+
+namespace linecrew::planner {
+namespace {
+
+model::Scenario long_scenario(int uavs, int tasks, std::uint64_t seed) {
+  GeneratorOptions g;
+  g.family = ScenarioFamily::long_work;
+  g.uavs = uavs;
+  g.tasks = tasks;
+  g.seed = seed;
+  return generate_scenario(g);
+}
+
+/// long-u4-t10-s106577 with only its T7: a crew of 3 monitoring 3000 s with 4 capable UAVs, whose
+/// visits from a full battery (1098.8 s of work) are 2.8 s shorter than three others' trips.
+model::Scenario crew_of_three_of_four() {
+  model::Scenario s = long_scenario(4, 10, 106577);
+  std::erase_if(s.tasks, [](const model::Task& t) { return t.id != "T7"; });
+  return s;
+}
+
+const model::Unassignable* left_out(const model::Plan& plan, const std::string& id) {
+  for (const auto& u : plan.unassignable)
+    if (u.task == id) return &u;
+  return nullptr;
+}
+
+TEST(RelayTurns, TripsThatCannotTakeTurnsProveTheRelayImpossible) {
+  const model::Scenario s = crew_of_three_of_four();
+  ASSERT_EQ(s.tasks.size(), 1u);
+  ASSERT_EQ(s.tasks[0].crew_size, 3);
+  ASSERT_EQ(s.tasks[0].split, model::SplitPolicy::relay);
+  ASSERT_EQ(s.uavs.size(), 4u);
+  const model::Problem problem = model::make_problem(s);
+  const auto result = GreedyPlanner().plan(problem, PlannerOptions{});
+  const auto* u = left_out(result.plan, "T7");
+  ASSERT_NE(u, nullptr);
+  EXPECT_EQ(u->reason, model::UnassignableReason::out_of_range) << u->detail;
+  EXPECT_NE(u->detail.find("take turns"), std::string::npos) << u->detail;
+  EXPECT_NE(u->detail.find("1098.83"), std::string::npos) << u->detail;
+  EXPECT_TRUE(check::validate(problem, result.plan).empty());
+}
+
+TEST(RelayTurns, TwentyMoreSecondsOfBatteryLetTheTripsTakeTurnsAndTheRelayIsPlaced) {
+  // Visits of 1118.8 s: three trips of 367.2 s fit before each UAV must leave, round after
+  // round, so no proof may be claimed, and the rotation construction covers the task. (At
+  // 1210 the proof does not fire either, but the rotations' spacings, 1 % above the steady
+  // one, leave too little for the construction: the task is then `other`.)
+  model::Scenario s = crew_of_three_of_four();
+  for (auto& uav : s.uavs) {
+    uav.battery.capacity = 1220.0;
+  }
+  const model::Problem problem = model::make_problem(s);
+  const auto result = GreedyPlanner().plan(problem, PlannerOptions{});
+  const auto* u = left_out(result.plan, "T7");
+  EXPECT_EQ(u, nullptr) << (u ? u->detail : "");
+  EXPECT_TRUE(check::validate(problem, result.plan).empty());
+}
+
+TEST(RelayBlocks, LastStartOnceEveryCapableUavIsFreePlacesARelayTheDelayStepsMissed) {
+  // long-u2-t40-s109971: T22 (crew 1, 1500 s, two capable UAVs) was left out as `other` after
+  // 16 delays, each as long as the latest relief was late, all met another UAV just late.
+  const model::Problem problem = model::make_problem(long_scenario(2, 40, 109971));
+  const auto result = GreedyPlanner().plan(problem, PlannerOptions{});
+  const auto* u = left_out(result.plan, "T22");
+  EXPECT_EQ(u, nullptr) << (u ? u->detail : "");
+  EXPECT_TRUE(check::validate(problem, result.plan).empty());
+}
+
+}  // namespace
+}  // namespace linecrew::planner
