@@ -54,14 +54,13 @@ TEST(RelayTurns, TripsThatCannotTakeTurnsProveTheRelayImpossible) {
   EXPECT_TRUE(check::validate(problem, result.plan).empty());
 }
 
-TEST(RelayTurns, TwentyMoreSecondsOfBatteryLetTheTripsTakeTurnsAndTheRelayIsPlaced) {
-  // Visits of 1118.8 s: three trips of 367.2 s fit before each UAV must leave, round after
-  // round, so no proof may be claimed, and the rotation construction covers the task. (At
-  // 1210 the proof does not fire either, but the rotations' spacings, 1 % above the steady
-  // one, leave too little for the construction: the task is then `other`.)
+TEST(RelayTurns, TenMoreSecondsOfBatteryLetTheTripsTakeTurnsAndTheRelayIsPlaced) {
+  // Visits of 1108.8 s: three trips of 367.2 s (1101.5 s) fit before each UAV must leave,
+  // round after round, so no proof may be claimed, and the rotation construction covers the
+  // task (its spacing just above the steady one: with 1 % above it, as before, it did not).
   model::Scenario s = crew_of_three_of_four();
   for (auto& uav : s.uavs) {
-    uav.battery.capacity = 1220.0;
+    uav.battery.capacity = 1210.0;
   }
   const model::Problem problem = model::make_problem(s);
   const auto result = GreedyPlanner().plan(problem, PlannerOptions{});

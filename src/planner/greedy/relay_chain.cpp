@@ -193,7 +193,9 @@ std::vector<double> Engine::rotation_deltas(int t, int slots) const {
   // member is back in time when capable · delta >= slots · delta + away.
   const double steady = away / (capable_count - slots);
   const double hi = work / slots;
-  const double lo = std::max({steady * 1.01, info.task->min_fragment, 1.0});
+  // (A hair above steady, for rounding: 1 % above it missed relays whose visits allow barely
+  // more than the steady turn.)
+  const double lo = std::max({steady * 1.0001, info.task->min_fragment, 1.0});
   const int steps = 6;
   for (int i = 0; i <= steps; ++i) {
     const double d =
