@@ -52,6 +52,7 @@ PlanResult ExactPlanner::plan(const model::Problem& problem, const PlannerOption
     greedy_options.progress = nullptr;
     if (deadline.limited()) greedy_options.time_limit_seconds = 0.25 * deadline.limit();
     seeded.incumbent = GreedyPlanner().plan(problem, greedy_options).plan;
+    seeded.trust_incumbent_proofs = true;  // one source of truth for what no plan can hold
     exact::Search search(problem, options, seeded, stats_, deadline);
     return search.run();
   }

@@ -30,6 +30,11 @@ struct ExactOptions {
   std::optional<model::Plan> incumbent;
   /// Without an `incumbent`, run the greedy planner first and start from its plan.
   bool seed_with_greedy = true;
+  /// Take the incumbent's reasons that are claims about the model (out_of_range,
+  /// no_capable_uav, tool_missing, crew_unavailable) as proofs: such tasks are left out before
+  /// the search and count as proven impossible in the status. Set for the greedy seed, whose
+  /// reasons are proofs by construction; leave it off for a plan of unknown origin.
+  bool trust_incumbent_proofs = false;
   RelayCuts relay_cuts = RelayCuts::battery;
   /// Most fragments one crew slot of a relay task is cut into (members of its relay chain).
   int max_relay_fragments = 3;

@@ -307,6 +307,9 @@ class Search {
 
   // --- statements (statements.cpp) ----------------------------------------------------------
   void decide_forced(bool proven);
+  /// With ExactOptions::trust_incumbent_proofs: the tasks the incumbent proves impossible
+  /// are left out, proven, with its reason and detail.
+  void adopt_incumbent_proofs();
   void take_incumbent();
   void fallback_plan();
   PlanResult result();

@@ -25,6 +25,23 @@ void Search::decide_forced(bool proven) {
   std::sort(left_out_.begin(), left_out_.end());
 }
 
+void Search::adopt_incumbent_proofs() {
+  if (!exact_.incumbent || !exact_.trust_incumbent_proofs) return;
+  using R = model::UnassignableReason;
+  for (const auto& u : exact_.incumbent->unassignable) {
+    if (u.reason != R::out_of_range && u.reason != R::no_capable_uav &&
+        u.reason != R::tool_missing && u.reason != R::crew_unavailable)
+      continue;
+    for (auto& info : tasks_) {
+      if (info.task->id != u.task || (info.forced_out && info.proven)) continue;
+      info.forced_out = true;
+      info.proven = true;
+      info.reason = u.reason;
+      info.detail = u.detail;
+    }
+  }
+}
+
 void Search::take_incumbent() {
   if (!exact_.incumbent) return;
   const model::Plan& given = *exact_.incumbent;
@@ -106,6 +123,7 @@ PlanResult Search::run() {
   end_ = t0_;
   levels_.resize(tasks_.size() + 1);
   prefix_.assign(uavs_.size() * (stations_.size() + 1) * (tools_.size() + 1), Prefix{});
+  adopt_incumbent_proofs();
   decide_forced(true);
   take_incumbent();
   model_bound_ = bound();  // tasks outside the space still undecided: a bound of the model
