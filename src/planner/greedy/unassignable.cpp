@@ -39,7 +39,9 @@ struct Reach {
 double window_work(const Reach& r, double window) {
   double best = 0.0;
   for (int v = 1; v <= 64; ++v) {
-    const double time_left = window - (v - 1) * r.away;
+    // (v − 1) · away without 0 × ∞ (no station: away is infinite; every UAV is then airborne
+    // and stranded, so verdict() has already answered, but the bound must not read NaN as 0).
+    const double time_left = v == 1 ? window : window - (v - 1) * r.away;
     if (!(time_left > 0.0)) break;
     best = std::max(best, std::min(time_left, r.visit + (v - 1) * r.full));
     if (!(r.full > 0.0)) break;
@@ -49,6 +51,7 @@ double window_work(const Reach& r, double window) {
 
 /// Most work of a UAV in a window of `window` s with exactly `trips` recharge trips.
 double trips_work(const Reach& r, double window, int trips) {
+  if (trips == 0) return std::max(0.0, std::min(window, r.visit));  // (no 0 × ∞ below)
   return std::max(0.0, std::min(window - trips * r.away, r.visit + trips * r.full));
 }
 
