@@ -748,6 +748,9 @@ class Engine {
   void out_of_time(int task);
   /// A proof that no plan of the model can hold the task (reason out_of_range), or empty.
   std::string impossibility(const TaskInfo& info) const;
+  /// Search nodes left for the relay proofs of this run (unassignable.cpp, turns_verdict): a
+  /// bound on what proving costs however many tasks fail (spent: no proof, reason `other`).
+  mutable long turns_budget_ = 2000000;
   /// impossibility()'s quick way out: `crew` capable UAVs can each do all of the (tool-less)
   /// work in one visit from a full battery at the nearest station.
   bool whole_visits_suffice(const TaskInfo& info, double work, int crew) const;

@@ -59,20 +59,22 @@ double trips_work(const Reach& r, double window, int trips) {
 /// the search gives up: then nothing is proved).
 class TurnsSearch {
  public:
-  TurnsSearch(const std::vector<Reach>& reach, double work, int crew)
+  /// `budget`: search nodes left for the whole planning run (spent here).
+  TurnsSearch(const std::vector<Reach>& reach, double work, int crew, long& budget)
       : reach_(reach),
         work_(work),
         need_(crew * work - kEps),
         load_(reach.size(), 0.0),
-        trips_(reach.size(), 0) {}
+        trips_(reach.size(), 0),
+        budget_(budget) {}
   bool fits() { return extend(0.0); }
   long orders() const { return nodes_; }
 
  private:
-  static constexpr long kNodeLimit = 200000;
+  static constexpr long kNodeLimit = 20000;  // per task
   double bound(std::size_t i) const { return trips_[i] == 0 ? reach_[i].visit : reach_[i].full; }
   bool extend(double track) {
-    if (++nodes_ > kNodeLimit) return true;
+    if (++nodes_ > kNodeLimit || --budget_ < 0) return true;
     double total = 0.0;
     for (std::size_t i = 0; i < reach_.size(); ++i)
       total += trips_work(reach_[i], work_, trips_[i]);
@@ -110,6 +112,7 @@ class TurnsSearch {
   double need_;
   std::vector<double> load_;  // others' time away since each UAV's own last trip (or the start)
   std::vector<int> trips_;    // recharge trips so far, per UAV
+  long& budget_;
   long nodes_ = 0;
 };
 
@@ -121,10 +124,11 @@ class TurnsSearch {
 /// (`full`; `visit` before the first), and the others' trips there are disjoint from its own
 /// time off the work: so they add up to at most that bound. With trips in hand, each UAV works
 /// at most trips_work. The search tries every order (interchangeable UAVs once), and proves the
-/// task impossible when none lets the crew work crew × work.
-std::string turns_verdict(double work, int crew, const std::vector<Reach>& reach) {
+/// task impossible when none lets the crew work crew × work; past 20 000 orders for the task or
+/// the run's budget (`budget`) it claims nothing.
+std::string turns_verdict(double work, int crew, const std::vector<Reach>& reach, long& budget) {
   if (reach.size() != static_cast<std::size_t>(crew) + 1) return "";
-  TurnsSearch search(reach, work, crew);
+  TurnsSearch search(reach, work, crew, budget);
   if (search.fits()) return "";
   double away = kInf;
   double full = 0.0;
@@ -142,8 +146,10 @@ std::string turns_verdict(double work, int crew, const std::vector<Reach>& reach
 }
 
 /// impossibility()'s proof from the reach of every capable UAV (`reach`, sorted here): ""
-/// when the bounds allow the task, else why not, with the numbers.
-std::string verdict(const model::Task& task, double work, int crew, std::vector<Reach>& reach) {
+/// when the bounds allow the task, else why not, with the numbers. `turns_budget`: what is left
+/// of the planning run's budget for turns_verdict's searches.
+std::string verdict(const model::Task& task, double work, int crew, std::vector<Reach>& reach,
+                    long& turns_budget) {
   std::sort(reach.begin(), reach.end(),
             [](const Reach& a, const Reach& b) { return a.visit > b.visit; });
   const Reach& best = reach.front();
@@ -186,7 +192,7 @@ std::string verdict(const model::Task& task, double work, int crew, std::vector<
     most += window_work(r, work);
     away = std::min(away, r.away);
   }
-  if (most >= crew * work - kEps) return turns_verdict(work, crew, reach);
+  if (most >= crew * work - kEps) return turns_verdict(work, crew, reach, turns_budget);
   return "a crew of " + std::to_string(crew) + " must work " + std::to_string(crew) + " x " +
          num(work) + " s within the " + num(work) + " s of the relay; the " +
          std::to_string(reach.size()) + " capable UAV(s) can work at most " + num(most) +
@@ -311,7 +317,7 @@ std::string Engine::impossibility(const TaskInfo& info) const {
     return "no capable UAV carries tool \"" + *task.tool +
            "\" or can fetch it at its depot and still land above reserve";
   }
-  return verdict(task, work, crew, reach);
+  return verdict(task, work, crew, reach, turns_budget_);
 }
 
 double Engine::longest_visit(const TaskInfo& info) const {
