@@ -39,14 +39,26 @@ Engine::Proposal Engine::propose_block(int t, int slots, bool continuation) {
   // Battery cuts alone failed or made the block wait: rotations that cut early and bring the
   // relieved members back through recharges. Larger spacings cut less often (less travel), so
   // the first one that starts on time ends the search.
-  for (const double delta : rotation_deltas(t, slots)) {
+  const std::vector<double> deltas = rotation_deltas(t, slots);
+  for (const double delta : deltas) {
     b.policy.delta = delta;
     if (try_block_strategies(b, snap, best)) break;
+  }
+  if (best.valid() || continuation) return best;
+  // Nothing placed the block: the small delay steps never reached a start every relief makes
+  // (in a long mission each step may meet another UAV just late). Once more, started when
+  // every capable UAV has finished its schedule, with battery cuts, then the rotations.
+  b.policy.delta = 0.0;
+  try_block_strategies(b, snap, best, true);
+  for (std::size_t i = 0; i < deltas.size() && !best.valid(); ++i) {
+    b.policy.delta = deltas[i];
+    try_block_strategies(b, snap, best, true);
   }
   return best;
 }
 
-bool Engine::try_block_strategies(BlockBuild& b, const Snapshot& snap, Proposal& best) {
+bool Engine::try_block_strategies(BlockBuild& b, const Snapshot& snap, Proposal& best,
+                                  bool all_free) {
   // Strategies: 0 nearest members as they are; 1 nearest members recharged first; 2 longest
   // endurance first. When only a late relay is missing, the block is delayed (members wait).
   const int strategies = b.continuation ? 1 : 3;
@@ -54,16 +66,11 @@ bool Engine::try_block_strategies(BlockBuild& b, const Snapshot& snap, Proposal&
   built_blocks_.clear();
   for (int s = 0; s < strategies; ++s) {
     double delay = 0.0;
-    bool last_resort = false;
-    for (int attempt = 0;; ++attempt) {
-      if (attempt == kDelayAttempts) {
-        // The small steps did not reach a start every relief makes (in a long mission each
-        // step may meet another UAV just late): one try once every capable UAV is free.
-        const double all_free = capable_free_time(b.task) - block_start(b, 0.0);
-        if (!(all_free > delay)) break;
-        delay = all_free;
-        last_resort = true;
-      }
+    if (all_free) {
+      delay = capable_free_time(b.task) - block_start(b, 0.0);
+      if (!(delay > 0.0)) break;  // (every capable UAV is free already: tried without a delay)
+    }
+    for (int attempt = 0; attempt < (all_free ? 1 : kDelayAttempts); ++attempt) {
       // (Later attempts start later still: they lose too.)
       if (block_loses(b, delay, snap.makespan, best)) break;
       const double cost = build_block(b, s, delay, snap.makespan);
@@ -73,7 +80,7 @@ bool Engine::try_block_strategies(BlockBuild& b, const Snapshot& snap, Proposal&
         prompt = prompt || delay == 0.0;
       }
       rollback(snap);
-      if (std::isfinite(cost) || b.continuation || !std::isfinite(b.lateness) || last_resort) break;
+      if (std::isfinite(cost) || b.continuation || !std::isfinite(b.lateness)) break;
       delay += b.lateness + 1e-3;
     }
   }

@@ -608,8 +608,10 @@ class Engine {
   /// The cheapest block of `slots` members (strategies, delays, cut policies).
   Proposal propose_block(int task, int slots, bool continuation);
   /// Tries the strategies and delays with `policy`; keeps the cheapest in `best`. True when one
-  /// succeeded at the task's earliest start (no delay).
-  bool try_block_strategies(BlockBuild& b, const Snapshot& snap, Proposal& best);
+  /// succeeded at the task's earliest start (no delay). `all_free`: one try per strategy,
+  /// started once every capable UAV has finished its schedule (propose_block's last resort).
+  bool try_block_strategies(BlockBuild& b, const Snapshot& snap, Proposal& best,
+                            bool all_free = false);
   double build_block(BlockBuild& b, int strategy, double delay, double saved_makespan);
   /// build_block once the members and the start are chosen.
   double build_chosen_block(BlockBuild& b, double saved_makespan);
