@@ -89,10 +89,8 @@ bool Engine::try_block_strategies(BlockBuild& b, const Snapshot& snap, Proposal&
 
 double Engine::capable_free_time(int t) {
   double latest = now_;
-  for (const int ui : capable_uavs(t)) {
-    const UavSched& u = uavs_[static_cast<std::size_t>(ui)];
-    latest = std::max(latest, u.items.empty() ? u.initial.time : u.items.back().end);
-  }
+  for (const int ui : capable_uavs(t))
+    latest = std::max(latest, end_cursor(uavs_[static_cast<std::size_t>(ui)]).time);
   return latest;
 }
 

@@ -425,9 +425,7 @@ bool Engine::cost_surely_loses(const UavSched& u, std::size_t p, double bound, d
   const std::size_t k = at.next_recharge;
   const bool clean = k < u.items.size() && u.bounds.at[k].clean_recharge;
   const double most_sooner = clean ? u.bounds.at[k].recharge_length : 0.0;
-  const double most_gain =
-      at.gain_plain +
-      (most_sooner > late ? (most_sooner - late) * u.bounds.at[k + 1].slope_sum : 0.0);
+  const double most_gain = at.gain_plain + first_recharge_gain(u, p, most_sooner - late);
   const double margin = 1e-9 * std::max(1.0, std::abs(bar));
   if (bound - margin >= bar && loses(bound - margin, most_gain, bar)) return true;
   const double least_residual = late - most_sooner;

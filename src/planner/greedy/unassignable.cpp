@@ -35,24 +35,23 @@ struct Reach {
   double flight = 0.0;  // flight time between the work and its nearest station, s
 };
 
+/// Most work of a UAV in a window of `window` s with exactly `trips` recharge trips.
+double trips_work(const Reach& r, double window, int trips) {
+  // (trips · away without 0 × ∞: with no station away is infinite; every UAV is then airborne
+  // and stranded, so verdict() has already answered, but the bound must not read NaN as 0.)
+  if (trips == 0) return std::max(0.0, std::min(window, r.visit));
+  return std::max(0.0, std::min(window - trips * r.away, r.visit + trips * r.full));
+}
+
 /// Most work in any window of `window` s: v visits, each ≤ its bound, v − 1 absences between.
 double window_work(const Reach& r, double window) {
   double best = 0.0;
-  for (int v = 1; v <= 64; ++v) {
-    // (v − 1) · away without 0 × ∞ (no station: away is infinite; every UAV is then airborne
-    // and stranded, so verdict() has already answered, but the bound must not read NaN as 0).
-    const double time_left = v == 1 ? window : window - (v - 1) * r.away;
-    if (!(time_left > 0.0)) break;
-    best = std::max(best, std::min(time_left, r.visit + (v - 1) * r.full));
+  for (int trips = 0; trips < 64; ++trips) {
+    if (trips > 0 && !(window - trips * r.away > 0.0)) break;
+    best = std::max(best, trips_work(r, window, trips));
     if (!(r.full > 0.0)) break;
   }
-  return std::max(0.0, best);
-}
-
-/// Most work of a UAV in a window of `window` s with exactly `trips` recharge trips.
-double trips_work(const Reach& r, double window, int trips) {
-  if (trips == 0) return std::max(0.0, std::min(window, r.visit));  // (no 0 × ∞ below)
-  return std::max(0.0, std::min(window - trips * r.away, r.visit + trips * r.full));
+  return best;
 }
 
 /// The search behind turns_verdict: whether some order of recharge trips fits (true as well when
