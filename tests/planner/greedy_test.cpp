@@ -355,24 +355,73 @@ TEST(Replanning, RelayTaskInProgressContinuesFromNow) {
   EXPECT_EQ(check::evaluate(problem, r.plan).interruption, 0.0);
 }
 
-TEST(Repair, FallsBackWhenTheOldPlanNoLongerFits) {
+/// A 4 x 12 plan, and the same problem with the first planned UAV at 1 above its reserve.
+struct DrainedUav {
+  model::Problem before;
+  PlanResult first;
+  model::Problem after;
+  std::string uav;
+};
+
+DrainedUav drained_uav() {
   GeneratorOptions g;
   g.uavs = 4;
   g.tasks = 12;
   g.seed = 5;
-  const model::Problem before = model::make_problem(generate_scenario(g));
-  const PlanResult first = GreedyPlanner().plan(before, {});
-  ASSERT_FALSE(first.plan.uavs.empty());
-  model::Problem after = before;
-  // The UAV with the first plan entry has lost most of its charge: its old steps cannot stand.
-  for (auto& u : after.state.uavs) {
-    if (u.uav == first.plan.uavs.front().uav)
-      u.charge = before.scenario.find_uav(u.uav)->battery.reserve + 1.0;
+  DrainedUav d;
+  d.before = model::make_problem(generate_scenario(g));
+  d.first = GreedyPlanner().plan(d.before, {});
+  d.after = d.before;
+  if (d.first.plan.uavs.empty()) return d;
+  d.uav = d.first.plan.uavs.front().uav;
+  for (auto& u : d.after.state.uavs) {
+    if (u.uav == d.uav) u.charge = d.before.scenario.find_uav(u.uav)->battery.reserve + 1.0;
   }
-  const PlanResult r = repair(after, first.plan, NewAction{}, {});
-  expect_valid(after, r.plan);
+  return d;
+}
+
+TEST(Repair, TasksTheOldPlanNoLongerFitsAreInsertedAgain) {
+  // The drained UAV's old steps cannot stand: its tasks are dropped and inserted again, the
+  // rest of the plan is kept.
+  const DrainedUav d = drained_uav();
+  ASSERT_FALSE(d.uav.empty());
+  const PlanResult r = repair(d.after, d.first.plan, NewAction{}, {});
+  expect_valid(d.after, r.plan);
+  EXPECT_TRUE(r.stats.repaired);
+  EXPECT_EQ(r.plan.version, d.first.plan.version + 1);
+  EXPECT_TRUE(r.plan.unassignable.empty());
+  std::set<std::string> covered;
+  for (const auto& u : r.plan.uavs)
+    for (const auto& st : u.steps) covered.insert(st.task);
+  for (const auto& t : d.after.tasks) EXPECT_TRUE(covered.count(t.id)) << t.id;
+  // Another UAV's plan is the one in force (nothing of it had to change).
+  const model::UavPlan* kept = nullptr;
+  for (const auto& u : d.first.plan.uavs)
+    if (u.uav != d.uav) kept = &u;
+  ASSERT_NE(kept, nullptr);
+  const model::UavPlan* now = r.plan.find(kept->uav);
+  ASSERT_NE(now, nullptr);
+  ASSERT_GE(now->steps.size(), kept->steps.size());
+  for (std::size_t i = 0; i < kept->steps.size(); ++i)
+    EXPECT_EQ(now->steps[i].task, kept->steps[i].task) << kept->uav << " step " << i;
+}
+
+TEST(Repair, FallsBackWhenWorkInProgressNoLongerFits) {
+  // The same, but the drained UAV reports working on its first task: only a full replan may
+  // decide how that work goes on.
+  DrainedUav d = drained_uav();
+  ASSERT_FALSE(d.uav.empty());
+  const model::UavPlan* p = d.first.plan.find(d.uav);
+  std::string first_task;
+  for (const auto& st : p->steps)
+    if (first_task.empty() && st.kind == model::StepKind::execute) first_task = st.task;
+  ASSERT_FALSE(first_task.empty());
+  for (auto& u : d.after.state.uavs)
+    if (u.uav == d.uav) u.current_task = first_task;
+  const PlanResult r = repair(d.after, d.first.plan, NewAction{}, {});
+  expect_valid(d.after, r.plan);
   EXPECT_FALSE(r.stats.repaired);
-  EXPECT_EQ(r.plan.version, first.plan.version + 1);
+  EXPECT_EQ(r.plan.version, d.first.plan.version + 1);
 }
 
 }  // namespace

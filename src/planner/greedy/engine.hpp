@@ -240,8 +240,10 @@ class Engine {
   void improve();
   /// Whether `deadline` stopped construction before every task was tried.
   bool stopped_for_time() const { return stopped_for_time_; }
-  /// Repair: load `previous` (steps ending after now), dropping every piece of `drop` tasks.
-  /// False when the kept steps no longer fit the new state.
+  /// Repair: load `previous` (steps ending after now), dropping every piece of `drop` tasks,
+  /// and of a task whose step the re-timed schedule no longer fits (up to kMostUnfitTasks of
+  /// them; not one a UAV reports working on). False when the kept steps no longer fit the new
+  /// state.
   bool load(const model::Plan& previous, const std::set<std::string>& drop);
   /// Tasks that could not be placed since construction.
   int failures() const { return failures_; }
@@ -440,6 +442,14 @@ class Engine {
   /// Pieces of fragment tasks in progress at another offset than the work done so far: the
   /// fleet state cannot tell how far they got, so such a plan is not loaded (full replan).
   bool parallel_work_in_progress(const model::Plan& previous) const;
+  /// One load of `previous` less `drop`; when a task's step no longer fits, `unfit` names that
+  /// task.
+  bool load_kept(const model::Plan& previous, const std::set<std::string>& drop,
+                 std::string& unfit);
+  /// Whether a usable UAV reports working on `task` now (its state's current task).
+  bool in_progress(const std::string& task) const;
+  /// Tasks that no longer fit which a repair drops and inserts again before it gives up.
+  static constexpr int kMostUnfitTasks = 8;
 
   // ---- single_insertion.cpp -----------------------------------------------------------------
   /// The least-cost insertion of the whole remaining work as one piece (soft crews: one slot).

@@ -1,6 +1,7 @@
 // Planning from the fleet's actual state: stranded UAVs recharge first, work in progress
 // continues; and, for repair, loading the part of a previous plan that is still ahead.
 #include <algorithm>
+#include <cstdio>
 #include <unordered_map>
 
 #include "engine.hpp"
@@ -111,6 +112,28 @@ bool Engine::parallel_work_in_progress(const model::Plan& previous) const {
 
 bool Engine::load(const model::Plan& previous, const std::set<std::string>& drop) {
   if (parallel_work_in_progress(previous)) return false;
+  // A UAV off its plan (late for a crew or relay step the others keep, not yet at a step the
+  // plan has begun, shorter of charge than planned) may no longer fit one of its tasks: that
+  // task is then dropped from every UAV and inserted again like new work, unless a UAV
+  // reports working on it (a full replan continues that). One more task per round; a plan
+  // this far off track is left to the full replan.
+  std::set<std::string> dropped = drop;
+  for (int round = 0; round <= kMostUnfitTasks; ++round) {
+    std::string unfit;
+    if (load_kept(previous, dropped, unfit)) {
+      refresh_makespan();
+      return true;
+    }
+    if (unfit.empty() || in_progress(unfit)) return false;
+    dropped.insert(unfit);
+    for (auto& u : uavs_) u.items.edit().clear();
+    for (auto& info : tasks_) info.covered = false;
+  }
+  return false;
+}
+
+bool Engine::load_kept(const model::Plan& previous, const std::set<std::string>& drop,
+                       std::string& unfit) {
   std::unordered_map<std::string, int> task_index;
   for (std::size_t t = 0; t < tasks_.size(); ++t) {
     if (tasks_[t].open) task_index.emplace(tasks_[t].task->id, static_cast<int>(t));
@@ -128,10 +151,23 @@ bool Engine::load(const model::Plan& previous, const std::set<std::string>& drop
       if (loaded == Loaded::broken) return false;
       if (loaded == Loaded::kept) u.items.edit().push_back(it);
     }
-    if (!resimulate(u, 0)) return false;
+    Cursor c = cursor_before(u, 0);
+    std::vector<Item>& items = u.items.edit_from(0);
+    for (Item& it : items) {
+      if (advance(u, c, it)) continue;
+      // Only a task's own step is mended: a recharge or tool step that no longer fits is the
+      // state's, for a full replan.
+      if (it.kind == StepKind::execute) unfit = tasks_[static_cast<std::size_t>(it.task)].task->id;
+      return false;
+    }
   }
-  refresh_makespan();
   return true;
+}
+
+bool Engine::in_progress(const std::string& task) const {
+  for (const auto& u : uavs_)
+    if (u.usable && u.state && u.state->current_task == task) return true;
+  return false;
 }
 
 Engine::Loaded Engine::load_step(const model::Step& step,
