@@ -20,7 +20,8 @@ linecrew::model::Scenario fleet_scenario(int uavs, int tasks) {
 }
 
 void run(benchmark::State& state, bool replan_on_finish,
-         linecrew::sim::AgentKind agent = linecrew::sim::AgentKind::plan_follower) {
+         linecrew::sim::AgentKind agent = linecrew::sim::AgentKind::plan_follower,
+         bool repair = false) {
   const auto scenario =
       fleet_scenario(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   linecrew::sim::SimConfig config;
@@ -29,18 +30,26 @@ void run(benchmark::State& state, bool replan_on_finish,
   config.max_time = 3600.0;
   config.mission.planner_options.improve = false;
   config.mission.replan_on_task_finished = replan_on_finish;
+  config.mission.repair = repair;
   config.agent = agent;
   double simulated = 0.0;
   int replans = 0;
+  int repaired = 0;
+  int done = 0;
   for (auto _ : state) {
     linecrew::sim::Simulator simulator(scenario, {}, config);
     const auto& summary = simulator.run();
     simulated = summary.end_time - summary.start_time;
     replans = summary.replans;
+    done = summary.tasks_done;
+    repaired = 0;
+    for (const auto& r : simulator.replans()) repaired += r.repaired ? 1 : 0;
     benchmark::DoNotOptimize(summary.tasks_done);
   }
   state.counters["sim_seconds"] = simulated;
   state.counters["replans"] = replans;
+  state.counters["repaired"] = repaired;
+  state.counters["tasks_done"] = done;
   state.counters["steps_per_s"] =
       benchmark::Counter(simulated / config.dt, benchmark::Counter::kIsIterationInvariantRate);
 }
@@ -57,6 +66,10 @@ void BM_SimFleetHourBt(benchmark::State& state) {
 }
 void BM_SimFleetHourBtNoTaskReplan(benchmark::State& state) {
   run(state, false, linecrew::sim::AgentKind::behavior_tree);
+}
+// Replan on every finished task, through planner::repair where the plan in force still fits.
+void BM_SimFleetHourBtRepair(benchmark::State& state) {
+  run(state, true, linecrew::sim::AgentKind::behavior_tree, true);
 }
 
 }  // namespace
@@ -76,6 +89,12 @@ BENCHMARK(BM_SimFleetHourBt)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 BENCHMARK(BM_SimFleetHourBtNoTaskReplan)
+    ->Args({20, 200})
+    ->Args({50, 500})
+    ->Args({100, 1000})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK(BM_SimFleetHourBtRepair)
     ->Args({20, 200})
     ->Args({50, 500})
     ->Args({100, 1000})

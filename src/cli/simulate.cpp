@@ -32,6 +32,7 @@ struct SimulateArgs {
   bool summary = false;
   std::string agent = "bt";
   std::string trace_level = "full";
+  bool repair = false;
 };
 
 /// Steps a run may take (max_time / dt): beyond this the step counter and the clock are still
@@ -82,6 +83,7 @@ sim::SimConfig sim_config(const SimulateArgs& args) {
   config.agent = sim::parse_agent_kind(args.agent).value_or(sim::AgentKind::behavior_tree);
   config.control_period = std::max(config.control_period, args.dt);
   config.trace_level = sim::parse_trace_level(args.trace_level).value_or(sim::TraceLevel::full);
+  config.mission.repair = args.repair;
   return config;
 }
 
@@ -165,6 +167,10 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"full", "compact"}))
       ->capture_default_str();
   cmd->add_flag("--summary", args->summary, "print the summary as JSON on stdout");
+  cmd->add_flag("--repair", args->repair,
+                "replans after finished tasks, new actions or one lost UAV keep the plan in force "
+                "(re-timed, new work inserted) and fall back to a full replan only when it no "
+                "longer fits: much faster for big fleets (docs/mission.md, \"The triggers\")");
   cmd->callback([args, &exit_code] {
     exit_code = run_reporting_input_errors(std::cerr, [&] { return run_simulate(*args); });
   });

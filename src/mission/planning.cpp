@@ -1,6 +1,7 @@
 // Mission control: the problem to plan from the reported fleet state, one (re)plan, and the
 // per-UAV queues and planned charge profiles that follow from it.
 #include <algorithm>
+#include <initializer_list>
 #include <unordered_map>
 
 #include "linecrew/check/problem_index.hpp"
@@ -20,15 +21,19 @@ model::Uav scaled(model::Uav uav, double factor) {
   return uav;
 }
 
-/// The repair event for these triggers: only new work, or one UAV lost; nullopt otherwise.
+/// The repair event for these triggers: only new work and finished tasks, or one UAV lost;
+/// nullopt otherwise.
 std::optional<planner::RepairEvent> repair_event(const std::vector<Trigger>& triggers,
                                                  const std::vector<std::string>& lost) {
-  const auto only = [&](Trigger kind) {
-    return !triggers.empty() &&
-           std::all_of(triggers.begin(), triggers.end(), [&](Trigger t) { return t == kind; });
+  const auto only = [&](std::initializer_list<Trigger> kinds) {
+    return !triggers.empty() && std::all_of(triggers.begin(), triggers.end(), [&](Trigger t) {
+      return std::find(kinds.begin(), kinds.end(), t) != kinds.end();
+    });
   };
-  if (only(Trigger::new_action)) return planner::NewAction{};
-  if (only(Trigger::uav_lost) && lost.size() == 1) return planner::UavLost{lost.front()};
+  // (A finished task leaves nothing uncovered: the repair re-times the plan in force from the
+  // reported state.)
+  if (only({Trigger::new_action, Trigger::task_finished})) return planner::NewAction{};
+  if (only({Trigger::uav_lost}) && lost.size() == 1) return planner::UavLost{lost.front()};
   return std::nullopt;
 }
 

@@ -75,13 +75,15 @@ std::string line_of(const PlanMade& r) {
     TraceLine::append_string(triggers, to_string(r.replan.triggers[k]));
   }
   triggers += ']';
-  return std::move(TraceLine(r.replan.time, "replan")
-                       .field("version", r.replan.version)
-                       .raw("triggers", triggers)
-                       .field("steps", static_cast<std::uint64_t>(r.steps))
-                       .field("unassignable", static_cast<std::uint64_t>(r.replan.unassignable))
-                       .field("objective", round6(r.objective)))
-      .finish();
+  TraceLine line(r.replan.time, "replan");
+  line.field("version", r.replan.version)
+      .raw("triggers", triggers)
+      .field("steps", static_cast<std::uint64_t>(r.steps))
+      .field("unassignable", static_cast<std::uint64_t>(r.replan.unassignable))
+      .field("objective", round6(r.objective));
+  // (Only when true: full replans, the default, keep the lines they always had.)
+  if (r.replan.repaired) line.field("repaired", true);
+  return std::move(line).finish();
 }
 
 std::string line_of(const PlanViolation& r) {

@@ -181,6 +181,25 @@ TEST_F(ReliabilityCli, ScenarioAtTheBoundsPlansSimulatesAndDraws) {
       << err;
 }
 
+// --- simulate --repair
+// ----------------------------------------------------------------------------
+
+TEST_F(ReliabilityCli, RepairKeepsThePlanInForceAndTheTraceSaysSo) {
+  ASSERT_EQ(run("generate --uavs 6 --tasks 30 --seed 2 -o " + file("s.json")), 0) << err;
+  EXPECT_EQ(run("simulate " + file("s.json") + " --dt 0.5 -o " + file("full.jsonl")), 0) << err;
+  EXPECT_EQ(run("simulate " + file("s.json") + " --dt 0.5 --repair -o " + file("repair.jsonl")), 0)
+      << err;
+  const std::string full = slurp(dir / "full.jsonl");
+  const std::string repair = slurp(dir / "repair.jsonl");
+  ASSERT_FALSE(full.empty());
+  EXPECT_EQ(count(full, "\"repaired\":true"), 0U);
+  // Every finished task asks for a plan: most of them keep the one in force.
+  const std::size_t replans = count(repair, "\"type\":\"replan\"");
+  const std::size_t repaired = count(repair, "\"repaired\":true");
+  EXPECT_GT(repaired, replans / 2) << repaired << " of " << replans;
+  EXPECT_EQ(count(repair, "\"fate\":\"done\""), count(full, "\"fate\":\"done\""));
+}
+
 // --- simulate-seed-noop --------------------------------------------------------------------------
 
 TEST_F(ReliabilityCli, SeedDrivesRandomFaultsAndIsRefusedWithoutThem) {

@@ -61,9 +61,11 @@ class CheckingSink final : public sim::TraceSink {
   int chases_given_up_ = 0;
 };
 
-void check_mission(std::uint64_t seed, sim::AgentKind agent) {
+/// Checks one seeded mission; returns how many of its replans kept the plan in force
+/// (planner::repair succeeded).
+int check_mission(std::uint64_t seed, sim::AgentKind agent) {
   SCOPED_TRACE("mission seed " + std::to_string(seed) + ", agent " +
-               std::string(sim::to_string(agent)));
+               std::string(sim::to_string(agent)) + (seed % 3 == 1 ? ", repair" : ""));
   util::Rng rng(seed);
   const int uavs = static_cast<int>(rng.integer(3, 6));
   const int tasks = static_cast<int>(rng.integer(4, 12));
@@ -92,6 +94,8 @@ void check_mission(std::uint64_t seed, sim::AgentKind agent) {
   sim::SimConfig config = testing::fast_config();
   config.seed = seed;
   config.agent = agent;
+  // One mission in three repairs the plan in force instead of replanning (MissionConfig::repair).
+  config.mission.repair = seed % 3 == 1;
   CheckingSink trace;
   sim::Simulator simulator(scenario, events, config, nullptr, &trace);
   simulator.set_validate_plans(true);  // every plan, against the fleet state it was made from
@@ -222,13 +226,27 @@ void check_mission(std::uint64_t seed, sim::AgentKind agent) {
   int total = 0;
   for (const auto& [name, count] : s.triggers) total += count;
   EXPECT_GE(total, s.replans + 1);  // every plan had at least one trigger
+  int repaired = 0;
+  for (const auto& r : simulator.replans()) repaired += r.repaired ? 1 : 0;
+  if (!config.mission.repair) {
+    EXPECT_EQ(repaired, 0);
+  }
+  return repaired;
 }
 
 void run_campaign(std::uint64_t first, std::uint64_t count, sim::AgentKind agent) {
+  int repaired = 0;
+  std::uint64_t missions = 0;
   for (const std::uint64_t seed : testing::campaign_seeds(first, first + count - 1)) {
-    check_mission(seed, agent);
-    if (::testing::Test::HasFailure()) break;  // one failing mission is enough to look at
+    repaired += check_mission(seed, agent);
+    ++missions;
+    if (::testing::Test::HasFailure()) return;  // one failing mission is enough to look at
   }
+  // The repair path is taken, not only asked for (it falls back to a full replan by itself).
+  if (missions >= 10) {
+    EXPECT_GT(repaired, 0);
+  }
+  std::cerr << "campaign: " << missions << " missions, " << repaired << " repaired plans\n";
 }
 
 // Every campaign runs with both agents: the behavior-tree agent (the default) and the plan

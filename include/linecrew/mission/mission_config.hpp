@@ -32,10 +32,11 @@ struct MissionConfig {
   /// (a planner started, or restarted, among flying agents); 0: plan at the first tick from
   /// what is known (the scenario's start state, and any beacons received).
   double startup_wait = 0.0;
-  /// With the greedy planner: use planner::repair (keep the plan in force, insert what is
-  /// uncovered) for replans whose triggers are only `new_action`, or only `uav_lost` of one
-  /// UAV; it falls back to a full replan by itself. Off by default: a full replan is what the
-  /// simulator's traces are recorded with.
+  /// With the greedy planner: use planner::repair (keep the plan in force re-timed from the
+  /// reported state, insert what is uncovered) for replans whose triggers are only
+  /// `new_action` and `task_finished`, or only `uav_lost` of one UAV; it falls back to a full
+  /// replan by itself. Much cheaper for big fleets, but a finished task no longer reallocates
+  /// the rest. Off by default: a full replan is what the simulator's traces are recorded with.
   bool repair = false;
   /// Check every plan with check::validate against the fleet state it was made from
   /// (PlanViolation records, ReplanRecord::violations; slow for big fleets).
