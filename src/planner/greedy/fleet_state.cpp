@@ -1,7 +1,6 @@
 // Planning from the fleet's actual state: stranded UAVs recharge first, work in progress
 // continues; and, for repair, loading the part of a previous plan that is still ahead.
 #include <algorithm>
-#include <cstdio>
 #include <unordered_map>
 
 #include "engine.hpp"
