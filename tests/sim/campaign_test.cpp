@@ -64,8 +64,10 @@ class CheckingSink final : public sim::TraceSink {
 /// Checks one seeded mission; returns how many of its replans kept the plan in force
 /// (planner::repair succeeded).
 int check_mission(std::uint64_t seed, sim::AgentKind agent) {
+  // One mission in three repairs the plan in force instead of replanning (MissionConfig::repair).
+  const bool repair = seed % 3 == 1;
   SCOPED_TRACE("mission seed " + std::to_string(seed) + ", agent " +
-               std::string(sim::to_string(agent)) + (seed % 3 == 1 ? ", repair" : ""));
+               std::string(sim::to_string(agent)) + (repair ? ", repair" : ""));
   util::Rng rng(seed);
   const int uavs = static_cast<int>(rng.integer(3, 6));
   const int tasks = static_cast<int>(rng.integer(4, 12));
@@ -94,8 +96,7 @@ int check_mission(std::uint64_t seed, sim::AgentKind agent) {
   sim::SimConfig config = testing::fast_config();
   config.seed = seed;
   config.agent = agent;
-  // One mission in three repairs the plan in force instead of replanning (MissionConfig::repair).
-  config.mission.repair = seed % 3 == 1;
+  config.mission.repair = repair;
   CheckingSink trace;
   sim::Simulator simulator(scenario, events, config, nullptr, &trace);
   simulator.set_validate_plans(true);  // every plan, against the fleet state it was made from

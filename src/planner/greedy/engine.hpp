@@ -400,6 +400,9 @@ class Engine {
   }
   Cursor end_cursor(const UavSched& u) const { return cursor_before(u, u.items.size()); }
   bool resimulate(UavSched& u, std::size_t from);
+  /// resimulate's loop: the index of the first item from `from` that does not fit (the items
+  /// before it re-timed), or the item count when all fit.
+  std::size_t first_unfit(UavSched& u, std::size_t from);
   void refresh_makespan();
   double home_energy(const UavSched& u, double dist) const;
   double nearest_station_dist(const model::Vec3& p, int* station = nullptr) const;
@@ -444,8 +447,9 @@ class Engine {
   bool parallel_work_in_progress(const model::Plan& previous) const;
   /// One load of `previous` less `drop`; when a task's step no longer fits, `unfit` names that
   /// task.
-  bool load_kept(const model::Plan& previous, const std::set<std::string>& drop,
-                 std::string& unfit);
+  bool load_kept(const model::Plan& previous,
+                 const std::unordered_map<std::string, int>& task_index,
+                 const std::set<std::string>& drop, std::string& unfit);
   /// Whether a usable UAV reports working on `task` now (its state's current task).
   bool in_progress(const std::string& task) const;
   /// Tasks that no longer fit which a repair drops and inserts again before it gives up.

@@ -289,12 +289,16 @@ void Engine::pass_item(Cursor& c, Item& it, double d, double earliest, double ho
 }
 
 bool Engine::resimulate(UavSched& u, std::size_t from) {
+  return first_unfit(u, from) == u.items.size();
+}
+
+std::size_t Engine::first_unfit(UavSched& u, std::size_t from) {
   Cursor c = cursor_before(u, from);
   std::vector<Item>& items = u.items.edit_from(from);
   for (std::size_t i = from; i < items.size(); ++i) {
-    if (!advance(u, c, items[i])) return false;
+    if (!advance(u, c, items[i])) return i;
   }
-  return true;
+  return items.size();
 }
 
 void Engine::refresh_makespan() {

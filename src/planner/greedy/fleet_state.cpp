@@ -116,10 +116,14 @@ bool Engine::load(const model::Plan& previous, const std::set<std::string>& drop
   // task is then dropped from every UAV and inserted again like new work, unless a UAV
   // reports working on it (a full replan continues that). One more task per round; a plan
   // this far off track is left to the full replan.
+  std::unordered_map<std::string, int> task_index;
+  for (std::size_t t = 0; t < tasks_.size(); ++t) {
+    if (tasks_[t].open) task_index.emplace(tasks_[t].task->id, static_cast<int>(t));
+  }
   std::set<std::string> dropped = drop;
   for (int round = 0; round <= kMostUnfitTasks; ++round) {
     std::string unfit;
-    if (load_kept(previous, dropped, unfit)) {
+    if (load_kept(previous, task_index, dropped, unfit)) {
       refresh_makespan();
       return true;
     }
@@ -131,12 +135,9 @@ bool Engine::load(const model::Plan& previous, const std::set<std::string>& drop
   return false;
 }
 
-bool Engine::load_kept(const model::Plan& previous, const std::set<std::string>& drop,
-                       std::string& unfit) {
-  std::unordered_map<std::string, int> task_index;
-  for (std::size_t t = 0; t < tasks_.size(); ++t) {
-    if (tasks_[t].open) task_index.emplace(tasks_[t].task->id, static_cast<int>(t));
-  }
+bool Engine::load_kept(const model::Plan& previous,
+                       const std::unordered_map<std::string, int>& task_index,
+                       const std::set<std::string>& drop, std::string& unfit) {
   for (auto& u : uavs_) {
     if (!u.usable) continue;
     const model::UavPlan* plan = previous.find(u.uav->id);
@@ -150,15 +151,13 @@ bool Engine::load_kept(const model::Plan& previous, const std::set<std::string>&
       if (loaded == Loaded::broken) return false;
       if (loaded == Loaded::kept) u.items.edit().push_back(it);
     }
-    Cursor c = cursor_before(u, 0);
-    std::vector<Item>& items = u.items.edit_from(0);
-    for (Item& it : items) {
-      if (advance(u, c, it)) continue;
-      // Only a task's own step is mended: a recharge or tool step that no longer fits is the
-      // state's, for a full replan.
-      if (it.kind == StepKind::execute) unfit = tasks_[static_cast<std::size_t>(it.task)].task->id;
-      return false;
-    }
+    const std::size_t i = first_unfit(u, 0);
+    if (i == u.items.size()) continue;
+    // Only a task's own step is mended: a recharge or tool step that no longer fits is the
+    // state's, for a full replan.
+    const Item& it = u.items[i];
+    if (it.kind == StepKind::execute) unfit = tasks_[static_cast<std::size_t>(it.task)].task->id;
+    return false;
   }
   return true;
 }
