@@ -25,6 +25,9 @@ double ConstantRateBattery::recharge_duration(const model::Uav& uav, double char
   const double missing = std::max(0.0, uav.battery.capacity - charge);
   return uav.battery.recharge_fixed_time + missing / uav.battery.recharge_rate;
 }
+double ConstantRateBattery::recharge_seconds_per_charge(const model::Uav& uav) const {
+  return 1.0 / uav.battery.recharge_rate;  // (the fixed time is spent at any charge)
+}
 double ConstantRateBattery::work_seconds_for(const model::Uav& uav, double energy) const {
   return seconds_for(energy, uav.battery.work_rate);
 }

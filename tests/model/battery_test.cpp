@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "linecrew/battery/battery_model.hpp"
 #include "support/fixtures.hpp"
 
@@ -25,6 +27,43 @@ TEST(ConstantRateBattery, RechargeIsFixedPlusMissingOverRate) {
   EXPECT_DOUBLE_EQ(b.recharge_duration(uav, 200), 30);  // full: fixed part only
   uav.battery.recharge_fixed_time = 0;
   EXPECT_DOUBLE_EQ(b.recharge_duration(uav, 200), 0);
+}
+
+// The planners skip insertions by this bound (docs/planner.md, runs): a recharge starting
+// with more charge is shorter by at most that much per unit, at any charge (the fixed part is
+// spent at any charge, so starting full saves only the missing part), and exactly that much
+// while charge is missing.
+TEST(ConstantRateBattery, RechargeShortensAtMostOneOverRatePerUnitOfCharge) {
+  model::Uav uav;
+  uav.battery = {200, 20, 1, 1, 1, 30, 4.0};
+  const battery::ConstantRateBattery b;
+  const double per_charge = b.recharge_seconds_per_charge(uav);
+  EXPECT_DOUBLE_EQ(per_charge, 1 / 4.0);
+  for (const double charge : {0.0, 20.0, 120.0, 190.0, 200.0}) {
+    for (const double more : {0.5, 10.0, 80.0, 300.0}) {
+      const double saved =
+          b.recharge_duration(uav, charge) - b.recharge_duration(uav, charge + more);
+      EXPECT_LE(saved, per_charge * more + 1e-12) << charge << " + " << more;
+      if (charge + more <= 200.0) {
+        EXPECT_NEAR(saved, per_charge * more, 1e-12) << charge << " + " << more;
+      }
+    }
+  }
+}
+
+// A model of the user's own that does not say keeps the interface's default: no bound.
+TEST(BatteryModel, NoRechargeBoundUnlessTheModelGivesOne) {
+  struct Flat final : battery::BatteryModel {
+    double travel_energy(const model::Uav&, double s) const override { return s; }
+    double hover_energy(const model::Uav&, double s) const override { return s; }
+    double work_energy(const model::Uav&, double s) const override { return s; }
+    double recharge_duration(const model::Uav&, double) const override { return 60.0; }
+    double work_seconds_for(const model::Uav&, double e) const override { return e; }
+    double hover_seconds_for(const model::Uav&, double e) const override { return e; }
+  };
+  const Flat flat;
+  EXPECT_EQ(flat.recharge_seconds_per_charge(model::Uav{}),
+            std::numeric_limits<double>::infinity());
 }
 
 TEST(Timeline, HandComputedSmallPlan) {

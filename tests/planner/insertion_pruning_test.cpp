@@ -12,6 +12,7 @@
 
 #include "../../src/planner/greedy/engine.hpp"
 #include "fixtures.hpp"
+#include "linecrew/battery/battery_model.hpp"
 #include "linecrew/io/json.hpp"
 #include "linecrew/planner/generator.hpp"
 
@@ -94,6 +95,59 @@ TEST(GreedyInsertionPruning, SamePlanAsCostingEveryPosition) {
 // without a new version) shows here as a plan that differs, or worse.
 TEST(GreedyInsertionPruning, SamePlanWithBoundsKeptAcrossChanges) {
   EXPECT_EQ(compare({{3, 6}, {10, 50}, {30, 200}}, 8, {ScenarioFamily::standard}, false), 48);
+}
+
+/// The constant-rate arithmetic without its bound on how fast a recharge shortens (the
+/// interface's default, as a user's own model would have it).
+class UnboundedRechargeBattery final : public battery::BatteryModel {
+ public:
+  double travel_energy(const model::Uav& uav, double seconds) const override {
+    return rate_.travel_energy(uav, seconds);
+  }
+  double hover_energy(const model::Uav& uav, double seconds) const override {
+    return rate_.hover_energy(uav, seconds);
+  }
+  double work_energy(const model::Uav& uav, double seconds) const override {
+    return rate_.work_energy(uav, seconds);
+  }
+  double recharge_duration(const model::Uav& uav, double charge) const override {
+    return rate_.recharge_duration(uav, charge);
+  }
+  double work_seconds_for(const model::Uav& uav, double energy) const override {
+    return rate_.work_seconds_for(uav, energy);
+  }
+  double hover_seconds_for(const model::Uav& uav, double energy) const override {
+    return rate_.hover_seconds_for(uav, energy);
+  }
+
+ private:
+  battery::ConstantRateBattery rate_;
+};
+
+/// Construction only; the plan serialised and how many positions runs ruled out unvisited.
+std::pair<std::string, std::uint64_t> construction(const model::Problem& problem,
+                                                   const PlannerOptions& options) {
+  greedy::Engine engine(problem, options);
+  engine.seed_state();
+  engine.plan_queue();
+  return {io::to_json(engine.build_plan()).dump(), engine.positions_skipped};
+}
+
+// Runs of positions ruled out a run at a time (InsertionBounds::Run) skip a good share of a
+// larger construction's positions, and only with a battery model that bounds how fast a
+// recharge shortens; without that bound nothing is skipped and the plan is the same.
+TEST(GreedyInsertionPruning, RunsSkipPositionsOnlyWithARechargeBound) {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const auto problem = testing::generated_problem(ScenarioFamily::standard, 30, 400, seed, 0.0);
+    PlannerOptions options;
+    const auto [with_bound, skipped] = construction(problem, options);
+    EXPECT_GT(skipped, 1000u) << "seed " << seed;
+    const UnboundedRechargeBattery unbounded;
+    options.battery = &unbounded;
+    const auto [without_bound, none] = construction(problem, options);
+    EXPECT_EQ(none, 0u) << "seed " << seed;
+    EXPECT_TRUE(with_bound == without_bound) << "seed " << seed;
+  }
 }
 
 // The full run: `LINECREW_FULL_PROPERTY_TESTS=1 ctest -R GreedyInsertionPruningFull`.

@@ -2,6 +2,8 @@
 /// \file The battery arithmetic behind an interface. Planners, the validator and the
 /// simulator all go through a BatteryModel; none re-derives consumption or recharge times.
 
+#include <limits>
+
 #include "linecrew/model/uav.hpp"
 
 namespace linecrew::battery {
@@ -23,6 +25,14 @@ class BatteryModel {
   virtual double work_seconds_for(const model::Uav& uav, double energy) const = 0;
   /// Longest hover time `energy` pays for (inverse of hover_energy).
   virtual double hover_seconds_for(const model::Uav& uav, double energy) const = 0;
+  /// A bound on how fast recharge_duration falls: the most seconds a recharge is shorter per
+  /// unit of charge more that it starts with. Planners use it only to rule out insertions
+  /// by bounds, so a model that does not know keeps the default (+inf: nothing is ruled out
+  /// by it); a value below the truth could change plans.
+  virtual double recharge_seconds_per_charge(const model::Uav& uav) const {
+    (void)uav;
+    return std::numeric_limits<double>::infinity();
+  }
 };
 
 /// The constant-rate model of the design note: energy = rate × seconds for travel, airborne
@@ -35,6 +45,7 @@ class ConstantRateBattery final : public BatteryModel {
   double recharge_duration(const model::Uav& uav, double charge) const override;
   double work_seconds_for(const model::Uav& uav, double energy) const override;
   double hover_seconds_for(const model::Uav& uav, double energy) const override;
+  double recharge_seconds_per_charge(const model::Uav& uav) const override;
 };
 
 /// The shared constant-rate instance used when callers pass no model.

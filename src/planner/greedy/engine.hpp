@@ -207,6 +207,51 @@ struct InsertionBounds {
   /// Per position: the direct flight it replaces (from the place before to the item there),
   /// as eval_single_at measures it.
   std::vector<double> old_leg;
+  /// A run of up to kRunLength positions [begin, end) before the same next recharge, none
+  /// before an airborne wait: the extremes of their bounds and a box around their places, so
+  /// that a scan may rule out the whole run by eval_single_at's tests without visiting a
+  /// position (Engine::run_loses; insertion_runs.cpp). Built only when the battery model bounds
+  /// how fast a recharge shortens (BatteryModel::recharge_seconds_per_charge).
+  struct Run {
+    std::size_t begin = 0;
+    std::size_t end = 0;
+    std::size_t next_recharge = 0;
+    double first_time = 0.0;  // when the UAV is free at `begin` (the earliest)
+    double last_time = 0.0;   // and at end - 1 (the latest)
+    // The least of: the recharge before each position, the completion weights a delay there
+    // reaches (plain, any), that recharge less the next recharge's shortening when the UAV
+    // arrives there with the charge a full battery at the position leaves, and that less the
+    // slack up to the next recharge.
+    double least_recharge = kInf;
+    double least_weight_plain = kInf;
+    double least_weight_any = kInf;
+    double least_recharge_unshortened = kInf;
+    double least_recharge_past_slack = kInf;
+    // The most of: the recharge before, the rest's gain without a recharge, the energy
+    // margin, the tolerances.
+    double most_recharge = 0.0;
+    double most_gain_plain = 0.0;
+    double most_energy_margin = -kInf;
+    double most_tolerance_plain = -kInf;
+    double most_tolerance_any = -kInf;
+    bool every_reaches_recharge = true;  // (PositionBound::reaches_recharge)
+    // The next recharge, when it is clean: its length, and past it the completion slopes, the
+    // plain delay weight and tolerance (PositionBound's at next_recharge + 1).
+    bool clean_recharge = false;
+    double recharge_span = 0.0;
+    double slope_after = 0.0;
+    double weight_after = 0.0;
+    double tolerance_after = kInf;
+    model::Vec3 low = model::Vec3::Zero();  // the box of the places the UAV leaves from
+    model::Vec3 high = model::Vec3::Zero();
+    model::Vec3 leg_low = model::Vec3::Zero();  // and of those and the items' places
+    model::Vec3 leg_high = model::Vec3::Zero();
+    double longest_leg = 0.0;  // the longest flight an insertion there replaces (old_leg)
+  };
+  static constexpr std::size_t kRunLength = 4;
+  std::vector<Run> runs;  // (built at the kScansBeforeRuns-th scan: Engine::eval_single)
+  static constexpr int kScansBeforeRuns = 4;
+  int scans = 0;  // scans of the schedule with these bounds
 };
 
 /// One UAV's schedule.
@@ -263,6 +308,8 @@ class Engine {
 
   std::uint64_t nodes = 0;
   std::uint64_t moves = 0;
+  /// Single-insertion positions ruled out a run at a time (run_loses), never visited.
+  std::uint64_t positions_skipped = 0;
   std::set<std::string> banned;  // tasks forced unassignable (validator safety net)
   /// Treats these (task id, UAV id) pairs as incapable: the small-problem passes that take a
   /// task away from a UAV the first plan gave it to (GreedyPlanner; docs/planner.md). Ids the
@@ -483,6 +530,30 @@ class Engine {
   static bool bounded_at(const UavSched& u, std::size_t p) {
     return p < u.items.size() && !u.bounds.at[p].in_place;
   }
+  /// Builds u.bounds.runs from the position bounds (see InsertionBounds::Run).
+  void position_runs(UavSched& u, std::size_t first);
+  /// Adds position `j` (the UAV there as `before`) to run `r` of u.bounds.runs, or ends `r`
+  /// there (pushed onto u.bounds.runs) and starts the next (see InsertionBounds::Run).
+  void extend_run(UavSched& u, std::size_t j, const Cursor& before, InsertionBounds::Run& r);
+  /// What run_loses asks of one task on one UAV, worked out once per scan.
+  struct RunScan {
+    const TaskInfo* info = nullptr;
+    double work = 0.0;                 // seconds
+    double work_energy = 0.0;          // the battery model's energy for them
+    double seconds_per_charge = kInf;  // BatteryModel::recharge_seconds_per_charge
+    double type_cost = 0.0;            // weighted
+  };
+  /// Whether every variant at every position of run `r` surely loses to `bar`: the tests of
+  /// plain_bound and recharged_loses with the extremes of the run's bounds, first with every
+  /// distance taken as 0, then with the least the run's box allows (the flight whose energy
+  /// may shorten the next recharge taken as the farthest the box allows).
+  bool run_loses(const UavSched& u, const RunScan& scan, const InsertionBounds::Run& r,
+                 double bar) const;
+  /// run_loses' tests with the detour and the flight into the insertion at least `detour` and
+  /// `flight_in` metres, and the next recharge shortened by up to `credit` seconds more (the
+  /// flight's share: worked out into it when first needed, negative until then).
+  bool run_loses_by(const UavSched& u, const RunScan& scan, const InsertionBounds::Run& r,
+                    double bar, double& credit, double detour, double flight_in) const;
   /// Whether every variant at position `p` (the UAV there at `time`) surely misses an
   /// anchored execute ahead, from the delay of `work` alone (no distance is needed). Only
   /// where bounded_at holds (a finite InsertionBounds::AnchorTest::least_work).
@@ -508,12 +579,13 @@ class Engine {
   /// misses an anchored execute past the next recharge of the schedule (`slack`: rounding).
   /// `shortening`: recharged_shortening's memo.
   bool past_recharge_missed(const UavSched& u, const Cursor& c, std::size_t p, const Legs& legs,
-                            double delay, double slack, double& shortening) const;
+                            double work, double delay, double slack, double& shortening) const;
   /// How much sooner the schedule's next recharge from `p` may end after a variant holding a
   /// recharge (first_recharge_shortening with what such a variant may leave above the charge
-  /// at `c`, with a first flight `d_in` long); worked out once into `memo` (negative: not yet).
+  /// at `c`, with a first flight `d_in` long and `work` seconds of work after its recharge);
+  /// worked out once into `memo` (negative: not yet).
   double recharged_shortening(const UavSched& u, const Cursor& c, std::size_t p, double d_in,
-                              double& memo) const;
+                              double work, double& memo) const;
   /// After building a variant (ending at cursor `w`): whether its exact extra energy and delay
   /// still fit the margins and tolerances of position `p`.
   bool variant_fits(const UavSched& u, const Cursor& c, const Cursor& w, std::size_t p, int option,
@@ -524,11 +596,11 @@ class Engine {
     return tasks_[static_cast<std::size_t>(x.task)].slope;
   }
   /// How much the cost of `u`'s items from `p` on may drop with an insertion at `p` (any
-  /// variant, or one without a recharge; `d_in`: the flight into the insertion from cursor `c`).
-  /// `late`: how much later the first recharge ahead surely starts; `shortening`:
-  /// recharged_shortening's memo for this position.
+  /// variant, or one without a recharge; `d_in`: the flight into the insertion from cursor `c`,
+  /// `work`: the task's). `late`: how much later the first recharge ahead surely starts;
+  /// `shortening`: recharged_shortening's memo for this position.
   double rest_gain(const UavSched& u, const Cursor& c, std::size_t p, bool any, double d_in,
-                   double late, double& shortening) const;
+                   double work, double late, double& shortening) const;
   /// How much the cost of the items after the first recharge from `j` on may drop when that
   /// recharge ends `sooner` seconds earlier (nothing when it does not).
   double first_recharge_gain(const UavSched& u, std::size_t j, double sooner) const;

@@ -41,8 +41,30 @@ void Engine::eval_single(int t, int ui, Candidate& best, bool allow_middle) {
     return;
   }
   delay_weights(u, first);
+  // Runs pay off for a schedule scanned again and again, unchanged, by task after task; some
+  // constructions change one at every try, and it is not worth building them then.
+  if (++u.bounds.scans == InsertionBounds::kScansBeforeRuns) position_runs(u, first);
   const std::vector<InsertionBounds::AnchorTest>& anchor = u.bounds.anchor;
+  const std::vector<InsertionBounds::Run>& runs = u.bounds.runs;
+  RunScan scan;
+  if (!runs.empty()) {
+    scan.info = &info;
+    scan.work = work;
+    scan.work_energy = battery_.work_energy(*u.uav, work);
+    scan.seconds_per_charge = battery_.recharge_seconds_per_charge(*u.uav);
+    scan.type_cost = type_cost;
+  }
+  std::size_t next_run = 0;
   for (std::size_t p = first; p <= n; ++p) {
+    if (next_run < runs.size() && runs[next_run].begin == p) {
+      const InsertionBounds::Run& r = runs[next_run++];
+      if (run_loses(u, scan, r, best.cost)) {
+        positions_skipped += r.end - r.begin;
+        p = r.end - 1;  // (skipped as one: see below)
+        flight = -1.0;
+        continue;
+      }
+    }
     // (Skipping a position skips its break test too: the next one it reaches breaks as well,
     // since its bound is no lower and the gain bound from there no higher.)
     if (prune_insertions && work > anchor[p].least_work &&
@@ -133,6 +155,8 @@ void Engine::anchor_tests(UavSched& u, std::size_t first) {
   anchor.assign(n + 1, {});
   std::vector<double>& old_leg = u.bounds.old_leg;
   old_leg.assign(n + 1, 0.0);
+  u.bounds.runs.clear();
+  u.bounds.scans = 0;
   for (std::size_t j = first; j < n; ++j) {
     const Cursor before = cursor_before(u, j);
     old_leg[j] = model::distance(before.pos, u.items[j].place);
@@ -152,7 +176,7 @@ void Engine::anchor_tests(UavSched& u, std::size_t first) {
 }
 
 double Engine::rest_gain(const UavSched& u, const Cursor& c, std::size_t p, bool any, double d_in,
-                         double late, double& shortening) const {
+                         double work, double late, double& shortening) const {
   if (p >= u.items.size()) return 0.0;
   // The first recharge ahead may be reached with more charge: after a recharge in the
   // insertion, up to a full battery, and with a first flight shorter by up to d_in (flight
@@ -166,7 +190,7 @@ double Engine::rest_gain(const UavSched& u, const Cursor& c, std::size_t p, bool
   }
   if (!any) return u.bounds.at[p].gain_plain;
   return u.bounds.at[p].gain_plain +
-         first_recharge_gain(u, p, recharged_shortening(u, c, p, d_in, shortening) - late);
+         first_recharge_gain(u, p, recharged_shortening(u, c, p, d_in, work, shortening) - late);
 }
 
 double Engine::first_recharge_gain(const UavSched& u, std::size_t j, double sooner) const {
@@ -209,7 +233,7 @@ bool Engine::eval_single_at(int t, int ui, std::size_t p, double type_cost, Cand
   const auto bound_loses = [&](double bound) {
     if (!prune_insertions || bound < best.cost) return false;
     if (most_gain >= 0.0 && loses(bound, most_gain, best.cost)) return true;
-    if (gain < 0.0) gain = rest_gain(u, c, p, true, d_in, 0.0, shortening);
+    if (gain < 0.0) gain = rest_gain(u, c, p, true, d_in, work, 0.0, shortening);
     return loses(bound, gain, best.cost);
   };
   const double lb_end = std::max(c.time, task.arrival_time) + work;
@@ -351,7 +375,7 @@ bool Engine::plain_bound(const UavSched& u, const TaskInfo& info, const Cursor& 
   const auto gain = [&] {
     if (bounded_at(u, p)) return u.bounds.at[p].gain_plain;  // (rest_gain's, read here)
     double unused = -1.0;  // (no recharge: rest_gain needs no shortening)
-    return rest_gain(u, c, p, false, legs.in, 0.0, unused);
+    return rest_gain(u, c, p, false, legs.in, work, 0.0, unused);
   };
   plain_loses = !plain_fits || (lb_plain - margin >= bar && loses(lb_plain - margin, gain(), bar));
   if (!plain_loses && bounded_at(u, p)) {
@@ -396,21 +420,21 @@ bool Engine::recharged_loses(const UavSched& u, const TaskInfo& info, const Curs
     late = u.bounds.at[p].reaches_recharge ? delay : 0.0;
     if (cost_surely_loses(u, p, bound + delay * u.bounds.at[p].delay_weight_any, late, bar))
       return true;
-    if (past_recharge_missed(u, c, p, legs, delay, slack, shortening)) return true;
+    if (past_recharge_missed(u, c, p, legs, work, delay, slack, shortening)) return true;
     bound += delay * u.bounds.at[p].delay_weight_any;
   }
   const double margin = 1e-9 * std::max(1.0, std::abs(bar));
   double gain = -1.0;  // (worked out once, when first needed)
   const auto bound_loses = [&] {
     if (bound - margin < bar) return false;
-    if (gain < 0.0) gain = rest_gain(u, c, p, true, legs.in, late, shortening);
+    if (gain < 0.0) gain = rest_gain(u, c, p, true, legs.in, work, late, shortening);
     return loses(bound - margin, gain, bar);
   };
   if (bound_loses()) return true;
   if (!(late > 0.0)) return false;  // (then bounded_at, and u.bounds is that of the schedule)
   const std::size_t k = u.bounds.at[p].next_recharge;
   if (!(k < u.items.size() && u.bounds.at[k].clean_recharge)) return false;
-  const double residual = late - recharged_shortening(u, c, p, legs.in, shortening);
+  const double residual = late - recharged_shortening(u, c, p, legs.in, work, shortening);
   if (!(residual > 0.0) || !(u.bounds.at[k + 1].delay_weight_plain > 0.0)) return false;
   bound += residual * u.bounds.at[k + 1].delay_weight_plain;
   return bound_loses();
@@ -436,16 +460,19 @@ bool Engine::cost_surely_loses(const UavSched& u, std::size_t p, double bound, d
 }
 
 double Engine::recharged_shortening(const UavSched& u, const Cursor& c, std::size_t p, double d_in,
-                                    double& memo) const {
+                                    double work, double& memo) const {
   if (memo < 0.0) {
-    const double more = u.uav->battery.capacity - c.charge + home_energy(u, d_in);
+    // After its last recharge the variant holds at most a full battery, and it still does the
+    // work before it flies on.
+    const double more = u.uav->battery.capacity - c.charge + home_energy(u, d_in) -
+                        battery_.work_energy(*u.uav, work);
     memo = first_recharge_shortening(u, p, more);
   }
   return memo;
 }
 
 bool Engine::past_recharge_missed(const UavSched& u, const Cursor& c, std::size_t p,
-                                  const Legs& legs, double delay, double slack,
+                                  const Legs& legs, double work, double delay, double slack,
                                   double& shortening) const {
   // With no anchored execute before the next recharge k (else delay_tolerance_any is finite
   // and holds), the items up to k absorb at most their slack and k itself at most its
@@ -459,7 +486,7 @@ bool Engine::past_recharge_missed(const UavSched& u, const Cursor& c, std::size_
   const Item& r = u.items[k];
   if (reaching - (r.end - r.start) > after + slack) return true;  // (at most its whole length)
   if (!u.bounds.at[k].clean_recharge) return false;
-  return reaching - recharged_shortening(u, c, p, legs.in, shortening) > after + slack;
+  return reaching - recharged_shortening(u, c, p, legs.in, work, shortening) > after + slack;
 }
 
 bool Engine::variant_fits(const UavSched& u, const Cursor& c, const Cursor& w, std::size_t p,
