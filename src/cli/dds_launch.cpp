@@ -39,6 +39,7 @@ struct LaunchArgs {
   bool summary_json = false;
   bool network = false;
   double wait_agents = 10.0;
+  bool repair = false;
 };
 
 struct Node {
@@ -113,6 +114,7 @@ void Launcher::start_children() {
                                 std::to_string(args_.wait_agents)};
   if (!args_.trace.empty()) argv.insert(argv.end(), {"-o", args_.trace});
   if (args_.summary_json) argv.push_back("--summary");
+  if (args_.repair) argv.push_back("--repair");
   planner_ = {"planner", std::make_unique<dds::ChildProcess>(argv)};
 }
 
@@ -252,6 +254,7 @@ void add_launch_command(CLI::App& app, int& exit_code) {
   add_node_options(*cmd, args->node);
   cmd->add_option("-o,--output", args->trace, "the planner's JSON-lines trace");
   cmd->add_flag("--summary", args->summary_json, "print the summary as JSON");
+  cmd->add_flag("--repair", args->repair, "the planner-node's --repair");
   cmd->add_flag("--network", args->network,
                 "use Cyclone's own network settings (default: loopback only, unless "
                 "CYCLONEDDS_URI is set)");

@@ -38,6 +38,7 @@ struct PlannerArgs {
   double max_time = 4.0 * 3600.0;
   bool exit_when_done = false;
   bool quiet = false;
+  bool repair = false;
 };
 
 /// One line per replan, task fate, watchdog change, battery fault and refusal.
@@ -111,6 +112,7 @@ dds::PlannerNodeConfig node_config(const PlannerArgs& a, bool restart) {
   // A restart waits for reports from every UAV before planning, as mission control's start-up.
   c.mission.startup_wait = restart ? 2.0 * world.beacon_period : 0.0;
   c.mission.scenario_checked = true;  // read_scenario_file loaded it through the loader
+  c.mission.repair = a.repair;
   // Plans keep one agent control tick above every reserve, as in the simulator.
   c.mission.planner_options.control_period = world.control_period;
   c.heartbeat_period = a.heartbeat;
@@ -216,6 +218,10 @@ void add_planner_node_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--exit-when-done", args->exit_when_done,
                 "stop once no work is left (else run until SIGINT / SIGTERM)");
   cmd->add_flag("-q,--quiet", args->quiet, "no progress lines");
+  cmd->add_flag("--repair", args->repair,
+                "replans after finished tasks, new actions or one lost UAV keep the plan in force "
+                "and fall back to a full replan only when it no longer fits, as `simulate "
+                "--repair` (docs/mission.md, \"The triggers\")");
   cmd->callback([args, &exit_code] {
     exit_code = run_reporting_input_errors(std::cerr, [&] {
       try {

@@ -2,6 +2,9 @@
 // demo site (tests/dds/data/demo3_*.json: the demo's towers, crew requests and UAV types, three
 // UAVs, W1 watched by one) at 20× real time. Every task done, the same fates as the
 // deterministic simulator, completion times within a stated tolerance.
+#include <fstream>
+#include <string>
+
 #include "deployment.hpp"
 #include "linecrew/io/json.hpp"
 #include "linecrew/sim/events_json.hpp"
@@ -64,6 +67,37 @@ TEST_F(Deployment, LaunchOfTheDemoMatchesTheSimulator) {
     EXPECT_GT(d["distance"].get<double>(), 0.0) << e["uav"];
     EXPECT_GT(d["energy_used"].get<double>(), 0.0) << e["uav"];
   }
+}
+
+// `launch --repair`: the planner-node repairs over DDS as the simulator does (docs/mission.md),
+// and every task is still done.
+TEST_F(Deployment, LaunchWithRepairDoesEveryTaskAndKeepsPlansInForce) {
+  const fs::path scenario_path = kTestData / "demo3_scenario.json";
+  const fs::path events_path = kTestData / "demo3_events.json";
+  const fs::path trace_path = dir / "trace.jsonl";
+  Node& launch = start(
+      "launch", {"launch", scenario_path.string(), "--events", events_path.string(), "--time-scale",
+                 "20", "--domain", domain, "--summary", "--repair", "-o", trace_path.string()});
+  ASSERT_EQ(wait_exit(launch, 150), 0);
+  std::string json_text;
+  bool in_summary = false;
+  for (const auto& line : launch.lines) {
+    in_summary = in_summary || line == "{";
+    if (in_summary) json_text += line + "\n";
+  }
+  const nlohmann::json deployed = nlohmann::json::parse(json_text, nullptr, false);
+  ASSERT_TRUE(deployed.is_object()) << "no summary printed";
+  EXPECT_EQ(deployed["tasks_done"], 15);
+  std::ifstream trace(trace_path);
+  std::size_t replans = 0;
+  std::size_t repaired = 0;
+  for (std::string line; std::getline(trace, line);) {
+    if (line.find("\"type\":\"replan\"") == std::string::npos) continue;
+    ++replans;
+    repaired += line.find("\"repaired\":true") != std::string::npos ? 1 : 0;
+  }
+  EXPECT_GT(repaired, 0u) << "of " << replans << " replans";
+  EXPECT_LT(repaired, replans);  // (the first plan is a plan, not a repair)
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <utility>
+#include <variant>
 
 #include "linecrew/dds/agent_node.hpp"
 #include "linecrew/dds/memory_bus.hpp"
@@ -28,11 +30,12 @@ struct Mission {
   model::Scenario scenario = io::load_scenario(kScenario);
   dds::MemoryBus bus;
   std::unique_ptr<dds::Transport> ground = bus.connect(dds::Endpoints::planner());
-  dds::PlannerNode planner{scenario, {}, *ground};
+  dds::PlannerNodeConfig config;
+  dds::PlannerNode planner{scenario, config, *ground};
   std::vector<Onboard> fleet;
   double now = 0.0;
 
-  Mission() {
+  explicit Mission(dds::PlannerNodeConfig c = {}) : config(std::move(c)) {
     for (const auto& u : scenario.uavs) {
       Onboard o;
       o.link = bus.connect(dds::Endpoints::agent(u.id));
@@ -81,6 +84,31 @@ TEST(PlannerNode, NodesOnABusGiveTheSimulatorsFates) {
   const dds::MissionStatus status = m.planner.status(m.now);
   EXPECT_TRUE(status.resolved);
   for (const auto& u : status.uavs) EXPECT_EQ(u.state, dds::UavState::active) << u.uav;
+}
+
+// `planner-node --repair`: replans after finished tasks keep the plan in force over the bus
+// as they do in the simulator, and the mission still does every task.
+TEST(PlannerNode, RepairKeepsThePlanInForceOverTheBus) {
+  dds::PlannerNodeConfig config;
+  config.mission.repair = true;
+  Mission m(config);
+  std::size_t plans = 0;
+  std::size_t repaired = 0;
+  while (m.now < 600.0) {
+    m.step();
+    for (auto& record : m.planner.take_records()) {
+      if (auto* plan = std::get_if<mission::PlanMade>(&record)) {
+        ++plans;
+        repaired += plan->replan.repaired ? 1 : 0;
+      }
+    }
+    if (m.planner.control().has_plan() && !m.planner.control().work_left()) break;
+  }
+  ASSERT_FALSE(m.planner.control().work_left());
+  EXPECT_EQ(m.planner.control().summary(m.now).tasks_done, 16);
+  EXPECT_GE(plans, 2u);
+  EXPECT_GT(repaired, 0u) << "of " << plans << " plans";
+  EXPECT_LT(repaired, plans);  // (the first plan is a plan, not a repair)
 }
 
 TEST(PlannerNode, AnOutcomeDeliveredTwiceIsCountedOnce) {
