@@ -13,6 +13,17 @@
 namespace linecrew::testing {
 namespace {
 
+/// The JSON summary a `launch --summary` printed (not an object when none parses).
+nlohmann::json printed_summary(const Node& launch) {
+  std::string json_text;
+  bool in_summary = false;
+  for (const auto& line : launch.lines) {
+    in_summary = in_summary || line == "{";
+    if (in_summary) json_text += line + "\n";
+  }
+  return nlohmann::json::parse(json_text, nullptr, false);
+}
+
 TEST_F(Deployment, LaunchOfTheDemoMatchesTheSimulator) {
   const fs::path scenario_path = kTestData / "demo3_scenario.json";
   const fs::path events_path = kTestData / "demo3_events.json";
@@ -20,13 +31,7 @@ TEST_F(Deployment, LaunchOfTheDemoMatchesTheSimulator) {
       start("launch", {"launch", scenario_path.string(), "--events", events_path.string(),
                        "--time-scale", "20", "--domain", domain, "--summary"});
   ASSERT_EQ(wait_exit(launch, 150), 0);
-  std::string json_text;
-  bool in_summary = false;
-  for (const auto& line : launch.lines) {
-    in_summary = in_summary || line == "{";
-    if (in_summary) json_text += line + "\n";
-  }
-  const nlohmann::json deployed = nlohmann::json::parse(json_text, nullptr, false);
+  const nlohmann::json deployed = printed_summary(launch);
   ASSERT_TRUE(deployed.is_object()) << "no summary printed";
 
   const model::Scenario scenario = io::load_scenario(scenario_path);
@@ -79,13 +84,7 @@ TEST_F(Deployment, LaunchWithRepairDoesEveryTaskAndKeepsPlansInForce) {
       "launch", {"launch", scenario_path.string(), "--events", events_path.string(), "--time-scale",
                  "20", "--domain", domain, "--summary", "--repair", "-o", trace_path.string()});
   ASSERT_EQ(wait_exit(launch, 150), 0);
-  std::string json_text;
-  bool in_summary = false;
-  for (const auto& line : launch.lines) {
-    in_summary = in_summary || line == "{";
-    if (in_summary) json_text += line + "\n";
-  }
-  const nlohmann::json deployed = nlohmann::json::parse(json_text, nullptr, false);
+  const nlohmann::json deployed = printed_summary(launch);
   ASSERT_TRUE(deployed.is_object()) << "no summary printed";
   EXPECT_EQ(deployed["tasks_done"], 15);
   std::ifstream trace(trace_path);
