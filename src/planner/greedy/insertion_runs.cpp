@@ -64,8 +64,8 @@ void Engine::extend_run(UavSched& u, std::size_t j, const Cursor& before, Insert
   r.low = r.low.cwiseMin(before.pos);
   r.high = r.high.cwiseMax(before.pos);
   const model::Vec3& to = u.items[j].place;
-  r.leg_low = r.low.cwiseMin(to).cwiseMin(r.leg_low);
-  r.leg_high = r.high.cwiseMax(to).cwiseMax(r.leg_high);
+  r.leg_low = r.leg_low.cwiseMin(before.pos).cwiseMin(to);
+  r.leg_high = r.leg_high.cwiseMax(before.pos).cwiseMax(to);
   r.longest_leg = std::max(r.longest_leg, u.bounds.old_leg[j]);
 }
 

@@ -90,6 +90,8 @@ void Engine::delay_weights(UavSched& u, std::size_t first) {
   if (u.bounds.valid && u.bounds.version == u.items.version()) return;
   u.bounds.version = u.items.version();
   u.bounds.valid = true;
+  u.bounds.runs.clear();  // (built again for this version once it is scanned enough)
+  u.bounds.scans = 0;
   const std::size_t n = u.items.size();
   PositionBound fill;
   fill.next_recharge = n;
@@ -155,8 +157,6 @@ void Engine::anchor_tests(UavSched& u, std::size_t first) {
   anchor.assign(n + 1, {});
   std::vector<double>& old_leg = u.bounds.old_leg;
   old_leg.assign(n + 1, 0.0);
-  u.bounds.runs.clear();
-  u.bounds.scans = 0;
   for (std::size_t j = first; j < n; ++j) {
     const Cursor before = cursor_before(u, j);
     old_leg[j] = model::distance(before.pos, u.items[j].place);
