@@ -244,6 +244,37 @@ TEST_F(AgentTest, RechargeStepLandsAndCharges) {
   EXPECT_EQ(r.outcomes[0].outcome, OutcomeKind::success);
 }
 
+// A repaired plan may keep a recharge at another station for a UAV that is full where it is
+// landed: the steps after it count on a full battery at that station, so skipping it there
+// would start them short of the plan by the flight (a spurious battery fault in the mission).
+TEST_F(AgentTest, FullUavAwayFromTheRechargeStationStillGoesThereAndTopsUp) {
+  AgentBehaviorManager agent(config(), ctrl);  // full (100), landed at the origin
+  agent.receive(make_queue(1, {simple(StepKind::recharge, "S2", Vec3(30, 0, 0))}));
+  Runner r(agent);
+  r.run_until(10);
+  ASSERT_GE(ctrl.started.size(), 2U);
+  EXPECT_EQ(ctrl.started[0].kind, K::go_to);
+  EXPECT_EQ(ctrl.started[0].target, Vec3(30, 0, 0));
+  EXPECT_EQ(ctrl.started[1].kind, K::land_and_charge);
+  EXPECT_EQ(ctrl.started[1].station, "S2");
+  EXPECT_DOUBLE_EQ(ctrl.state.charge, 100.0);
+  ASSERT_FALSE(r.outcomes.empty());
+  EXPECT_EQ(r.outcomes[0].outcome, OutcomeKind::success);
+}
+
+TEST_F(AgentTest, FullUavAtTheRechargeStationSkipsTheRecharge) {
+  ctrl.state.position = Vec3(30, 0, 0);
+  AgentBehaviorManager agent(config(), ctrl);
+  agent.receive(make_queue(1, {simple(StepKind::recharge, "S2", Vec3(30, 0, 0))}));
+  Runner r(agent);
+  r.run_until(10);
+  // (Then, the queue done, it flies home as after any mission.)
+  for (const auto& c : ctrl.started) EXPECT_NE(c.station, "S2");
+  ASSERT_FALSE(r.outcomes.empty());
+  EXPECT_EQ(r.outcomes[0].step_kind, StepKind::recharge);
+  EXPECT_EQ(r.outcomes[0].outcome, OutcomeKind::success);
+}
+
 TEST_F(AgentTest, LowBatteryRechargesToFullThenResumes) {
   ctrl.state.charge = 15;  // below "enough", above critical
   ctrl.state.landed = false;

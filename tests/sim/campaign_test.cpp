@@ -13,6 +13,7 @@
 
 #include "linecrew/check/tolerance.hpp"
 #include "linecrew/model/lowering.hpp"
+#include "linecrew/planner/generator.hpp"
 #include "linecrew/sim/fault_generator.hpp"
 #include "linecrew/sim/simulator.hpp"
 #include "linecrew/util/rng.hpp"
@@ -263,6 +264,31 @@ TEST_P(SimCampaignFull, ThousandSeededMissionsKeepTheInvariants) {
   const char* full = std::getenv("LINECREW_FULL_PROPERTY_TESTS");
   if (!full || std::string(full) != "1") GTEST_SKIP() << "set LINECREW_FULL_PROPERTY_TESTS=1";
   run_campaign(1, 1000, GetParam());
+}
+
+// Fault-free repaired missions on generated fleets with many stations: a plan kept in force
+// may hold a recharge at another station for a UAV already full where it landed. Skipping it
+// there left the UAV short of the plan by the flight, a spurious battery fault (2 in each of
+// these two missions before the behavior tree went and topped up).
+TEST(SimCampaignRepair, RepairedFleetMissionsRaiseNoSpuriousBatteryFault) {
+  for (const std::uint64_t seed : {2, 3}) {
+    SCOPED_TRACE("generated 20 UAVs x 200 tasks, seed " + std::to_string(seed));
+    planner::GeneratorOptions g;
+    g.uavs = 20;
+    g.tasks = 200;
+    g.seed = seed;
+    sim::SimConfig config;
+    config.max_time = 3600.0;
+    config.mission.repair = true;
+    sim::Simulator simulator(planner::generate_scenario(g), sim::EventTimeline{}, config);
+    const sim::Summary s = simulator.run();
+    int repaired = 0;
+    for (const auto& r : simulator.replans()) repaired += r.repaired ? 1 : 0;
+    EXPECT_GT(repaired, 100);  // (the repair path is taken)
+    EXPECT_EQ(trigger_count(s, "battery_fault"), 0) << "spurious battery fault";
+    EXPECT_EQ(s.tasks_done, 200);
+    EXPECT_FALSE(s.timed_out);
+  }
 }
 
 std::string agent_name(const ::testing::TestParamInfo<sim::AgentKind>& info) {

@@ -144,7 +144,12 @@
 
   <BehaviorTree ID="RechargeTree">
     <Fallback name="RechargeUnlessFull">
-      <IsBatteryFull/>
+      <!-- Full where the plan recharges: nothing to do. Full elsewhere, the plan still counts
+           on a full battery there, so the UAV goes and tops up. -->
+      <Sequence name="FullAtChargingSpot">
+        <IsNearChargingSpot name="IsAtChargingSpot" target="{charging_spot}"/>
+        <IsBatteryFull/>
+      </Sequence>
       <!-- The station is beyond what is left in the battery: land where it is. -->
       <Sequence name="LandShortOfChargingSpot">
         <IsStationOutOfReach name="IsChargingSpotOutOfReach" target="{charging_spot}"/>
