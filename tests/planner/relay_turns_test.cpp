@@ -1,8 +1,9 @@
 // Relays with one capable UAV more than the crew (issue 12): the proof that their recharge trips
 // cannot take turns (unassignable.cpp, turns_verdict), checked on the smallest instance of the
 // long property run it decides and on the same instance with a slightly larger battery, where
-// it must not fire and the greedy places the task; and the last start a relay block tries (once
-// every capable UAV is free), on an instance whose relay the small delay steps never reached.
+// it must not fire and the greedy places the task; the last start a relay block tries (once
+// every capable UAV is free), on an instance whose relay the small delay steps never reached;
+// and a full UAV's approach through a nearer station, which a rotation needed.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -77,6 +78,32 @@ TEST(RelayBlocks, LastStartOnceEveryCapableUavIsFreePlacesARelayTheDelayStepsMis
   const auto* u = left_out(result.plan, "T22");
   EXPECT_EQ(u, nullptr) << (u ? u->detail : "");
   EXPECT_TRUE(check::validate(problem, result.plan).empty());
+}
+
+TEST(RelayBlocks, AFullUavFarFromTheWorkTopsUpAtANearerStationAndTheRotationHolds) {
+  // long-u6-t40-s113934 with only its T2: a crew of 3 monitoring 3000 s, 4 capable UAVs. The
+  // rotation's third member must arrive with the most a battery holds there, from a full
+  // battery at the station (33.1 s away). U1 starts full 57.5 s away, and a full UAV was never
+  // sent to recharge on its way: it arrived 24 s short and the task was left out as `other`.
+  model::Scenario s = long_scenario(6, 40, 113934);
+  std::erase_if(s.tasks, [](const model::Task& t) { return t.id != "T2"; });
+  ASSERT_EQ(s.tasks.size(), 1u);
+  ASSERT_EQ(s.tasks[0].crew_size, 3);
+  ASSERT_EQ(s.tasks[0].split, model::SplitPolicy::relay);
+  const model::Problem problem = model::make_problem(s);
+  const auto result = GreedyPlanner().plan(problem, PlannerOptions{});
+  const auto* u = left_out(result.plan, "T2");
+  EXPECT_EQ(u, nullptr) << (u ? u->detail : "");
+  EXPECT_TRUE(check::validate(problem, result.plan).empty());
+  // U1 (full at the start) recharges before its first piece of T2.
+  const model::UavPlan* u1 = result.plan.find("U1");
+  ASSERT_NE(u1, nullptr);
+  bool recharged_first = false;
+  for (const auto& step : u1->steps) {
+    if (step.kind == model::StepKind::execute) break;
+    recharged_first = recharged_first || step.kind == model::StepKind::recharge;
+  }
+  EXPECT_TRUE(recharged_first);
 }
 
 }  // namespace

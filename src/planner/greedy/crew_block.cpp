@@ -422,12 +422,16 @@ void Engine::compute_approach(const UavSched& u, int task, int slot, double star
   for (int option = 0; option < 3; ++option) {
     ins.clear();
     if (option == 1) {
-      // Recharge on the way: free when there is time before the start.
-      if (c0.charge >= u.uav->battery.capacity - kEps && !c0.emergency) continue;
+      // Recharge on the way: free when there is time before the start. A full battery gains
+      // from it only at a station nearer the place than the UAV (it then arrives fuller).
       Item rc;
       rc.kind = StepKind::recharge;
       rc.station = best_station(c0.pos, place);
       if (rc.station < 0) continue;
+      if (c0.charge >= u.uav->battery.capacity - kEps && !c0.emergency &&
+          model::distance(stations_[static_cast<std::size_t>(rc.station)], place) >=
+              model::distance(c0.pos, place))
+        continue;
       ins.push_back(rc);
     }
     if (info.tool >= 0 && !tool_prefix(u, c0.tool, info.tool, ins)) return;
