@@ -226,9 +226,9 @@ TEST_F(AgentTest, LandedUavLeavesJustInTime) {
   EXPECT_EQ(ctrl.started[0].kind, K::go_to);
 }
 
-TEST_F(AgentTest, RechargeStepLandsAndCharges) {
-  ctrl.state.charge = 50;
-  ctrl.state.landed = false;
+/// One recharge step at S2 (30, 0, 0), run for 10 s: the UAV flies there, lands and charges to
+/// full, and the step succeeds.
+void expect_recharge_at_s2(FakeController& ctrl) {
   AgentBehaviorManager agent(config(), ctrl);
   agent.receive(make_queue(1, {simple(StepKind::recharge, "S2", Vec3(30, 0, 0))}));
   Runner r(agent);
@@ -244,22 +244,17 @@ TEST_F(AgentTest, RechargeStepLandsAndCharges) {
   EXPECT_EQ(r.outcomes[0].outcome, OutcomeKind::success);
 }
 
+TEST_F(AgentTest, RechargeStepLandsAndCharges) {
+  ctrl.state.charge = 50;
+  ctrl.state.landed = false;
+  expect_recharge_at_s2(ctrl);
+}
+
 // A repaired plan may keep a recharge at another station for a UAV that is full where it is
 // landed: the steps after it count on a full battery at that station, so skipping it there
 // would start them short of the plan by the flight (a spurious battery fault in the mission).
 TEST_F(AgentTest, FullUavAwayFromTheRechargeStationStillGoesThereAndTopsUp) {
-  AgentBehaviorManager agent(config(), ctrl);  // full (100), landed at the origin
-  agent.receive(make_queue(1, {simple(StepKind::recharge, "S2", Vec3(30, 0, 0))}));
-  Runner r(agent);
-  r.run_until(10);
-  ASSERT_GE(ctrl.started.size(), 2U);
-  EXPECT_EQ(ctrl.started[0].kind, K::go_to);
-  EXPECT_EQ(ctrl.started[0].target, Vec3(30, 0, 0));
-  EXPECT_EQ(ctrl.started[1].kind, K::land_and_charge);
-  EXPECT_EQ(ctrl.started[1].station, "S2");
-  EXPECT_DOUBLE_EQ(ctrl.state.charge, 100.0);
-  ASSERT_FALSE(r.outcomes.empty());
-  EXPECT_EQ(r.outcomes[0].outcome, OutcomeKind::success);
+  expect_recharge_at_s2(ctrl);  // full (100), landed at the origin
 }
 
 TEST_F(AgentTest, FullUavAtTheRechargeStationSkipsTheRecharge) {
