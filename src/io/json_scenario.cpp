@@ -162,6 +162,7 @@ model::Uav parse_uav(const JsonCursor& c, const model::World& world) {
       v->fail("must be <= capacity (" + format_number(u.battery.capacity) + ")");
     }
   }
+  if (const auto v = c.find("start_landed")) u.start_landed = v->as_bool();
   c.finish();
   return u;
 }
@@ -318,6 +319,7 @@ json uav_json(const model::Uav& u) {
             {"battery", battery_json(u.battery)}};
   if (u.tool) j["tool"] = *u.tool;
   if (u.initial_charge) j["initial_charge"] = *u.initial_charge;
+  if (u.start_landed) j["start_landed"] = *u.start_landed;
   return j;
 }
 

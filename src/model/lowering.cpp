@@ -94,7 +94,8 @@ FleetState initial_state(const Scenario& scenario) {
     s.tool = uav.tool;
     s.ready_time = scenario.start_time;
     const Station* home = scenario.world.find_station(uav.home_station);
-    s.landed = home && distance(home->position, uav.start_position) < 1e-9;
+    s.landed =
+        uav.start_landed.value_or(home && distance(home->position, uav.start_position) < 1e-9);
     state.uavs.push_back(std::move(s));
   }
   return state;

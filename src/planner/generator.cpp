@@ -202,6 +202,7 @@ std::array<int, 3> add_long_uavs(const GeneratorOptions& options, util::Rng& rng
     if (model::distance(start, station.position) < kLongMinStartGap)
       start = station.position + model::Vec3(kLongMinStartGap, 0.0, 0.0);
     uav.start_position = start;
+    uav.start_landed = true;  // on the ground away from the station (issue 12's generator)
     uav.battery.capacity = kLongCapacity;
     uav.battery.travel_rate = uav.battery.hover_rate = uav.battery.work_rate = 1.0;
     uav.battery.recharge_fixed_time = kLongRecharge;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "linecrew/check/timeline.hpp"
 #include "linecrew/check/validator.hpp"
@@ -300,6 +301,40 @@ TEST(Emergency, UavBelowReserveMayFlyStraightToRecharge) {
   plan.uavs[0].steps.push_back(testing::exec("A1/wp1", 0, 0, 10));
   testing::schedule_earliest(problem2, plan.uavs[0]);
   const auto v = check::validate(problem2, plan);
+  ASSERT_FALSE(v.empty());
+  EXPECT_EQ(v[0].rule, Rule::battery);
+}
+
+TEST(LandedStart, AUavOnTheGroundAwayFromAStationWaitsForFreeAndHoversOnceAirborne) {
+  // U1 starts 50 m from S1 with 300: on the ground it leaves just in time for work at 500;
+  // airborne it leaves at once and hovers until then, and cannot afford it.
+  auto s = testing::small_scenario();
+  s.actions = {testing::small_scenario().actions[0]};
+  s.uavs[0].start_position = model::Vec3(0, 50, 0);
+  s.uavs[0].initial_charge = 300;
+  s.uavs[0].start_landed = true;
+  const auto landed = model::make_problem(s);
+  model::Plan plan;
+  plan.uavs.push_back({"U1",
+                       {testing::exec("A1/wp0", 0, 0, 10), testing::exec("A1/wp1", 0, 0, 10),
+                        testing::simple(StepKind::recharge, "S1")}});
+  plan.uavs.push_back({"U2", {}});
+  testing::schedule_earliest(landed, plan.uavs[0]);
+  const double shift = 500.0 - plan.uavs[0].steps[0].start;
+  for (auto& step : plan.uavs[0].steps) {
+    step.start += shift;
+    step.end += shift;
+  }
+  const check::ProblemIndex index(landed);
+  const auto timeline =
+      check::derive_uav_timeline(index, s.uavs[0], landed.state.uavs[0], plan.uavs[0].steps);
+  // (50² + 50²)^½ m at 10 m/s: 7.07 s of flight, no hover.
+  EXPECT_NEAR(timeline.steps[0].charge_at_start, 300 - std::sqrt(5000.0) / 10, 1e-9);
+  EXPECT_NEAR(timeline.steps[0].departure, 500 - std::sqrt(5000.0) / 10, 1e-9);
+  for (const auto& v : check::validate(landed, plan)) ADD_FAILURE() << check::describe(v);
+  s.uavs[0].start_landed.reset();  // default: not on its home station, so airborne
+  const auto airborne = model::make_problem(s);
+  const auto v = check::validate(airborne, plan);
   ASSERT_FALSE(v.empty());
   EXPECT_EQ(v[0].rule, Rule::battery);
 }

@@ -132,6 +132,10 @@ TEST(JsonErrors, RangesAndReferences) {
   j["uavs"][1]["initial_charge"] = -1;
   expect_input_error([&] { scenario_from_json(j); }, "/uavs/1/initial_charge", "must be >= 0");
   j = two_uavs();
+  j["uavs"][1]["start_landed"] = "yes";
+  expect_input_error([&] { scenario_from_json(j); }, "/uavs/1/start_landed",
+                     "expected boolean, got string");
+  j = two_uavs();
   j["uavs"][0]["battery"] = {{"capacity", 50}};  // default reserve 0 < 50 fine; now make it invalid
   j["uavs"][0]["battery"]["reserve"] = 50;
   expect_input_error([&] { scenario_from_json(j); }, "/uavs/0/battery/reserve",

@@ -105,6 +105,7 @@ TEST(ScenarioJson, CodeBuiltScenarioRoundTrips) {
   u.home_station = "S";
   u.tool = "t2";
   u.initial_charge = 12.5;
+  u.start_landed = true;
   s.uavs.push_back(u);
   model::Task t;
   t.id = "bare";

@@ -45,6 +45,7 @@ TEST(Schemas, ScenarioMatchesWriter) {
   model::Scenario sc = load_scenario(data_dir() / "scenarios" / "two_uavs.json");
   sc.uavs[0].tool = "insulator_tester";
   sc.uavs[0].initial_charge = 10;
+  sc.uavs[0].start_landed = true;
   model::Task t = model::lower_tasks(sc)[4];  // the monitor task: has viewpoints and a worker
   t.id = "bare";
   t.tool = "insulator_tester";

@@ -79,5 +79,15 @@ TEST(Lowering, ProblemHasEveryTaskAndInitialState) {
   EXPECT_DOUBLE_EQ(p.state.uavs[1].charge, 400);
 }
 
+TEST(Lowering, StartLandedOverridesTheHomeStationRule) {
+  auto s = testing::small_scenario();
+  s.uavs[0].start_landed = false;  // on its home station, but hovering there
+  s.uavs[1].start_position = model::Vec3(5, 5, 0);
+  s.uavs[1].start_landed = true;  // on the ground away from any station
+  const auto p = model::make_problem(s);
+  EXPECT_FALSE(p.state.uavs[0].landed);
+  EXPECT_TRUE(p.state.uavs[1].landed);
+}
+
 }  // namespace
 }  // namespace linecrew

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 
 #include "linecrew/io/json.hpp"
@@ -68,6 +69,7 @@ TEST(GeneratorLong, FollowsTheSpecification) {
       used.insert(1200.0 - *u.initial_charge);
       EXPECT_GE(model::distance(u.start_position, station), 10.0);
       EXPECT_EQ(u.start_position.z(), 0.0);
+      EXPECT_EQ(u.start_landed, std::optional<bool>(true));  // on the ground, away from S1
       EXPECT_LE(std::abs(u.start_position.x()), 100.0);
       EXPECT_LE(std::abs(u.start_position.y()), 150.0);
     }

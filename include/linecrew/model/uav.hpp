@@ -35,6 +35,9 @@ struct Uav {
   std::string home_station;              ///< id of its station
   std::optional<std::string> tool;       ///< tool carried at the start
   std::optional<double> initial_charge;  ///< charge at the start; full when absent
+  /// On the ground at the start, wherever it is (waits there for free, leaves just in time);
+  /// absent: landed when it starts on its home station.
+  std::optional<bool> start_landed;
   BatterySpec battery;
   bool operator==(const Uav&) const = default;
 
