@@ -33,6 +33,10 @@ constexpr std::uint64_t kPassSeed = 0x6c696e6563726577ULL;  // "linecrew"
 constexpr std::size_t kExclusionPasses = 12;
 constexpr std::size_t kExclusionMaxTasks = 8;
 
+/// Larger problems get one more pass, with the tasks left out for want of a construction
+/// queued first, up to this many open tasks (the pass is a whole construction and improvement).
+constexpr std::size_t kLeftOutFirstMaxTasks = 2000;
+
 using TaskUav = std::pair<std::string, std::string>;
 
 /// What a pass changes in the construction: (task, UAV) pairs treated as incapable, and
@@ -188,6 +192,18 @@ bool leaves_out_no_other(const model::Plan& plan, const model::Plan& reference) 
                      [&](const model::Unassignable& u) { return before.count(u.task) > 0; });
 }
 
+/// The open tasks `pass` left out with reason `other`: no construction placed them, and no
+/// bound of the model rules them out (those proven out of reach stay out in any order).
+std::vector<int> left_out_unproven(const model::Problem& problem, const Pass& pass) {
+  std::set<std::string> unproven;
+  for (const auto& u : pass.plan.unassignable)
+    if (u.reason == model::UnassignableReason::other) unproven.insert(u.task);
+  std::vector<int> tasks;
+  for (const int t : pass.left_out)
+    if (unproven.count(problem.tasks[static_cast<std::size_t>(t)].id) > 0) tasks.push_back(t);
+  return tasks;
+}
+
 /// The extra passes of a small problem: other queue orders, then one task taken away from one
 /// UAV at a time. Each runs the whole construction and improvement; the best pass is kept.
 void improve_small(const model::Problem& problem, const PlannerOptions& options,
@@ -278,6 +294,16 @@ PlanResult GreedyPlanner::plan(const model::Problem& problem, const PlannerOptio
   // lowest objective among the plans the validator accepts wins; ties keep the earlier one.
   if (pass.queue.size() > 1 && pass.queue.size() <= kMultiPassMaxTasks) {
     improve_small(problem, options, deadline, weights, battery, banned, pass, result.stats);
+  } else if (pass.queue.size() <= kLeftOutFirstMaxTasks) {
+    // Larger ones: the tasks no construction placed, queued first, meet emptier schedules
+    // (a long relay that needs a rested spare, say). One pass, kept only if it is better.
+    const std::vector<int> unproven = left_out_unproven(problem, pass);
+    if (!unproven.empty() && !deadline.passed()) {
+      const std::vector<int> order = front(pass.queue, unproven);
+      Pass other =
+          run_pass(problem, options, deadline, weights, battery, banned, &order, {}, result.stats);
+      if (better(other, pass)) pass = std::move(other);
+    }
   }
   result.plan = std::move(pass.plan);
   result.stats.objective = pass.objective;

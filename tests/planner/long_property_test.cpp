@@ -183,11 +183,12 @@ TEST(PlannerLongPropertyFull, TenThousandScenarios) {
   const char* full = std::getenv("LINECREW_FULL_PROPERTY_TESTS");
   if (!full || std::string(full) != "1") GTEST_SKIP() << "set LINECREW_FULL_PROPERTY_TESTS=1";
   // Known open defect (issue 12): over these 10 000 instances (plans and their replans) the
-  // greedy leaves 5 tasks out as `other` (no construction placed them, no bound proves them
-  // impossible). They are listed and counted here instead of failing at the first, so every
-  // other promise (every plan valid, every task planned or listed, replans and repairs valid)
-  // is still checked on all 10 000; the count may only go down (lower kKnownUnproven then).
-  constexpr std::size_t kKnownUnproven = 5;  // measured on this commit
+  // greedy leaves 2 tasks out as `other` (no construction placed them, no bound proves them
+  // impossible): one relay of crew 6 with 8 capable UAVs, in its plan and its replan. They are
+  // listed and counted here instead of failing at the first, so every other promise (every plan
+  // valid, every task planned or listed, replans and repairs valid) is still checked on all 10 000;
+  // the count may only go down (lower kKnownUnproven then).
+  constexpr std::size_t kKnownUnproven = 2;  // measured on this commit
   std::vector<std::string> unproven;
   g_unproven = &unproven;
   for (std::uint64_t i = 0; i < 10000; ++i) {

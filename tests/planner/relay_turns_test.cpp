@@ -3,12 +3,16 @@
 // long property run it decides and on the same instance with a slightly larger battery, where
 // it must not fire and the greedy places the task; the last start a relay block tries (once
 // every capable UAV is free), on an instance whose relay the small delay steps never reached;
-// and a full UAV's approach through a nearer station, which a rotation needed.
+// a full UAV's approach through a nearer station, which a rotation needed; a rotation whose
+// first cuts are fitted to the members' charge, so that a spare resting on the ground takes the
+// first turn; and the pass that queues tasks no construction placed first.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
+#include "linecrew/check/timeline.hpp"
 #include "linecrew/check/validator.hpp"
 #include "linecrew/planner/generator.hpp"
 #include "linecrew/planner/greedy_planner.hpp"
@@ -104,6 +108,53 @@ TEST(RelayBlocks, AFullUavFarFromTheWorkTopsUpAtANearerStationAndTheRotationHold
     recharged_first = recharged_first || step.kind == model::StepKind::recharge;
   }
   EXPECT_TRUE(recharged_first);
+}
+
+TEST(RelayBlocks, ASpareRestingOnTheGroundTakesTheFirstTurnOfAFittedRotation) {
+  // long-u6-t40-s106914 with only its T23: a crew of 3 monitoring 1500 s, 4 capable UAVs, trips
+  // of 367.7 s and visits of 1098.3 s from the station. Three trips must fit in the 1500 s, so
+  // one UAV works about 1103 s in one go: only U3 (full, landed 20.3 s from the work) can. It
+  // must rest until the first cut, which comes early enough (34 to 79 s after the start) that
+  // the last original member still has the charge to wait for its relief. Cuts at fixed
+  // multiples of the spacing, or U3 among the first members, never placed it.
+  model::Scenario s = long_scenario(6, 40, 106914);
+  std::erase_if(s.tasks, [](const model::Task& t) { return t.id != "T23"; });
+  ASSERT_EQ(s.tasks.size(), 1u);
+  ASSERT_EQ(s.tasks[0].crew_size, 3);
+  ASSERT_EQ(s.tasks[0].split, model::SplitPolicy::relay);
+  const model::Problem problem = model::make_problem(s);
+  const auto result = GreedyPlanner().plan(problem, PlannerOptions{});
+  const auto* u = left_out(result.plan, "T23");
+  ASSERT_EQ(u, nullptr) << u->detail;
+  EXPECT_TRUE(check::validate(problem, result.plan).empty());
+  double block_start = 1e18;
+  for (const auto& route : result.plan.uavs)
+    for (const auto& step : route.steps)
+      if (step.kind == model::StepKind::execute) block_start = std::min(block_start, step.start);
+  const model::UavPlan* u3 = result.plan.find("U3");
+  ASSERT_NE(u3, nullptr);
+  ASSERT_FALSE(u3->steps.empty());
+  ASSERT_EQ(u3->steps.front().kind, model::StepKind::execute);
+  EXPECT_GT(u3->steps.front().start, block_start + 30.0);  // it takes the first turn
+  const check::ProblemIndex index(problem);
+  const auto timeline =
+      check::derive_uav_timeline(index, *index.uav("U3"), *index.state("U3"), u3->steps);
+  EXPECT_GT(timeline.steps.front().departure, 0.0);  // on the ground until it must leave
+  EXPECT_LE(timeline.steps.front().hover, 1e-6);
+  EXPECT_GT(u3->steps.front().length, 1100.0);
+}
+
+TEST(RelayBlocks, TasksNoConstructionPlacedAreQueuedFirstInOneMorePass) {
+  // The whole long-u6-t40-s106914: queued by priority, T23 meets schedules that leave no rested
+  // spare, and was left out as `other`. One more pass queues it first and places it; what is
+  // still left out is proven out of reach.
+  const model::Problem problem = model::make_problem(long_scenario(6, 40, 106914));
+  const auto result = GreedyPlanner().plan(problem, PlannerOptions{});
+  EXPECT_TRUE(check::validate(problem, result.plan).empty());
+  const auto* u = left_out(result.plan, "T23");
+  EXPECT_EQ(u, nullptr) << u->detail;
+  for (const auto& x : result.plan.unassignable)
+    EXPECT_NE(x.reason, model::UnassignableReason::other) << x.task << ": " << x.detail;
 }
 
 }  // namespace

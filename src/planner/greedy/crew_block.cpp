@@ -39,20 +39,29 @@ Engine::Proposal Engine::propose_block(int t, int slots, bool continuation) {
   // Battery cuts alone failed or made the block wait: rotations that cut early and bring the
   // relieved members back through recharges. Larger spacings cut less often (less travel), so
   // the first one that starts on time ends the search.
+  // Then the same with fitted first cuts (a spare resting until its turn).
   const std::vector<double> deltas = rotation_deltas(t, slots);
-  for (const double delta : deltas) {
-    b.policy.delta = delta;
-    if (try_block_strategies(b, snap, best)) break;
+  // (With s spares, a relieved member is back s cuts later: fitted cuts come away / s apart.)
+  const auto spares = static_cast<double>(capable_uavs(t).size()) - slots;
+  const double spacing = spares > 0 ? rotation_away(t) / spares : 0.0;
+  bool on_time = false;
+  for (const bool fitted : {false, true}) {
+    for (std::size_t i = 0; i < deltas.size() && !on_time; ++i) {
+      b.policy = {deltas[i], fitted, spacing};
+      on_time = try_block_strategies(b, snap, best);
+    }
   }
   if (best.valid() || continuation) return best;
   // Nothing placed the block: the small delay steps never reached a start every relief makes
   // (in a long mission each step may meet another UAV just late). Once more, started when
   // every capable UAV has finished its schedule, with battery cuts, then the rotations.
-  b.policy.delta = 0.0;
+  b.policy = {};
   try_block_strategies(b, snap, best, true);
-  for (std::size_t i = 0; i < deltas.size() && !best.valid(); ++i) {
-    b.policy.delta = deltas[i];
-    try_block_strategies(b, snap, best, true);
+  for (const bool fitted : {false, true}) {
+    for (std::size_t i = 0; i < deltas.size() && !best.valid(); ++i) {
+      b.policy = {deltas[i], fitted, spacing};
+      try_block_strategies(b, snap, best, true);
+    }
   }
   return best;
 }
@@ -60,8 +69,10 @@ Engine::Proposal Engine::propose_block(int t, int slots, bool continuation) {
 bool Engine::try_block_strategies(BlockBuild& b, const Snapshot& snap, Proposal& best,
                                   bool all_free) {
   // Strategies: 0 nearest members as they are; 1 nearest members recharged first; 2 longest
-  // endurance first. When only a late relay is missing, the block is delayed (members wait).
-  const int strategies = b.continuation ? 1 : 3;
+  // endurance first; on a fitted rotation also 3: nearest, the longest first visit kept out
+  // as the first relief. When only a late relay is missing, the block is delayed (members
+  // wait).
+  const int strategies = b.continuation ? 1 : b.policy.fitted ? 4 : 3;
   bool prompt = false;
   built_blocks_.clear();
   for (int s = 0; s < strategies; ++s) {
@@ -206,9 +217,11 @@ bool Engine::chosen_members(BlockBuild& b, int strategy) {
 bool Engine::choose_members(BlockBuild& b, int strategy) {
   const TaskInfo& info = tasks_[static_cast<std::size_t>(b.task)];
   const auto& task = *info.task;
-  const bool charged = strategy != 0;
+  const bool charged = strategy == 1 || strategy == 2;
   auto& ranked = ranked_members_scratch_;  // score, uav, arrival
   ranked.clear();
+  int spare = -1;  // strategy 3: the UAV that can work longest on its first visit
+  double spare_work = -kInf;
   for (const int ui : capable_uavs(b.task)) {
     const UavSched& u = uavs_[static_cast<std::size_t>(ui)];
     ++nodes;
@@ -222,6 +235,19 @@ bool Engine::choose_members(BlockBuild& b, int strategy) {
                             weights_.type_cost * type_cost_of(u, task, task.duration) +
                             weights_.travel_distance * dist;
     ranked.emplace_back(score, ui, a);
+    if (strategy == 3) {
+      const Cursor c = end_cursor(u);
+      const double charge =
+          c.charge - home_energy(u, model::distance(c.pos, task.slot_position(0)));
+      const double work = piece_capacity(u, info, 0, charge);
+      if (work > spare_work) {
+        spare = ui;
+        spare_work = work;
+      }
+    }
+  }
+  if (spare >= 0) {
+    std::erase_if(ranked, [spare](const auto& r) { return std::get<1>(r) == spare; });
   }
   if (static_cast<int>(ranked.size()) < b.slots) return false;
   std::sort(ranked.begin(), ranked.end());
@@ -264,6 +290,7 @@ bool Engine::place_first_pieces(BlockBuild& b) {
     if (apps[ks].items.empty()) return false;
     limits[ks] = piece_capacity(u, info, k, apps[ks].charge_start);
   }
+  if (b.policy.fitted && !fit_phase(b, limits)) return false;
   b.forced.assign(static_cast<std::size_t>(b.slots), kInf);
   for (int k = 0; k < b.slots; ++k) {
     const auto ks = static_cast<std::size_t>(k);

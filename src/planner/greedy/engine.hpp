@@ -665,6 +665,13 @@ class Engine {
   /// stints slots·delta) so that relieved members are back before they are needed again.
   struct CutPolicy {
     double delta = 0.0;
+    /// Fitted first cuts: the first at `phase` (BlockBuild), the next `spacing` or more apart,
+    /// with `phase` the latest that lets each first member work its whole first stint (at most
+    /// delta). A spare that arrives or rests before the block can then take the first turn.
+    bool fitted = false;
+    /// Fitted: the least time from one cut to the next that its relief makes, i.e. the time
+    /// a relieved member is away over the number of spares (it is back s cuts later).
+    double spacing = 0.0;
   };
   /// State of one tentative block build (members per slot, cut times, work reached).
   struct BlockBuild {
@@ -677,6 +684,7 @@ class Engine {
     std::vector<double> cut;
     std::vector<double> reached;
     std::vector<double> forced;  // latest cut the current member's charge allows
+    double phase = 0.0;          // the first cut after the start (a fitted rotation)
     double start = 0.0;
     double extra_dist = 0.0;
     double type_cost = 0.0;
@@ -689,7 +697,7 @@ class Engine {
       std::vector<int> member;
       double latest_arrival = 0.0;
     };
-    std::array<Chosen, 3> chosen;
+    std::array<Chosen, 4> chosen;
   };
   /// The cheapest block of `slots` members (strategies, delays, cut policies).
   Proposal propose_block(int task, int slots, bool continuation);
@@ -764,8 +772,13 @@ class Engine {
   bool postpone_cut(BlockBuild& b, int k, int leaving);
   /// The first-stint length of slot k under the policy (its rank among the members' limits).
   double first_stint(const BlockBuild& b, int k, const std::vector<double>& limits) const;
+  /// A fitted rotation's phase (the first cut after the start) for the first members' limits;
+  /// false when not even the shortest stint fits.
+  bool fit_phase(BlockBuild& b, const std::vector<double>& limits) const;
   /// Rotation cut spacings worth trying for a relay of `slots` members, largest first.
   std::vector<double> rotation_deltas(int task, int slots) const;
+  /// The longest time a capable UAV of task `t` needs to fly from it to recharge and back.
+  double rotation_away(int t) const;
 
   // ---- parallel_pieces.cpp: fragment work in pieces, several crews at once ------------------
   /// One possible piece (or round) of a crew: earliest start and longest length.

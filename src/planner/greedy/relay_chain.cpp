@@ -161,32 +161,66 @@ bool Engine::postpone_cut(BlockBuild& b, int k, int leaving) {
   return true;
 }
 
-double Engine::first_stint(const BlockBuild& b, int k, const std::vector<double>& limits) const {
-  if (!(b.policy.delta > 0.0)) return 0.0;
-  // The member with the least endurance leaves first, then the next: cuts delta apart.
+namespace {
+/// Slot k's place in the order the first members leave: least endurance first.
+int leaving_rank(int slots, int k, const std::vector<double>& limits) {
   int rank = 0;
   const auto ks = static_cast<std::size_t>(k);
-  for (int j = 0; j < b.slots; ++j) {
+  for (int j = 0; j < slots; ++j) {
     const auto js = static_cast<std::size_t>(j);
     if (limits[js] < limits[ks] || (limits[js] == limits[ks] && j < k)) ++rank;
   }
+  return rank;
+}
+}  // namespace
+
+double Engine::first_stint(const BlockBuild& b, int k, const std::vector<double>& limits) const {
+  if (!(b.policy.delta > 0.0)) return 0.0;
+  // The member with the least endurance leaves first, then the next: cuts delta apart.
+  const int rank = leaving_rank(b.slots, k, limits);
+  if (b.policy.fitted) return b.phase + rank * b.policy.delta;
   return (rank + 1) * b.policy.delta;
+}
+
+bool Engine::fit_phase(BlockBuild& b, const std::vector<double>& limits) const {
+  // With s spares, the member of rank r >= s is relieved by the one cut s ranks before it,
+  // back from its recharge s * spacing later at the soonest: its first stint is at least
+  // phase + r * spacing. The latest phase that every first member's charge allows leaves the
+  // spares the longest rest before their turn.
+  const double spacing = std::max(b.policy.delta, b.policy.spacing);
+  b.phase = b.policy.delta;
+  for (int k = 0; k < b.slots; ++k) {
+    const int rank = leaving_rank(b.slots, k, limits);
+    b.phase = std::min(b.phase, limits[static_cast<std::size_t>(k)] - rank * spacing);
+  }
+  const double shortest =
+      std::max(tasks_[static_cast<std::size_t>(b.task)].task->min_fragment, 1.0);
+  return b.phase >= shortest;
+}
+
+double Engine::rotation_away(int t) const {
+  const TaskInfo& info = tasks_[static_cast<std::size_t>(t)];
+  double away = 0.0;
+  for (const auto& u : uavs_) {
+    if (!capable(u, info)) continue;
+    const model::Uav& v = *u.uav;
+    const double home = info.home_dist[0];
+    const double low = v.battery.reserve + home_energy(u, home);
+    away = std::max(away, 2.0 * home / v.speed + battery_.recharge_duration(v, low));
+  }
+  return away;
 }
 
 std::vector<double> Engine::rotation_deltas(int t, int slots) const {
   const TaskInfo& info = tasks_[static_cast<std::size_t>(t)];
   int capable_count = 0;
   double work = kInf;  // the shortest stint any capable UAV can do on a full battery
-  double away = 0.0;   // the longest time one needs to fly to recharge and back
   for (const auto& u : uavs_) {
     if (!capable(u, info)) continue;
     ++capable_count;
-    const model::Uav& v = *u.uav;
-    const double home = info.home_dist[0];
-    work = std::min(work, piece_capacity(u, info, 0, v.battery.capacity));
-    const double low = v.battery.reserve + home_energy(u, home);
-    away = std::max(away, 2.0 * home / v.speed + battery_.recharge_duration(v, low));
+    work = std::min(work, piece_capacity(u, info, 0, u.uav->battery.capacity));
   }
+  const double away = rotation_away(t);  // the longest time one needs to recharge and back
   std::vector<double> deltas;
   if (capable_count <= slots || !(work < kInf) || !(work > 0.0)) return deltas;
   // Steady rotation: one cut every delta, each UAV's turn every `capable` cuts, so a relieved
