@@ -171,7 +171,9 @@ class DiscreteWork : public ControllerAction {
   bool waiting_ = false;
 };
 
-/// TakeImage(target, duration): one image of the waypoint.
+/// TakeImage(target, duration): one image of the waypoint, `duration` seconds of work. A new
+/// queue that keeps the step but asks for another amount of work (a fragment piece the
+/// planner shortened or lengthened) re-times the running command to what is left.
 class TakeImage final : public DiscreteWork {
  public:
   using DiscreteWork::DiscreteWork;
@@ -183,13 +185,30 @@ class TakeImage final : public DiscreteWork {
  protected:
   CommandKind command_kind() const override { return CommandKind::take_image; }
   Status start_work() override {
+    ctx_.begin_work();
+    return issue();
+  }
+  std::optional<Status> supervise() override {
+    // Read every tick: the step's length follows the queue in force.
+    if (ctx_.command_owner() == this && work_left().moved_from(issued_end_)) issue();
+    return std::nullopt;
+  }
+
+ private:
+  TimedWork work_left() const {
+    return timed_work(ctx_.now, in<double>("duration").value_or(0.0), ctx_.progress());
+  }
+  /// The image command for the work left (all of it at the start; none left: at once).
+  Status issue() {
+    const TimedWork work = work_left();
     Command c;
     c.kind = CommandKind::take_image;
     c.target = in<Vec3>("target").value_or(ctx_.sensors().position);
-    c.duration = in<double>("duration").value_or(0.0);
-    ctx_.begin_work();
+    c.duration = std::max(0.0, work.left);
+    issued_end_ = work.end;
     return begin(c);
   }
+  double issued_end_ = 0.0;
 };
 
 /// MonitorWorker(worker, target, until, length): hold the viewpoint watching the worker until

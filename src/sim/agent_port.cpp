@@ -352,15 +352,16 @@ bool PlanFollower::perform(double now) {
     return true;
   }
   bool done = state.status == CommandStatus::succeeded;
-  if (step.kind == StepKind::execute && issued_ == CommandKind::monitor) {
-    // The timed monitor ends itself at its exact time; a new queue that asks for another
-    // amount of work re-times it.
+  if (step.kind == StepKind::execute &&
+      (issued_ == CommandKind::monitor || issued_ == CommandKind::take_image)) {
+    // Timed work (a monitor, an image) ends itself at its exact time; a new queue that asks
+    // for another amount of work re-times it (an image with none left is taken at once).
     const agent::TimedWork work =
         agent::timed_work(now, step.length, work_base_ + (now - perform_start_));
-    done = done || work.left <= kEps;
+    done = done || (issued_ == CommandKind::monitor && work.left <= kEps);
     if (!done && state.status == CommandStatus::running && work.moved_from(monitor_end_)) {
       agent::Command command = perform_command(queued);
-      command.duration = work.left;  // > kEps here
+      command.duration = std::max(0.0, work.left);
       monitor_end_ = work.end;
       issue(command);
     }

@@ -490,6 +490,32 @@ TEST_F(AgentTest, NewQueueKeepingTheSameWorkContinuesIt) {
   EXPECT_EQ(r.outcomes[0].plan_version, 2U);
 }
 
+TEST_F(AgentTest, NewQueueShorteningTheImageWorkInProgressRetimesIt) {
+  // A fragment inspect piece the planner shortens (parallel pieces rebalanced): the running
+  // image is re-timed to the work the new plan leaves, as a monitor is. It kept its first
+  // duration before, working (and spending) 70 s the plan no longer gave it. (This controller
+  // ends an image only when told: the simulated one ends it on time, SimCampaignLong.)
+  ctrl.polls_to_finish = 1000000;
+  AgentBehaviorManager agent(config(), ctrl);
+  model::Task t = task("F1", TaskKind::inspect, Vec3(0, 0, 0));
+  t.duration = 100;
+  t.split = model::SplitPolicy::fragment;
+  agent.receive(make_queue(1, {execute(t, 0, 100, Vec3(0, 0, 0))}));
+  Runner r(agent);
+  r.run_until(10);
+  ASSERT_EQ(ctrl.kinds(), (std::vector<K>{K::take_image}));
+  agent.receive(make_queue(2, {execute(t, 0, 30, Vec3(0, 0, 0))}));
+  r.run_until(20);
+  // Not halted: the same image goes on, its command re-timed once, to 30 - 11 s (the new
+  // queue is applied at the 11 s tick).
+  ASSERT_EQ(ctrl.kinds(), (std::vector<K>{K::take_image, K::take_image}));
+  EXPECT_NEAR(ctrl.started[0].duration, 100.0, 1e-9);
+  EXPECT_NEAR(ctrl.started[1].duration, 19.0, 1e-9);
+  EXPECT_EQ(ctrl.cancels, 0);
+  EXPECT_TRUE(r.outcomes.empty());
+  EXPECT_EQ(agent.plan_version(), 2U);
+}
+
 /// Monitor task M1 of worker W1, `duration` s of work.
 model::Task monitor_task(double duration) {
   model::Task t = task("M1", TaskKind::monitor, Vec3(0, 100, 0));

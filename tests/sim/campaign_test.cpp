@@ -291,6 +291,33 @@ TEST(SimCampaignRepair, RepairedFleetMissionsRaiseNoSpuriousBatteryFault) {
   }
 }
 
+// Fault-free long-work missions: a replan rebalances parallel fragment pieces while a UAV is
+// imaging its piece, and gives it less work than it was doing. Both executors kept the first
+// length (U10 imaged 250 s past its new end in seed 1) and fell below the plan's charge: a
+// spurious battery fault in each of these three missions.
+TEST(SimCampaignLong, ShortenedFragmentPiecesEndOnTimeAndRaiseNoBatteryFault) {
+  for (const sim::AgentKind agent :
+       {sim::AgentKind::behavior_tree, sim::AgentKind::plan_follower}) {
+    for (const std::uint64_t seed : {1, 2, 3}) {
+      SCOPED_TRACE("long family, 10 UAVs x 30 tasks, seed " + std::to_string(seed) + ", " +
+                   std::string(sim::to_string(agent)));
+      planner::GeneratorOptions g;
+      g.family = planner::ScenarioFamily::long_work;
+      g.uavs = 10;
+      g.tasks = 30;
+      g.seed = seed;
+      sim::SimConfig config;
+      config.max_time = 30000.0;
+      config.agent = agent;
+      const sim::Summary s = sim::simulate(planner::generate_scenario(g), {}, config);
+      EXPECT_EQ(trigger_count(s, "battery_fault"), 0) << "spurious battery fault";
+      EXPECT_EQ(s.tasks_failed, 0);
+      EXPECT_EQ(s.tasks_done + s.tasks_unassignable, 30);
+      EXPECT_FALSE(s.timed_out);
+    }
+  }
+}
+
 std::string agent_name(const ::testing::TestParamInfo<sim::AgentKind>& info) {
   return std::string(sim::to_string(info.param));
 }
