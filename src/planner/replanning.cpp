@@ -12,6 +12,23 @@
 #include "linecrew/planner/greedy_planner.hpp"
 
 namespace linecrew::planner {
+namespace {
+
+/// A repaired plan may end this much later than the plan in force, as a share of the time the
+/// latter had left (and a minute), before a full replan is preferred: keeping blocks in force
+/// behind a late one can push the rest of a long mission back by hours.
+constexpr double kRepairLaterShare = 0.10;
+constexpr double kRepairLaterSeconds = 300.0;
+
+/// When the last step of `plan` ends (`now` for an empty plan).
+double plan_end(const model::Plan& plan, double now) {
+  double end = now;
+  for (const auto& u : plan.uavs)
+    if (!u.steps.empty()) end = std::max(end, u.steps.back().end);
+  return end;
+}
+
+}  // namespace
 
 PlanResult replan(const model::Problem& problem_at_now, const PlannerOptions& options) {
   GreedyPlanner planner;
@@ -54,6 +71,12 @@ PlanResult repair(const model::Problem& new_problem, const model::Plan& previous
     if (!engine.stopped_for_time()) {
       for (const auto& u : plan.unassignable) ok = ok && known_unassignable.count(u.task) > 0;
     }
+    // ... and when it ends much later than the plan in force: a full replan, free to move
+    // what the repair keeps, may then do much better.
+    const double now = new_problem.state.time;
+    const double before = plan_end(previous_plan, now);
+    ok = ok &&
+         plan_end(plan, now) <= before + kRepairLaterShare * (before - now) + kRepairLaterSeconds;
     if (ok && check::is_feasible(new_problem, plan, opts.battery_model())) {
       PlanResult result;
       result.plan = std::move(plan);

@@ -318,6 +318,31 @@ TEST(SimCampaignLong, ShortenedFragmentPiecesEndOnTimeAndRaiseNoBatteryFault) {
   }
 }
 
+// A repair keeps the plan in force; on long work, crew blocks kept behind a late one pushed the
+// rest of the mission back by hours (this one ended at 26 658 s against 21 954 s with full
+// replans). A repaired plan that ends much later than the plan in force now gives way to a full
+// replan (planner::repair).
+TEST(SimCampaignRepair, LongWorkRepairsThatPushTheMissionBackGiveWayToFullReplans) {
+  planner::GeneratorOptions g;
+  g.family = planner::ScenarioFamily::long_work;
+  g.uavs = 10;
+  g.tasks = 30;
+  g.seed = 6;
+  const model::Scenario scenario = planner::generate_scenario(g);
+  sim::SimConfig config;
+  config.max_time = 120000.0;
+  const sim::Summary full = sim::simulate(scenario, {}, config);
+  config.mission.repair = true;
+  sim::Simulator simulator(scenario, sim::EventTimeline{}, config);
+  const sim::Summary repaired = simulator.run();
+  int kept = 0;
+  for (const auto& r : simulator.replans()) kept += r.repaired ? 1 : 0;
+  EXPECT_GT(kept, 0);  // (the repair path is taken)
+  EXPECT_EQ(repaired.tasks_done, full.tasks_done);
+  EXPECT_EQ(repaired.tasks_failed, 0);
+  EXPECT_LE(repaired.mission_time, 1.1 * full.mission_time);
+}
+
 std::string agent_name(const ::testing::TestParamInfo<sim::AgentKind>& info) {
   return std::string(sim::to_string(info.param));
 }
