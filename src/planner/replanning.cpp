@@ -14,18 +14,26 @@
 namespace linecrew::planner {
 namespace {
 
-/// A repaired plan may end this much later than the plan in force, as a share of the time the
-/// latter had left (and a minute), before a full replan is preferred: keeping blocks in force
-/// behind a late one can push the rest of a long mission back by hours.
+/// How much later than the plan in force a repaired plan may end (repair_keeps_pace): a share
+/// of the time the plan in force had left, and a few minutes. Past that, a full replan (free to
+/// move what the repair keeps) is preferred: blocks kept behind a late one can push a long
+/// mission back by hours.
 constexpr double kRepairLaterShare = 0.10;
 constexpr double kRepairLaterSeconds = 300.0;
 
-/// When the last step of `plan` ends (`now` for an empty plan).
+/// When the last step of `plan` ends (`now` when it has none).
 double plan_end(const model::Plan& plan, double now) {
   double end = now;
   for (const auto& u : plan.uavs)
     if (!u.steps.empty()) end = std::max(end, u.steps.back().end);
   return end;
+}
+
+/// Whether `repaired` ends no later than the allowance after `previous` does.
+bool repair_keeps_pace(const model::Plan& repaired, const model::Plan& previous, double now) {
+  const double before = plan_end(previous, now);
+  return plan_end(repaired, now) <=
+         before + kRepairLaterShare * (before - now) + kRepairLaterSeconds;
 }
 
 }  // namespace
@@ -71,12 +79,9 @@ PlanResult repair(const model::Problem& new_problem, const model::Plan& previous
     if (!engine.stopped_for_time()) {
       for (const auto& u : plan.unassignable) ok = ok && known_unassignable.count(u.task) > 0;
     }
-    // ... and when it ends much later than the plan in force: a full replan, free to move
-    // what the repair keeps, may then do much better.
+    // ... and when it ends much later than the plan in force.
     const double now = new_problem.state.time;
-    const double before = plan_end(previous_plan, now);
-    ok = ok &&
-         plan_end(plan, now) <= before + kRepairLaterShare * (before - now) + kRepairLaterSeconds;
+    ok = ok && repair_keeps_pace(plan, previous_plan, now);
     if (ok && check::is_feasible(new_problem, plan, opts.battery_model())) {
       PlanResult result;
       result.plan = std::move(plan);
