@@ -29,18 +29,37 @@ model::Scenario long_scenario(int uavs, int tasks, std::uint64_t seed) {
   return generate_scenario(g);
 }
 
+/// `s` with only its task `id`.
+model::Scenario only_task(model::Scenario s, const std::string& id) {
+  std::erase_if(s.tasks, [&id](const model::Task& t) { return t.id != id; });
+  return s;
+}
+
+/// Whether `s` holds one task, a relay of crew `crew`.
+bool one_relay_of(const model::Scenario& s, int crew) {
+  return s.tasks.size() == 1 && s.tasks[0].crew_size == crew &&
+         s.tasks[0].split == model::SplitPolicy::relay;
+}
+
 /// long-u4-t10-s106577 with only its T7: a crew of 3 monitoring 3000 s with 4 capable UAVs, whose
 /// visits from a full battery (1098.8 s of work) are 2.8 s shorter than three others' trips.
 model::Scenario crew_of_three_of_four() {
-  model::Scenario s = long_scenario(4, 10, 106577);
-  std::erase_if(s.tasks, [](const model::Task& t) { return t.id != "T7"; });
-  return s;
+  return only_task(long_scenario(4, 10, 106577), "T7");
 }
 
 const model::Unassignable* left_out(const model::Plan& plan, const std::string& id) {
   for (const auto& u : plan.unassignable)
     if (u.task == id) return &u;
   return nullptr;
+}
+
+/// The greedy plan of `problem`, expected to place task `id` and to pass the validator.
+model::Plan plan_placing(const model::Problem& problem, const std::string& id) {
+  const auto result = GreedyPlanner().plan(problem, PlannerOptions{});
+  const auto* u = left_out(result.plan, id);
+  EXPECT_EQ(u, nullptr) << (u ? u->detail : "");
+  EXPECT_TRUE(check::validate(problem, result.plan).empty());
+  return result.plan;
 }
 
 TEST(RelayTurns, TripsThatCannotTakeTurnsProveTheRelayImpossible) {
@@ -68,20 +87,14 @@ TEST(RelayTurns, TenMoreSecondsOfBatteryLetTheTripsTakeTurnsAndTheRelayIsPlaced)
     uav.battery.capacity = 1210.0;
   }
   const model::Problem problem = model::make_problem(s);
-  const auto result = GreedyPlanner().plan(problem, PlannerOptions{});
-  const auto* u = left_out(result.plan, "T7");
-  EXPECT_EQ(u, nullptr) << (u ? u->detail : "");
-  EXPECT_TRUE(check::validate(problem, result.plan).empty());
+  plan_placing(problem, "T7");
 }
 
 TEST(RelayBlocks, LastStartOnceEveryCapableUavIsFreePlacesARelayTheDelayStepsMissed) {
   // long-u2-t40-s109971: T22 (crew 1, 1500 s, two capable UAVs) was left out as `other` after
   // 16 delays, each as long as the latest relief was late, all met another UAV just late.
   const model::Problem problem = model::make_problem(long_scenario(2, 40, 109971));
-  const auto result = GreedyPlanner().plan(problem, PlannerOptions{});
-  const auto* u = left_out(result.plan, "T22");
-  EXPECT_EQ(u, nullptr) << (u ? u->detail : "");
-  EXPECT_TRUE(check::validate(problem, result.plan).empty());
+  plan_placing(problem, "T22");
 }
 
 TEST(RelayBlocks, AFullUavFarFromTheWorkTopsUpAtANearerStationAndTheRotationHolds) {
@@ -89,18 +102,12 @@ TEST(RelayBlocks, AFullUavFarFromTheWorkTopsUpAtANearerStationAndTheRotationHold
   // rotation's third member must arrive with the most a battery holds there, from a full
   // battery at the station (33.1 s away). U1 starts full 57.5 s away, and a full UAV was never
   // sent to recharge on its way: it arrived 24 s short and the task was left out as `other`.
-  model::Scenario s = long_scenario(6, 40, 113934);
-  std::erase_if(s.tasks, [](const model::Task& t) { return t.id != "T2"; });
-  ASSERT_EQ(s.tasks.size(), 1u);
-  ASSERT_EQ(s.tasks[0].crew_size, 3);
-  ASSERT_EQ(s.tasks[0].split, model::SplitPolicy::relay);
+  const model::Scenario s = only_task(long_scenario(6, 40, 113934), "T2");
+  ASSERT_TRUE(one_relay_of(s, 3));
   const model::Problem problem = model::make_problem(s);
-  const auto result = GreedyPlanner().plan(problem, PlannerOptions{});
-  const auto* u = left_out(result.plan, "T2");
-  EXPECT_EQ(u, nullptr) << (u ? u->detail : "");
-  EXPECT_TRUE(check::validate(problem, result.plan).empty());
+  const model::Plan plan = plan_placing(problem, "T2");
   // U1 (full at the start) recharges before its first piece of T2.
-  const model::UavPlan* u1 = result.plan.find("U1");
+  const model::UavPlan* u1 = plan.find("U1");
   ASSERT_NE(u1, nullptr);
   bool recharged_first = false;
   for (const auto& step : u1->steps) {
@@ -117,21 +124,15 @@ TEST(RelayBlocks, ASpareRestingOnTheGroundTakesTheFirstTurnOfAFittedRotation) {
   // must rest until the first cut, which comes early enough (34 to 79 s after the start) that
   // the last original member still has the charge to wait for its relief. Cuts at fixed
   // multiples of the spacing, or U3 among the first members, never placed it.
-  model::Scenario s = long_scenario(6, 40, 106914);
-  std::erase_if(s.tasks, [](const model::Task& t) { return t.id != "T23"; });
-  ASSERT_EQ(s.tasks.size(), 1u);
-  ASSERT_EQ(s.tasks[0].crew_size, 3);
-  ASSERT_EQ(s.tasks[0].split, model::SplitPolicy::relay);
+  const model::Scenario s = only_task(long_scenario(6, 40, 106914), "T23");
+  ASSERT_TRUE(one_relay_of(s, 3));
   const model::Problem problem = model::make_problem(s);
-  const auto result = GreedyPlanner().plan(problem, PlannerOptions{});
-  const auto* u = left_out(result.plan, "T23");
-  ASSERT_EQ(u, nullptr) << u->detail;
-  EXPECT_TRUE(check::validate(problem, result.plan).empty());
+  const model::Plan plan = plan_placing(problem, "T23");
   double block_start = 1e18;
-  for (const auto& route : result.plan.uavs)
+  for (const auto& route : plan.uavs)
     for (const auto& step : route.steps)
       if (step.kind == model::StepKind::execute) block_start = std::min(block_start, step.start);
-  const model::UavPlan* u3 = result.plan.find("U3");
+  const model::UavPlan* u3 = plan.find("U3");
   ASSERT_NE(u3, nullptr);
   ASSERT_FALSE(u3->steps.empty());
   ASSERT_EQ(u3->steps.front().kind, model::StepKind::execute);
