@@ -225,7 +225,7 @@ void PlanFollower::start_perform(double now) {
   if (queued.step.kind == StepKind::wait && queued.step.station.empty())
     command.duration = std::max(0.0, queued.step.end - now);
   commanded_ = command.duration;
-  monitor_end_ = now + command.duration;
+  timed_end_ = now + command.duration;
   issue(command);
   perform_start_ = now;
   work_base_ = 0.0;
@@ -359,10 +359,10 @@ bool PlanFollower::perform(double now) {
     const agent::TimedWork work =
         agent::timed_work(now, step.length, work_base_ + (now - perform_start_));
     done = done || (issued_ == CommandKind::monitor && work.left <= kEps);
-    if (!done && state.status == CommandStatus::running && work.moved_from(monitor_end_)) {
+    if (!done && state.status == CommandStatus::running && work.moved_from(timed_end_)) {
       agent::Command command = perform_command(queued);
       command.duration = std::max(0.0, work.left);
-      monitor_end_ = work.end;
+      timed_end_ = work.end;
       issue(command);
     }
   } else if (step.kind == StepKind::wait) {

@@ -131,10 +131,10 @@ class PlanFollower final : public AgentPort {
   Phase phase_ = Phase::begin;
   bool has_queue_ = false;
   double perform_start_ = 0.0;
-  double work_base_ = 0.0;    // work already done on the current step before perform_start_
-  double run_from_ = 0.0;     // offset where the performing step's run began (TaskOutcome)
-  double commanded_ = 0.0;    // duration of the running perform command
-  double monitor_end_ = 0.0;  // when the running timed work (monitor, image) ends (tick time)
+  double work_base_ = 0.0;  // work already done on the current step before perform_start_
+  double run_from_ = 0.0;   // offset where the performing step's run began (TaskOutcome)
+  double commanded_ = 0.0;  // duration of the running perform command
+  double timed_end_ = 0.0;  // when the running timed work (monitor, image) ends (tick time)
   std::optional<agent::LandingMargin> margin_;  // with a battery configured
   std::uint64_t margin_reported_ = 0;           // plan version of the last battery emergency
   bool margin_reported_any_ = false;

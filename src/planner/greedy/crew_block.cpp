@@ -40,10 +40,11 @@ Engine::Proposal Engine::propose_block(int t, int slots, bool continuation) {
   // relieved members back through recharges. Larger spacings cut less often (less travel), so
   // the first one that starts on time ends the search.
   // Then the same with fitted first cuts (a spare resting until its turn).
-  const std::vector<double> deltas = rotation_deltas(t, slots);
+  const double away = rotation_away(t);  // the longest time one needs to recharge and back
+  const std::vector<double> deltas = rotation_deltas(t, slots, away);
   // (With s spares, a relieved member is back s cuts later: fitted cuts come away / s apart.)
   const auto spares = static_cast<double>(capable_uavs(t).size()) - slots;
-  const double spacing = spares > 0 ? rotation_away(t) / spares : 0.0;
+  const double spacing = spares > 0 ? away / spares : 0.0;
   bool on_time = false;
   for (const bool fitted : {false, true}) {
     for (std::size_t i = 0; i < deltas.size() && !on_time; ++i) {

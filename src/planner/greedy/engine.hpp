@@ -775,8 +775,9 @@ class Engine {
   /// A fitted rotation's phase (the first cut after the start) for the first members' limits;
   /// false when not even the shortest stint fits.
   bool fit_phase(BlockBuild& b, const std::vector<double>& limits) const;
-  /// Rotation cut spacings worth trying for a relay of `slots` members, largest first.
-  std::vector<double> rotation_deltas(int task, int slots) const;
+  /// Rotation cut spacings worth trying for a relay of `slots` members, largest first; `away`
+  /// is rotation_away(task).
+  std::vector<double> rotation_deltas(int task, int slots, double away) const;
   /// The longest time a capable UAV of task `t` needs to fly from it to recharge and back.
   double rotation_away(int t) const;
 

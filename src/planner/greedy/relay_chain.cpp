@@ -211,7 +211,7 @@ double Engine::rotation_away(int t) const {
   return away;
 }
 
-std::vector<double> Engine::rotation_deltas(int t, int slots) const {
+std::vector<double> Engine::rotation_deltas(int t, int slots, double away) const {
   const TaskInfo& info = tasks_[static_cast<std::size_t>(t)];
   int capable_count = 0;
   double work = kInf;  // the shortest stint any capable UAV can do on a full battery
@@ -220,7 +220,6 @@ std::vector<double> Engine::rotation_deltas(int t, int slots) const {
     ++capable_count;
     work = std::min(work, piece_capacity(u, info, 0, u.uav->battery.capacity));
   }
-  const double away = rotation_away(t);  // the longest time one needs to recharge and back
   std::vector<double> deltas;
   if (capable_count <= slots || !(work < kInf) || !(work > 0.0)) return deltas;
   // Steady rotation: one cut every delta, each UAV's turn every `capable` cuts, so a relieved
